@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.16)
+project(ipvf VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(IPVF_BUILD_TESTS "Build the test suite" ON)
+option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(gflags REQUIRED)
+find_package(glog REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
+find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+
+# Debian's libceres links ATLAS directly. Linking OpenBLAS first (and keeping it even though
+# nothing references it directly) makes CHOLMOD inside Ceres resolve its BLAS symbols to
+# OpenBLAS: measured 2.2x faster factorizations (issue 2). One interface target carries it.
+add_library(ipvf_blas INTERFACE)
+target_link_libraries(ipvf_blas INTERFACE "-Wl,--no-as-needed" ${OPENBLAS_LIBRARY} "-Wl,--as-needed")
+
+function(ipvf_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+endfunction()
+
+# Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
+add_library(ipvf_cost_functions STATIC
+  cost_functions/smoothness_term.cc
+  cost_functions/polycurl_term.cc
+  cost_functions/polyquotient_term.cc
+  cost_functions/barrier_term.cc
+)
+target_include_directories(ipvf_cost_functions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ipvf_cost_functions PUBLIC Ceres::ceres Eigen3::Eigen)
+ipvf_warnings(ipvf_cost_functions)
+
+add_library(ipvf_core STATIC
+  src/mesh/tri_mesh.cc
+  src/mesh/mesh_geometry.cc
+  src/field/frame_field.cc
+  src/field/field_io.cc
+  src/field/constraints.cc
+  src/field/initial_field.cc
+  src/field/curl_measure.cc
+  src/solve/solver_options.cc
+  src/solve/problem_builder.cc
+  src/solve/staged_solver.cc
+  src/report/report.cc
+  src/pipeline/field_pipeline.cc
+  src/util/atomic_file.cc
+)
+target_include_directories(ipvf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
+                                     PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ipvf_core
+  PUBLIC ipvf_blas ipvf_cost_functions OpenMeshCore Eigen3::Eigen Ceres::ceres glog::glog
+  PRIVATE ${CHOLMOD_LIBRARY} nlohmann_json::nlohmann_json)
+target_compile_definitions(ipvf_core PUBLIC _USE_MATH_DEFINES)
+ipvf_warnings(ipvf_core)
+
+add_executable(ipvf tools/ipvf.cc)
+target_link_libraries(ipvf PRIVATE ipvf_core gflags)
+ipvf_warnings(ipvf)
+
+if(IPVF_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+if(IPVF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

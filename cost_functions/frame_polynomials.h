@@ -1,0 +1,44 @@
+// Shared polynomial math of the frame-field energy (paper §4-5), templated over the
+// scalar type so that one definition serves double, ceres::Jet (autodiff) and the
+// hand-coded Jacobians. A frame is {alpha, beta, -alpha, -beta}, alpha, beta complex.
+#ifndef IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
+#define IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
+
+namespace ipvf {
+
+// Re(v * conj(e)) for v = (v_re, v_im) and a unit edge e = (e_re, e_im): the 3-D dot
+// product <v, e> of Eq. 1/8 (NOTES.md item 2).
+template <typename T>
+inline T EdgeProjection(const T& v_re, const T& v_im, double e_re, double e_im) {
+  return v_re * e_re + v_im * e_im;
+}
+
+// Complex product (a_re + i a_im)(b_re + i b_im), written out so that it works for Jets.
+template <typename T>
+inline void ComplexMul(const T& a_re, const T& a_im, const T& b_re, const T& b_im, T* re, T* im) {
+  *re = a_re * b_re - a_im * b_im;
+  *im = a_re * b_im + a_im * b_re;
+}
+
+// The frame polynomial's coefficients, Eq. 17:
+//   C0 = alpha^2 beta^2,  C2 = -(alpha^2 + beta^2).
+// z = [Re alpha, Im alpha, Re beta, Im beta]; c0, c2 are (re, im) pairs.
+template <typename T>
+inline void FrameCoefficients(const T* z, T* c0, T* c2) {
+  T a2_re, a2_im, b2_re, b2_im;
+  ComplexMul(z[0], z[1], z[0], z[1], &a2_re, &a2_im);
+  ComplexMul(z[2], z[3], z[2], z[3], &b2_re, &b2_im);
+  ComplexMul(a2_re, a2_im, b2_re, b2_im, &c0[0], &c0[1]);
+  c2[0] = -(a2_re + b2_re);
+  c2[1] = -(a2_im + b2_im);
+}
+
+// Geometric order of the frame, the left side of Eq. 15: Im(beta * conj(alpha)).
+template <typename T>
+inline T FrameOrientation(const T* z) {
+  return z[3] * z[0] - z[2] * z[1];
+}
+
+}  // namespace ipvf
+
+#endif  // IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_

@@ -1,0 +1,171 @@
+#include "field/constraints.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "field/field_io.h"
+
+namespace ipvf {
+namespace {
+
+bool ParseDouble(const std::string& token, double* value) {
+  char* end = nullptr;
+  *value = std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0';
+}
+
+std::string At(const std::string& path, int line) { return path + ":" + std::to_string(line); }
+
+}  // namespace
+
+bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* out,
+                          std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  out->clear();
+  std::string line;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    const size_t hash = line.find('#');
+    if (hash != std::string::npos) line.resize(hash);
+    std::istringstream ls(line);
+    std::vector<std::string> tokens;
+    for (std::string t; ls >> t;) tokens.push_back(t);
+    if (tokens.empty()) continue;
+    if (tokens.size() != 4 && tokens.size() != 7) {
+      *error = At(path, line_number) + ": expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
+               std::to_string(tokens.size()) + " columns";
+      return false;
+    }
+    double values[7];
+    for (size_t k = 0; k < tokens.size(); ++k) {
+      if (!ParseDouble(tokens[k], &values[k])) {
+        *error = At(path, line_number) + ": '" + tokens[k] + "' is not a number";
+        return false;
+      }
+      if (!std::isfinite(values[k])) {
+        *error = At(path, line_number) + ": NaN or Inf value";
+        return false;
+      }
+    }
+    if (values[0] != std::floor(values[0]) || values[0] < 0 || values[0] > 2e9) {
+      *error = At(path, line_number) + ": face id '" + tokens[0] + "' is not a non-negative integer";
+      return false;
+    }
+    RawConstraint c;
+    c.face = static_cast<int>(values[0]);
+    c.a = {values[1], values[2], values[3]};
+    c.full = tokens.size() == 7;
+    if (c.full) c.b = {values[4], values[5], values[6]};
+    c.line = line_number;
+    out->push_back(c);
+  }
+  return true;
+}
+
+bool ReadConstraintsDmat(const std::string& b_path, const std::string& bc_path, int level,
+                         std::vector<RawConstraint>* out, std::string* error) {
+  Eigen::MatrixXd b, bc;
+  if (!ReadDmat(b_path, &b, error) || !ReadDmat(bc_path, &bc, error)) return false;
+  if (b.cols() != 1) {
+    *error = b_path + ": expected #b by 1 face ids, got " + std::to_string(b.rows()) + " by " +
+             std::to_string(b.cols());
+    return false;
+  }
+  if (bc.cols() != 6 || bc.rows() != b.rows()) {
+    *error = bc_path + ": expected " + std::to_string(b.rows()) + " by 6 constraint vectors, got " +
+             std::to_string(bc.rows()) + " by " + std::to_string(bc.cols());
+    return false;
+  }
+  out->clear();
+  for (int i = 0; i < b.rows(); ++i) {
+    const double id = b(i, 0);
+    if (id != std::floor(id) || id < 0 || id > 2e9) {
+      *error = b_path + ": entry " + std::to_string(i) + " is not a non-negative integer face id";
+      return false;
+    }
+    RawConstraint c;
+    c.face = static_cast<int>(id);
+    c.a = bc.row(i).segment<3>(0).transpose();
+    c.b = bc.row(i).segment<3>(3).transpose();
+    c.full = level >= 2;
+    c.line = i + 1;  // row number
+    out->push_back(c);
+  }
+  return true;
+}
+
+bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometry& geometry,
+                        const std::string& source, std::vector<FaceConstraint>* out,
+                        std::string* error) {
+  const int num_faces = geometry.num_faces();
+  std::vector<int> seen(num_faces, 0);
+  out->clear();
+  double length_sum = 0.0;
+  int length_count = 0;
+  for (const RawConstraint& c : raw) {
+    const std::string where = At(source, c.line);
+    if (c.face < 0 || c.face >= num_faces) {
+      *error = where + ": face id " + std::to_string(c.face) + " is out of range (the mesh has " +
+               std::to_string(num_faces) + " faces)";
+      return false;
+    }
+    if (seen[c.face]) {
+      *error = where + ": face " + std::to_string(c.face) + " is constrained twice (first at line " +
+               std::to_string(seen[c.face]) + ")";
+      return false;
+    }
+    seen[c.face] = c.line;
+    FaceConstraint fc;
+    fc.face = c.face;
+    fc.full = c.full;
+    const Eigen::Vector3d* vectors[2] = {&c.a, &c.b};
+    std::complex<double> local[2];
+    for (int k = 0; k < (c.full ? 2 : 1); ++k) {
+      const Eigen::Vector3d& v = *vectors[k];
+      const double len = v.norm();
+      if (!(len > 0.0) || !std::isfinite(len)) {
+        *error = where + ": face " + std::to_string(c.face) + ": constraint vector " +
+                 (k == 0 ? "a" : "b") + " has zero length";
+        return false;
+      }
+      local[k] = geometry.ToLocal(c.face, v);  // projection to the face plane
+      if (std::abs(local[k]) < 1e-6 * len) {
+        *error = where + ": face " + std::to_string(c.face) + ": constraint vector " +
+                 (k == 0 ? "a" : "b") + " is along the face normal";
+        return false;
+      }
+      // Paper §5 "Note": iso-line direction -> gradient direction, rotate by +pi/2.
+      local[k] *= std::complex<double>(0.0, 1.0);
+      length_sum += std::abs(local[k]);
+      ++length_count;
+    }
+    fc.alpha = local[0];
+    if (c.full) {
+      double orientation = std::imag(local[1] * std::conj(local[0]));
+      if (std::fabs(orientation) < 1e-6 * std::abs(local[0]) * std::abs(local[1])) {
+        *error = where + ": face " + std::to_string(c.face) + ": constraint vectors a and b are parallel";
+        return false;
+      }
+      // Keep the geometric order of Eq. 15: {a, b, -a, -b} counter-clockwise.
+      fc.beta = orientation > 0 ? local[1] : -local[1];
+    }
+    out->push_back(fc);
+  }
+  if (length_count > 0) {
+    const double scale = length_count / length_sum;
+    for (FaceConstraint& fc : *out) {
+      fc.alpha *= scale;
+      fc.beta *= scale;
+    }
+  }
+  return true;
+}
+
+}  // namespace ipvf

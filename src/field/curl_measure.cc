@@ -1,0 +1,59 @@
+#include "field/curl_measure.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ipvf {
+
+std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
+                                        const FrameField& field) {
+  const double mean_length = field.MeanLength();
+  const double inv = mean_length > 0.0 ? 1.0 / mean_length : 1.0;
+  std::vector<double> curl(geometry.interior_edges.size(), 0.0);
+  for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
+    const InteriorEdge& edge = geometry.interior_edges[i];
+    const auto p0 = mesh.point(mesh.vertex_handle(edge.v0));
+    const auto p1 = mesh.point(mesh.vertex_handle(edge.v1));
+    const Eigen::Vector3d e = Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
+    const Eigen::Vector3d af = geometry.ToWorld(edge.f, field.alpha(edge.f));
+    const Eigen::Vector3d bf = geometry.ToWorld(edge.f, field.beta(edge.f));
+    const Eigen::Vector3d ag = geometry.ToWorld(edge.g, field.alpha(edge.g));
+    const Eigen::Vector3d bg = geometry.ToWorld(edge.g, field.beta(edge.g));
+    const double xf[2] = {af.dot(e), bf.dot(e)};
+    const double xg[4] = {ag.dot(e), bg.dot(e), -ag.dot(e), -bg.dot(e)};
+    double best = INFINITY;
+    for (int k = 0; k < 4; ++k) {
+      const double c = std::max(std::fabs(xf[0] - xg[k]), std::fabs(xf[1] - xg[(k + 1) % 4]));
+      best = std::min(best, c);
+    }
+    curl[i] = best * inv;
+  }
+  return curl;
+}
+
+CurlStats SummarizeCurl(const MeshGeometry& geometry, const std::vector<double>& curl,
+                        const std::vector<bool>& constrained) {
+  CurlStats s;
+  s.num_edges = static_cast<int>(curl.size());
+  double sum = 0.0, sum_u = 0.0;
+  int count_u = 0;
+  for (size_t i = 0; i < curl.size(); ++i) {
+    const InteriorEdge& edge = geometry.interior_edges[i];
+    sum += curl[i];
+    if (curl[i] > s.max || s.argmax_edge < 0) {
+      s.max = curl[i];
+      s.argmax_edge = edge.edge_index;
+    }
+    const bool both = !constrained.empty() && constrained[edge.f] && constrained[edge.g];
+    if (!both) {
+      sum_u += curl[i];
+      ++count_u;
+      s.max_unconstrained_pairs = std::max(s.max_unconstrained_pairs, curl[i]);
+    }
+  }
+  if (!curl.empty()) s.mean = sum / curl.size();
+  if (count_u > 0) s.mean_unconstrained_pairs = sum_u / count_u;
+  return s;
+}
+
+}  // namespace ipvf

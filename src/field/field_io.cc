@@ -1,0 +1,251 @@
+#include "field/field_io.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+namespace ipvf {
+namespace {
+
+// Reads whitespace-separated numbers while tracking line numbers for messages.
+class NumberReader {
+ public:
+  NumberReader(std::istream& in, const std::string& path, int lines_before = 0)
+      : in_(in), path_(path), line_(lines_before) {}
+  // Reads one finite double; on failure fills *error.
+  bool Next(double* value, std::string* error, const char* what) {
+    std::string token;
+    if (!NextToken(&token)) {
+      *error = path_ + ":" + std::to_string(line_) + ": file ends early (expected " + what + ")";
+      return false;
+    }
+    char* end = nullptr;
+    *value = std::strtod(token.c_str(), &end);
+    if (end == token.c_str() || *end != '\0') {
+      *error = path_ + ":" + std::to_string(line_) + ": '" + token + "' is not a number";
+      return false;
+    }
+    if (!std::isfinite(*value)) {
+      *error = path_ + ":" + std::to_string(line_) + ": " + what + " is NaN or Inf";
+      return false;
+    }
+    return true;
+  }
+  bool NextInt(long* value, std::string* error, const char* what) {
+    double d;
+    if (!Next(&d, error, what)) return false;
+    if (d != std::floor(d) || std::fabs(d) > 2e9) {
+      *error = path_ + ":" + std::to_string(line_) + ": " + what + " must be an integer";
+      return false;
+    }
+    *value = static_cast<long>(d);
+    return true;
+  }
+  int line() const { return line_; }
+  bool AtEnd() {
+    std::string token;
+    return !NextToken(&token);
+  }
+
+ private:
+  bool NextToken(std::string* token) {
+    while (true) {
+      if (pos_ < current_.size()) {
+        while (pos_ < current_.size() && std::isspace(static_cast<unsigned char>(current_[pos_])))
+          ++pos_;
+        if (pos_ < current_.size()) {
+          size_t start = pos_;
+          while (pos_ < current_.size() &&
+                 !std::isspace(static_cast<unsigned char>(current_[pos_])))
+            ++pos_;
+          *token = current_.substr(start, pos_ - start);
+          return true;
+        }
+      }
+      if (!std::getline(in_, current_)) return false;
+      ++line_;
+      pos_ = 0;
+    }
+  }
+  std::istream& in_;
+  std::string path_;
+  std::string current_;
+  size_t pos_ = 0;
+  int line_ = 0;
+};
+
+}  // namespace
+
+bool ReadRawField(const std::string& path, RawField* field, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  NumberReader reader(in, path);
+  long n = 0, num_faces = 0;
+  if (!reader.NextInt(&n, error, "N (vectors per face)") ||
+      !reader.NextInt(&num_faces, error, "the face count"))
+    return false;
+  if (n < 1 || n > 64 || num_faces < 1) {
+    *error = path + ":1: bad header '" + std::to_string(n) + " " + std::to_string(num_faces) +
+             "' (expected 'N #F' with N >= 1 and #F >= 1)";
+    return false;
+  }
+  field->n = static_cast<int>(n);
+  field->vectors.assign(num_faces, std::vector<Eigen::Vector3d>(n));
+  for (long f = 0; f < num_faces; ++f)
+    for (long k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c)
+        if (!reader.Next(&field->vectors[f][k][c], error, "a vector coordinate")) return false;
+  if (!reader.AtEnd()) {
+    *error = path + ":" + std::to_string(reader.line()) + ": extra data after " +
+             std::to_string(num_faces) + " faces";
+    return false;
+  }
+  return true;
+}
+
+std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {
+  std::string out;
+  out.reserve(static_cast<size_t>(field.num_faces()) * 12 * 24 + 32);
+  out += "4 " + std::to_string(field.num_faces()) + "\n";
+  char buffer[64];
+  for (int f = 0; f < field.num_faces(); ++f) {
+    const Eigen::Vector3d a = geometry.ToWorld(f, field.alpha(f));
+    const Eigen::Vector3d b = geometry.ToWorld(f, field.beta(f));
+    const Eigen::Vector3d vs[4] = {a, b, -a, -b};
+    for (int k = 0; k < 4; ++k)
+      for (int c = 0; c < 3; ++c) {
+        std::snprintf(buffer, sizeof(buffer), "%.17g", vs[k][c]);
+        out += buffer;
+        out += (k == 3 && c == 2) ? '\n' : ' ';
+      }
+  }
+  return out;
+}
+
+bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
+                          const std::string& path, FrameField* field, std::string* error) {
+  const int num_faces = geometry.num_faces();
+  if (static_cast<int>(raw.vectors.size()) != num_faces) {
+    *error = path + ": has " + std::to_string(raw.vectors.size()) + " faces, the mesh has " +
+             std::to_string(num_faces);
+    return false;
+  }
+  if (raw.n != 4 && raw.n != 2) {
+    *error = path + ": has N = " + std::to_string(raw.n) +
+             " vectors per face; a frame field needs N = 4 (alpha beta -alpha -beta) or 2";
+    return false;
+  }
+  *field = FrameField(num_faces);
+  for (int f = 0; f < num_faces; ++f) {
+    const auto& vs = raw.vectors[f];
+    const int line = f + 2;
+    std::vector<std::complex<double>> c(vs.size());
+    for (size_t k = 0; k < vs.size(); ++k) {
+      const double len = vs[k].norm();
+      const double normal = std::fabs(vs[k].dot(geometry.face_n[f]));
+      if (!(len > 0.0)) {
+        *error = path + ":" + std::to_string(line) + ": face " + std::to_string(f) +
+                 " has a zero-length vector";
+        return false;
+      }
+      if (normal > 1e-3 * len) {
+        *error = path + ":" + std::to_string(line) + ": face " + std::to_string(f) +
+                 " has a vector that is not tangent to the face";
+        return false;
+      }
+      c[k] = geometry.ToLocal(f, vs[k]);
+    }
+    std::complex<double> alpha, beta;
+    if (raw.n == 2) {
+      alpha = c[0];
+      beta = c[1];
+    } else {
+      // -alpha: the vector most opposite to c[0]; beta: of the other two, the one left of alpha.
+      int opp = 1;
+      for (int k = 2; k < 4; ++k)
+        if (std::real(c[k] * std::conj(c[0])) < std::real(c[opp] * std::conj(c[0]))) opp = k;
+      int rest[2], m = 0;
+      for (int k = 1; k < 4; ++k)
+        if (k != opp) rest[m++] = k;
+      alpha = 0.5 * (c[0] - c[opp]);
+      beta = 0.5 * (c[rest[0]] - c[rest[1]]);
+    }
+    if (std::imag(beta * std::conj(alpha)) < 0.0) beta = -beta;
+    if (!(std::imag(beta * std::conj(alpha)) > 1e-9 * std::abs(alpha) * std::abs(beta))) {
+      *error = path + ":" + std::to_string(line) + ": face " + std::to_string(f) +
+               " has parallel vectors (not a frame)";
+      return false;
+    }
+    field->set(f, alpha, beta);
+  }
+  return true;
+}
+
+bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  std::string header;
+  if (!std::getline(in, header)) {
+    *error = path + ":1: empty file (expected a DMAT header 'cols rows')";
+    return false;
+  }
+  long cols = -1, rows = -1;
+  {
+    std::istringstream hs(header);
+    std::string rest;
+    if (!(hs >> cols >> rows) || (hs >> rest) || cols < 0 || rows < 0) {
+      *error = path + ":1: bad DMAT header '" + header + "' (expected 'cols rows')";
+      return false;
+    }
+  }
+  if (cols == 0 && rows == 0) {  // binary DMAT: second header line, then raw doubles
+    std::string header2;
+    std::getline(in, header2);
+    std::istringstream hs(header2);
+    if (!(hs >> cols >> rows) || cols <= 0 || rows <= 0 || cols * rows > (1L << 31)) {
+      *error = path + ":2: bad binary DMAT header '" + header2 + "'";
+      return false;
+    }
+    matrix->resize(rows, cols);
+    in.read(reinterpret_cast<char*>(matrix->data()),
+            static_cast<std::streamsize>(sizeof(double) * rows * cols));
+    if (in.gcount() != static_cast<std::streamsize>(sizeof(double) * rows * cols)) {
+      *error = path + ": binary DMAT ends early (expected " + std::to_string(rows * cols) +
+               " doubles)";
+      return false;
+    }
+    if (!matrix->allFinite()) {
+      *error = path + ": binary DMAT holds NaN or Inf";
+      return false;
+    }
+    return true;
+  }
+  if (cols * rows > (1L << 31)) {
+    *error = path + ":1: DMAT header '" + header + "' is too large";
+    return false;
+  }
+  matrix->resize(rows, cols);
+  NumberReader reader(in, path, /*lines_before=*/1);
+  for (long c = 0; c < cols; ++c)
+    for (long r = 0; r < rows; ++r) {
+      double v;
+      if (!reader.Next(&v, error, "a matrix entry")) return false;
+      (*matrix)(r, c) = v;
+    }
+  if (!reader.AtEnd()) {
+    *error = path + ": more entries than the header's " + std::to_string(cols) + "x" +
+             std::to_string(rows);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace ipvf

@@ -1,0 +1,43 @@
+// Field and matrix file formats.
+//  - Directional .rawfield: first line `N #F`, then per face N 3-D vectors (3N numbers),
+//    world coordinates, tangent to the face.
+//  - libigl DMAT: ASCII (`cols rows`, then the entries column-major, one per line or
+//    whitespace separated) or binary (`0 0`, then `cols rows`, then cols*rows little-endian
+//    float64, column-major).
+// All readers return false with a one-line message naming the file, the line and the problem.
+#ifndef IPVF_FIELD_FIELD_IO_H_
+#define IPVF_FIELD_FIELD_IO_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+
+namespace ipvf {
+
+struct RawField {
+  int n = 0;                                  // vectors per face
+  std::vector<std::vector<Eigen::Vector3d>> vectors;  // #F by N
+};
+
+bool ReadRawField(const std::string& path, RawField* field, std::string* error);
+
+// Writes the frame field as a 4-field: per face alpha, beta, -alpha, -beta in world
+// coordinates (counter-clockwise about the face normal when Im(beta conj(alpha)) > 0).
+std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry);
+
+// Converts a 4-vector raw field (any order, possibly not exactly symmetric) into a frame
+// field: alpha = the first vector (averaged with the negation of its most opposite vector),
+// beta = the remaining pair's member with Im(beta conj(alpha)) > 0 (averaged likewise).
+// Fails if a face's vectors are not tangent to it or degenerate.
+bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
+                          const std::string& path, FrameField* field, std::string* error);
+
+bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* error);
+
+}  // namespace ipvf
+
+#endif  // IPVF_FIELD_FIELD_IO_H_

@@ -1,0 +1,47 @@
+// Frame-field storage: one contiguous array, 4 doubles per face
+// (Re alpha, Im alpha, Re beta, Im beta) in the face's local complex frame. Ceres uses
+// the 4-blocks as parameter blocks directly (paper §5 "Variables").
+#ifndef IPVF_FIELD_FRAME_FIELD_H_
+#define IPVF_FIELD_FRAME_FIELD_H_
+
+#include <complex>
+#include <vector>
+
+#include "cost_functions/edge_constants.h"
+
+namespace ipvf {
+
+class FrameField {
+ public:
+  FrameField() = default;
+  explicit FrameField(int num_faces) : z_(static_cast<size_t>(num_faces) * kFaceBlockSize, 0.0) {}
+
+  int num_faces() const { return static_cast<int>(z_.size() / kFaceBlockSize); }
+  double* face(int f) { return z_.data() + static_cast<size_t>(f) * kFaceBlockSize; }
+  const double* face(int f) const { return z_.data() + static_cast<size_t>(f) * kFaceBlockSize; }
+  std::complex<double> alpha(int f) const { return {face(f)[0], face(f)[1]}; }
+  std::complex<double> beta(int f) const { return {face(f)[2], face(f)[3]}; }
+  void set(int f, std::complex<double> alpha, std::complex<double> beta) {
+    double* z = face(f);
+    z[0] = alpha.real();
+    z[1] = alpha.imag();
+    z[2] = beta.real();
+    z[3] = beta.imag();
+  }
+  // Im(beta conj(alpha)), Eq. 15: > 0 means counter-clockwise order alpha, beta, -alpha, -beta.
+  double orientation(int f) const { return face(f)[3] * face(f)[0] - face(f)[2] * face(f)[1]; }
+  // Mean of |alpha| and |beta| over all faces.
+  double MeanLength() const;
+  void Scale(double s) {
+    for (double& v : z_) v *= s;
+  }
+  std::vector<double>& data() { return z_; }
+  const std::vector<double>& data() const { return z_; }
+
+ private:
+  std::vector<double> z_;
+};
+
+}  // namespace ipvf
+
+#endif  // IPVF_FIELD_FRAME_FIELD_H_

@@ -1,0 +1,319 @@
+#include "field/initial_field.h"
+
+#include <chrono>
+#include <cmath>
+#include <complex>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+using Triplets = std::vector<Eigen::Triplet<double>>;
+
+// Orientation threshold below which a frame counts as degenerate (relative to |a||b|).
+constexpr double kMinRelativeOrientation = 1e-6;
+
+// An affine map from a face's unknowns y to its coefficients x = [Re C0, Im C0, Re C2, Im C2].
+struct FaceMap {
+  int first_unknown = -1;  // column of the face's first unknown
+  int num_unknowns = 0;    // 4 free, 2 partial, 0 full
+  double T[4][4] = {};     // x = T y + c
+  double c[4] = {};
+};
+
+// Adds a complex coefficient times x_face[offset..offset+1] (Re, Im) to the two real rows.
+void AddComplexTerm(const FaceMap& map, int offset, Complex coefficient, int row,
+                    Triplets* triplets, Eigen::VectorXd* rhs) {
+  // (Re, Im) of coefficient * X = [[cr, -ci], [ci, cr]] [Xr, Xi]
+  const double a[2][2] = {{coefficient.real(), -coefficient.imag()},
+                          {coefficient.imag(), coefficient.real()}};
+  for (int r = 0; r < 2; ++r)
+    for (int j = 0; j < 2; ++j) {
+      const int xj = offset + j;
+      if (a[r][j] == 0.0) continue;
+      for (int k = 0; k < map.num_unknowns; ++k)
+        if (map.T[xj][k] != 0.0)
+          triplets->emplace_back(row + r, map.first_unknown + k, a[r][j] * map.T[xj][k]);
+      (*rhs)[row + r] -= a[r][j] * map.c[xj];
+    }
+}
+
+// Roots of z^4 + C2 z^2 + C0 as a frame with Im(beta conj(alpha)) > 0; *nudged when the
+// roots are degenerate and replaced by a cross.
+void FrameFromCoefficients(Complex c0, Complex c2, Complex* alpha, Complex* beta, bool* nudged) {
+  const Complex disc = std::sqrt(c2 * c2 - 4.0 * c0);
+  const Complex w1 = 0.5 * (-c2 + disc), w2 = 0.5 * (-c2 - disc);
+  *alpha = std::sqrt(w1);
+  *beta = std::sqrt(w2);
+  if (std::imag(*beta * std::conj(*alpha)) < 0.0) *beta = -*beta;
+  *nudged = false;
+  const double orientation = std::imag(*beta * std::conj(*alpha));
+  if (!(orientation > kMinRelativeOrientation * std::abs(*alpha) * std::abs(*beta)) ||
+      std::abs(*alpha) == 0.0 || std::abs(*beta) == 0.0) {
+    const Complex big = std::abs(w1) >= std::abs(w2) ? std::sqrt(w1) : std::sqrt(w2);
+    *alpha = std::abs(big) > 0.0 ? big : Complex(1.0, 0.0);
+    *beta = Complex(0.0, 1.0) * *alpha;
+    *nudged = true;
+  }
+}
+
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int RepairOrientation(FrameField* field) {
+  int replaced = 0;
+  for (int f = 0; f < field->num_faces(); ++f) {
+    Complex a = field->alpha(f), b = field->beta(f);
+    if (std::imag(b * std::conj(a)) < 0.0) b = -b;
+    if (!(std::imag(b * std::conj(a)) > kMinRelativeOrientation * std::abs(a) * std::abs(b)) ||
+        std::abs(a) == 0.0) {
+      if (std::abs(a) == 0.0) a = std::abs(b) > 0 ? b : Complex(1.0, 0.0);
+      const double len = std::abs(b) > 0 ? std::abs(b) : std::abs(a);
+      b = Complex(0.0, 1.0) * a / std::abs(a) * len;
+      ++replaced;
+    }
+    field->set(f, a, b);
+  }
+  return replaced;
+}
+
+std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_face,
+                                          int num_components, FrameField* field) {
+  std::vector<double> sum(num_components, 0.0);
+  std::vector<int> count(num_components, 0);
+  for (int f = 0; f < field->num_faces(); ++f) {
+    sum[component_of_face[f]] += std::abs(field->alpha(f)) + std::abs(field->beta(f));
+    count[component_of_face[f]] += 2;
+  }
+  std::vector<double> scale(num_components, 1.0);
+  for (int c = 0; c < num_components; ++c)
+    if (sum[c] > 0.0) scale[c] = count[c] / sum[c];
+  for (int f = 0; f < field->num_faces(); ++f) {
+    double* z = field->face(f);
+    for (int k = 0; k < 4; ++k) z[k] *= scale[component_of_face[f]];
+  }
+  return scale;
+}
+
+bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
+                         int num_components, std::vector<FaceConstraint>* constraints,
+                         FrameField* field, InitialFieldInfo* info, std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  const int num_faces = geometry.num_faces();
+  *info = InitialFieldInfo();
+  *field = FrameField(num_faces);
+
+  std::vector<const FaceConstraint*> constraint_of_face(num_faces, nullptr);
+  std::vector<bool> component_constrained(num_components, false);
+  for (const FaceConstraint& c : *constraints) {
+    constraint_of_face[c.face] = &c;
+    component_constrained[component_of_face[c.face]] = true;
+  }
+  for (int c = 0; c < num_components; ++c)
+    (component_constrained[c] ? info->constrained_components : info->cross_field_components)++;
+
+  // ---- Constrained components: one linear least-squares solve in (C0, C2). ----
+  if (info->constrained_components > 0) {
+    std::vector<FaceMap> maps(num_faces);
+    int num_unknowns = 0;
+    for (int f = 0; f < num_faces; ++f) {
+      if (!component_constrained[component_of_face[f]]) continue;
+      FaceMap& m = maps[f];
+      const FaceConstraint* c = constraint_of_face[f];
+      m.first_unknown = num_unknowns;
+      if (c == nullptr) {
+        m.num_unknowns = 4;
+        for (int k = 0; k < 4; ++k) m.T[k][k] = 1.0;
+      } else if (!c->full) {
+        // Partial: C0 = -a^4 - a^2 C2 (a is a root of the frame polynomial).
+        m.num_unknowns = 2;
+        const Complex p = c->alpha * c->alpha, q = p * p;
+        m.T[0][0] = -p.real();
+        m.T[0][1] = p.imag();
+        m.T[1][0] = -p.imag();
+        m.T[1][1] = -p.real();
+        m.T[2][0] = 1.0;
+        m.T[3][1] = 1.0;
+        m.c[0] = -q.real();
+        m.c[1] = -q.imag();
+      } else {
+        const Complex a2 = c->alpha * c->alpha, b2 = c->beta * c->beta;
+        const Complex c0 = a2 * b2, c2 = -(a2 + b2);
+        m.c[0] = c0.real();
+        m.c[1] = c0.imag();
+        m.c[2] = c2.real();
+        m.c[3] = c2.imag();
+      }
+      num_unknowns += m.num_unknowns;
+    }
+    Triplets triplets;
+    std::vector<int> rows_of_edges;
+    int num_rows = 0;
+    for (const InteriorEdge& e : geometry.interior_edges)
+      if (component_constrained[component_of_face[e.f]]) num_rows += 4;
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_rows);
+    int row = 0;
+    for (const InteriorEdge& e : geometry.interior_edges) {
+      if (!component_constrained[component_of_face[e.f]]) continue;
+      const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
+      AddComplexTerm(maps[e.f], 0, t4, row, &triplets, &rhs);    // C0_f t^4
+      AddComplexTerm(maps[e.g], 0, -1.0, row, &triplets, &rhs);  // - C0_g
+      AddComplexTerm(maps[e.f], 2, t2, row + 2, &triplets, &rhs);   // C2_f t^2
+      AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs); // - C2_g
+      row += 4;
+    }
+    Eigen::VectorXd y = Eigen::VectorXd::Zero(num_unknowns);
+    if (num_unknowns > 0) {
+      Eigen::SparseMatrix<double> A(num_rows, num_unknowns);
+      A.setFromTriplets(triplets.begin(), triplets.end());
+      Eigen::SparseMatrix<double> N = A.transpose() * A;
+      // A tiny Tikhonov term keeps N positive definite where the constraints leave a
+      // zero-energy direction (flat regions with only partial constraints).
+      const double mean_diagonal = N.diagonal().sum() / std::max(1, num_unknowns);
+      for (int k = 0; k < num_unknowns; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
+      Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+      if (cholesky.info() != Eigen::Success) {
+        *error = "initial field: the sparse Cholesky factorization failed";
+        return false;
+      }
+      y = cholesky.solve(A.transpose() * rhs);
+      if (cholesky.info() != Eigen::Success || !y.allFinite()) {
+        *error = "initial field: the sparse Cholesky solve failed";
+        return false;
+      }
+    }
+    for (int f = 0; f < num_faces; ++f) {
+      if (!component_constrained[component_of_face[f]]) continue;
+      const FaceMap& m = maps[f];
+      double x[4];
+      for (int j = 0; j < 4; ++j) {
+        x[j] = m.c[j];
+        for (int k = 0; k < m.num_unknowns; ++k) x[j] += m.T[j][k] * y[m.first_unknown + k];
+      }
+      const Complex c0(x[0], x[1]), c2(x[2], x[3]);
+      const FaceConstraint* c = constraint_of_face[f];
+      Complex alpha, beta;
+      if (c != nullptr && c->full) {
+        alpha = c->alpha;
+        beta = c->beta;
+      } else if (c != nullptr) {
+        // alpha is the constraint; the other root pair has beta^2 = C0 / alpha^2.
+        alpha = c->alpha;
+        beta = std::sqrt(c0 / (alpha * alpha));
+        if (std::imag(beta * std::conj(alpha)) < 0.0) beta = -beta;
+        if (!(std::imag(beta * std::conj(alpha)) >
+              kMinRelativeOrientation * std::abs(alpha) * std::abs(beta))) {
+          beta = Complex(0.0, 1.0) * alpha;
+          ++info->nudged_faces;
+        }
+      } else {
+        bool nudged = false;
+        FrameFromCoefficients(c0, c2, &alpha, &beta, &nudged);
+        info->nudged_faces += nudged;
+      }
+      field->set(f, alpha, beta);
+    }
+  }
+
+  // ---- Unconstrained components: smoothest cross field (Knöppel et al. 2013). ----
+  if (info->cross_field_components > 0) {
+    std::vector<int> unknown_of_face(num_faces, -1);
+    int n = 0;
+    for (int f = 0; f < num_faces; ++f)
+      if (!component_constrained[component_of_face[f]]) unknown_of_face[f] = n++;
+    Triplets triplets;
+    int row = 0;
+    for (const InteriorEdge& e : geometry.interior_edges) {
+      if (component_constrained[component_of_face[e.f]]) continue;
+      const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
+      const int uf = 2 * unknown_of_face[e.f], ug = 2 * unknown_of_face[e.g];
+      // rows: (Re, Im) of c_f t^4 - c_g
+      triplets.emplace_back(row, uf, t4.real());
+      triplets.emplace_back(row, uf + 1, -t4.imag());
+      triplets.emplace_back(row, ug, -1.0);
+      triplets.emplace_back(row + 1, uf, t4.imag());
+      triplets.emplace_back(row + 1, uf + 1, t4.real());
+      triplets.emplace_back(row + 1, ug + 1, -1.0);
+      row += 2;
+    }
+    Eigen::SparseMatrix<double> A(row, 2 * n);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    Eigen::SparseMatrix<double> L = A.transpose() * A;
+    double mean_area = 0.0;
+    for (int f = 0; f < num_faces; ++f)
+      if (unknown_of_face[f] >= 0) mean_area += geometry.face_area[f];
+    mean_area /= std::max(1, n);
+    Eigen::VectorXd mass(2 * n);
+    for (int f = 0; f < num_faces; ++f)
+      if (unknown_of_face[f] >= 0)
+        mass[2 * unknown_of_face[f]] = mass[2 * unknown_of_face[f] + 1] =
+            geometry.face_area[f] / mean_area;
+    // Shift: keeps L + eps M positive definite when L is singular (trivial holonomy, e.g. a
+    // flat torus); small enough not to change the eigenvector.
+    const double eps = 1e-8 * std::max(L.diagonal().sum(), 1.0) / mass.sum();
+    for (int k = 0; k < 2 * n; ++k) L.coeffRef(k, k) += eps * mass[k];
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(L);
+    if (cholesky.info() != Eigen::Success) {
+      *error = "initial field: the factorization of the connection Laplacian failed";
+      return false;
+    }
+    // Start: the constant 1 in every local frame (deterministic).
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+    for (int k = 0; k < n; ++k) x[2 * k] = 1.0;
+    std::vector<double> norm2(num_components);
+    auto normalize = [&](Eigen::VectorXd* v) {
+      std::fill(norm2.begin(), norm2.end(), 0.0);
+      for (int f = 0; f < num_faces; ++f) {
+        const int u = unknown_of_face[f];
+        if (u < 0) continue;
+        norm2[component_of_face[f]] +=
+            mass[2 * u] * ((*v)[2 * u] * (*v)[2 * u] + (*v)[2 * u + 1] * (*v)[2 * u + 1]);
+      }
+      for (int f = 0; f < num_faces; ++f) {
+        const int u = unknown_of_face[f];
+        if (u < 0 || !(norm2[component_of_face[f]] > 0)) continue;
+        const double s = 1.0 / std::sqrt(norm2[component_of_face[f]]);
+        (*v)[2 * u] *= s;
+        (*v)[2 * u + 1] *= s;
+      }
+    };
+    normalize(&x);
+    constexpr int kMaxPowerIterations = 50;
+    for (int it = 0; it < kMaxPowerIterations; ++it) {
+      Eigen::VectorXd next = cholesky.solve(mass.cwiseProduct(x));
+      if (cholesky.info() != Eigen::Success || !next.allFinite()) {
+        *error = "initial field: the inverse power iteration failed";
+        return false;
+      }
+      normalize(&next);
+      const double change = (next - x).cwiseAbs2().dot(mass);
+      x.swap(next);
+      ++info->power_iterations;
+      if (change < 1e-20) break;
+    }
+    for (int f = 0; f < num_faces; ++f) {
+      const int u = unknown_of_face[f];
+      if (u < 0) continue;
+      const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^4
+      Complex alpha = std::abs(c) > 0.0 ? std::pow(c, 0.25) : Complex(1.0, 0.0);
+      if (std::abs(c) == 0.0) ++info->nudged_faces;
+      field->set(f, alpha, Complex(0.0, 1.0) * alpha);
+    }
+  }
+
+  const std::vector<double> scale = NormalizePerComponent(component_of_face, num_components, field);
+  for (FaceConstraint& c : *constraints) {
+    c.alpha *= scale[component_of_face[c.face]];
+    c.beta *= scale[component_of_face[c.face]];
+  }
+  info->seconds = Seconds(start);
+  return true;
+}
+
+}  // namespace ipvf

@@ -1,0 +1,55 @@
+// The initial field z^(0) (paper §5 "To compute the initial guess", after Diamanti et al. 2014).
+//
+// Per face the frame polynomial z^4 + C2 z^2 + C0 (Eq. 17) is interpolated by minimizing the
+// coefficient Dirichlet energy (the smoothness term of Eq. 18 with w_s = 1)
+//   sum_e |C0_f t^4 - C0_g|^2 + |C2_f t^2 - C2_g|^2
+// subject to the constraints as linear equalities, eliminated by substitution:
+//   full constraint (a, b):  C0 = a^2 b^2 and C2 = -(a^2 + b^2) are fixed;
+//   partial constraint a:    a is a root, a^4 + C2 a^2 + C0 = 0, so C0 = -a^4 - a^2 C2.
+// One sparse Cholesky solve (CHOLMOD). Then per face the roots, alpha and beta ordered so
+// that Im(beta conj(alpha)) > 0 (Eq. 15); on a constrained face alpha is the constraint.
+//
+// A connected component without constraints gets the smoothest cross field (Knöppel et al.
+// 2013): the eigenvector of the smallest eigenvalue of the 4-connection Laplacian on
+// c = alpha^4 (the C0 part of the energy above), by inverse power iteration with one
+// factorization; beta = i alpha.
+//
+// Finally each component is scaled to unit mean length (barrier scale, NOTES.md item 6), and
+// the constraints on it by the same factor, so that z^(0) still meets them exactly.
+#ifndef IPVF_FIELD_INITIAL_FIELD_H_
+#define IPVF_FIELD_INITIAL_FIELD_H_
+
+#include <string>
+#include <vector>
+
+#include "field/constraints.h"
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+
+namespace ipvf {
+
+struct InitialFieldInfo {
+  int constrained_components = 0;
+  int cross_field_components = 0;   // solved by the Knöppel eigenvector
+  int power_iterations = 0;
+  int nudged_faces = 0;             // degenerate roots replaced by a local cross
+  double seconds = 0.0;
+};
+
+bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
+                         int num_components, std::vector<FaceConstraint>* constraints,
+                         FrameField* field, InitialFieldInfo* info, std::string* error);
+
+// Rescales each component of `field` to unit mean length (|alpha| + |beta|) / 2.
+// Returns the factors per component.
+std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_face,
+                                          int num_components, FrameField* field);
+
+// Makes Im(beta conj(alpha)) > 0 on every face of a given field: flips beta where the order
+// is reversed; where alpha and beta are (nearly) parallel, replaces beta by i alpha |beta|/|alpha|.
+// Returns the number of faces changed in the second way.
+int RepairOrientation(FrameField* field);
+
+}  // namespace ipvf
+
+#endif  // IPVF_FIELD_INITIAL_FIELD_H_

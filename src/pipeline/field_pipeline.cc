@@ -1,0 +1,101 @@
+#include "pipeline/field_pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "field/field_io.h"
+
+namespace ipvf {
+
+bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
+  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error)) return false;
+  std::string geometry_error;
+  if (!ComputeMeshGeometry(state->mesh, &state->geometry, &geometry_error)) {
+    *error = inputs.mesh_path + ": " + geometry_error;
+    return false;
+  }
+  state->num_components = FaceComponents(state->mesh, &state->component_of_face);
+
+  std::vector<RawConstraint> raw;
+  std::string source;
+  if (!inputs.constraints_path.empty() && !inputs.constraints_b_path.empty()) {
+    *error = "give either --constraints or --constraints_dmat, not both";
+    return false;
+  }
+  if (!inputs.constraints_path.empty()) {
+    if (!ParseConstraintsText(inputs.constraints_path, &raw, error)) return false;
+    source = inputs.constraints_path;
+  } else if (!inputs.constraints_b_path.empty()) {
+    if (!ReadConstraintsDmat(inputs.constraints_b_path, inputs.constraints_bc_path,
+                             inputs.constraints_dmat_level, &raw, error))
+      return false;
+    source = inputs.constraints_bc_path;
+  }
+  if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
+  state->constrained.assign(state->geometry.num_faces(), false);
+  for (const FaceConstraint& c : state->constraints) state->constrained[c.face] = true;
+
+  if (!inputs.init_field_path.empty()) {
+    RawField raw_field;
+    if (!ReadRawField(inputs.init_field_path, &raw_field, error)) return false;
+    if (!RawFieldToFrameField(raw_field, state->geometry, inputs.init_field_path,
+                              &state->initial_field, error))
+      return false;
+    if (inputs.init_field_convention == "isoline") {
+      for (int f = 0; f < state->initial_field.num_faces(); ++f) {
+        const std::complex<double> i(0.0, 1.0);
+        state->initial_field.set(f, i * state->initial_field.alpha(f),
+                                 i * state->initial_field.beta(f));
+      }
+    }
+    state->initial_info.nudged_faces = RepairOrientation(&state->initial_field);
+    NormalizePerComponent(state->component_of_face, state->num_components, &state->initial_field);
+    state->initial_source = "file";
+  } else {
+    if (!ComputeInitialField(state->geometry, state->component_of_face, state->num_components,
+                             &state->constraints, &state->initial_field, &state->initial_info,
+                             error))
+      return false;
+    state->initial_source = state->constraints.empty() ? "cross field" : "constraints";
+  }
+  state->initial_diagnostics = Diagnose(*state, state->initial_field);
+  return true;
+}
+
+FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
+  FieldDiagnostics d;
+  d.curl = SummarizeCurl(state.geometry, OrderPreservingCurl(state.mesh, state.geometry, field),
+                         state.constrained);
+  d.terms = ComputeTermMeasures(state.geometry, field);
+  d.min_orientation = INFINITY;
+  for (int f = 0; f < field.num_faces(); ++f) {
+    d.min_orientation = std::min(d.min_orientation, field.orientation(f));
+    d.reversed_faces += field.orientation(f) <= 0.0;
+  }
+  return d;
+}
+
+void SolveField(const SolverOptions& options, FieldState* state,
+                const std::function<void(const std::string&)>& progress) {
+  state->field = state->initial_field;
+  state->stage_diagnostics.clear();
+  StagedSolver solver(options);
+  auto observer = [&](const StageReport& s, const FrameField& field) {
+    state->stage_diagnostics.push_back(Diagnose(*state, field));
+    const FieldDiagnostics& d = state->stage_diagnostics.back();
+    if (progress) {
+      char line[512];
+      std::snprintf(line, sizeof(line),
+                    "stage %2d  w_s %.3g  steps %d (total %d)  energy %.4e -> %.4e  "
+                    "max curl %.2e  mean curl %.2e  %.2fs",
+                    s.stage, s.w_smooth, s.accepted_steps, s.total_accepted_steps, s.start.Total(),
+                    s.end.Total(), d.curl.max, d.curl.mean, s.seconds);
+      progress(line);
+    }
+    return true;
+  };
+  state->solve = solver.Solve(state->geometry, state->constraints, &state->field, observer);
+}
+
+}  // namespace ipvf

@@ -1,0 +1,67 @@
+// The field stage of the pipeline as one call sequence the tools share:
+// mesh -> constraints -> initial field -> staged solve, with per-stage diagnostics.
+#ifndef IPVF_PIPELINE_FIELD_PIPELINE_H_
+#define IPVF_PIPELINE_FIELD_PIPELINE_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "field/constraints.h"
+#include "field/curl_measure.h"
+#include "field/frame_field.h"
+#include "field/initial_field.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+#include "solve/problem_builder.h"
+#include "solve/staged_solver.h"
+
+namespace ipvf {
+
+struct FieldInputs {
+  std::string mesh_path;
+  std::string constraints_path;        // text format; empty = none
+  std::string constraints_b_path;      // DMAT pair; empty = none
+  std::string constraints_bc_path;
+  int constraints_dmat_level = 2;      // 2 full frames, 1 first vector only
+  std::string init_field_path;         // .rawfield; empty = computed initial field
+  // "gradient": the file holds gradient vectors (as ipvf writes them); "isoline": it holds
+  // iso-line directions like constraints, rotated by pi/2 on reading.
+  std::string init_field_convention = "gradient";
+};
+
+struct FieldDiagnostics {
+  CurlStats curl;
+  TermMeasures terms;
+  double min_orientation = 0.0;
+  int reversed_faces = 0;  // Im(beta conj(alpha)) <= 0
+};
+
+struct FieldState {
+  TriMesh mesh;
+  MeshGeometry geometry;
+  std::vector<int> component_of_face;
+  int num_components = 0;
+  std::vector<FaceConstraint> constraints;
+  std::vector<bool> constrained;  // per face
+  FrameField initial_field, field;
+  InitialFieldInfo initial_info;
+  std::string initial_source;     // "constraints", "cross field", "file"
+  FieldDiagnostics initial_diagnostics;
+  std::vector<FieldDiagnostics> stage_diagnostics;
+  SolveReport solve;
+};
+
+// Reads and validates every input and computes the initial field. On failure: false and one
+// line naming the file and the problem.
+bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error);
+
+FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
+
+// Runs the staged solver from state->initial_field; `progress` gets one line per stage.
+void SolveField(const SolverOptions& options, FieldState* state,
+                const std::function<void(const std::string&)>& progress);
+
+}  // namespace ipvf
+
+#endif  // IPVF_PIPELINE_FIELD_PIPELINE_H_

@@ -1,0 +1,106 @@
+#include "report/report.h"
+
+#include <nlohmann/json.hpp>
+
+namespace ipvf {
+namespace {
+
+using nlohmann::json;
+
+json Energies(const TermEnergies& e) {
+  json j;
+  for (int t = 0; t < kNumTerms; ++t) j[TermName(static_cast<Term>(t))] = e.energy[t];
+  j["total"] = e.Total();
+  return j;
+}
+
+json Diagnostics(const FieldDiagnostics& d) {
+  return json{{"curl_max", d.curl.max},
+              {"curl_mean", d.curl.mean},
+              {"curl_argmax_edge", d.curl.argmax_edge},
+              {"curl_max_excluding_constrained_pairs", d.curl.max_unconstrained_pairs},
+              {"curl_mean_excluding_constrained_pairs", d.curl.mean_unconstrained_pairs},
+              {"polycurl_max", d.terms.polycurl_max},
+              {"polycurl_mean", d.terms.polycurl_mean},
+              {"polyquotient_max", d.terms.polyquotient_max},
+              {"polyquotient_mean", d.terms.polyquotient_mean},
+              {"min_orientation", d.min_orientation},
+              {"reversed_faces", d.reversed_faces}};
+}
+
+}  // namespace
+
+std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
+                            const std::map<std::string, std::string>& flags, double total_seconds) {
+  json j;
+  j["ipvf_version"] = "0.1.0";
+  j["inputs"] = {{"mesh", inputs.mesh_path},
+                 {"constraints", inputs.constraints_path},
+                 {"constraints_dmat", inputs.constraints_b_path.empty()
+                                          ? ""
+                                          : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
+                 {"init_field", inputs.init_field_path}};
+  int full = 0;
+  for (const FaceConstraint& c : state.constraints) full += c.full;
+  j["mesh"] = {{"vertices", state.mesh.n_vertices()},
+               {"faces", state.mesh.n_faces()},
+               {"interior_edges", state.geometry.interior_edges.size()},
+               {"components", state.num_components}};
+  j["constraints"] = {{"faces", state.constraints.size()},
+                      {"full", full},
+                      {"partial", static_cast<int>(state.constraints.size()) - full}};
+  j["flags"] = flags;
+  j["initial_field"] = {{"source", state.initial_source},
+                        {"seconds", state.initial_info.seconds},
+                        {"cross_field_components", state.initial_info.cross_field_components},
+                        {"power_iterations", state.initial_info.power_iterations},
+                        {"nudged_faces", state.initial_info.nudged_faces},
+                        {"diagnostics", Diagnostics(state.initial_diagnostics)}};
+  json stages = json::array();
+  for (size_t i = 0; i < state.solve.stages.size(); ++i) {
+    const StageReport& s = state.solve.stages[i];
+    json js = {{"stage", s.stage},
+               {"w_smooth", s.w_smooth},
+               {"accepted_steps", s.accepted_steps},
+               {"ceres_iterations", s.ceres_iterations},
+               {"total_accepted_steps", s.total_accepted_steps},
+               {"energy_start", Energies(s.start)},
+               {"energy_end", Energies(s.end)},
+               {"ended_by", s.ended_by_callback ? "stage step budget" : "ceres"},
+               {"ceres_message", s.ceres_termination},
+               {"max_step_ratio", s.max_step_ratio},
+               {"seconds", s.seconds},
+               {"jacobian_seconds", s.jacobian_seconds},
+               {"residual_seconds", s.residual_seconds},
+               {"linear_solver_seconds", s.linear_solver_seconds}};
+    if (i < state.stage_diagnostics.size()) js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
+    stages.push_back(js);
+  }
+  j["stages"] = stages;
+  const FieldDiagnostics final_d = state.stage_diagnostics.empty() ? state.initial_diagnostics
+                                                                   : state.stage_diagnostics.back();
+  double jac = 0, lin = 0, res = 0;
+  for (const StageReport& s : state.solve.stages) {
+    jac += s.jacobian_seconds;
+    lin += s.linear_solver_seconds;
+    res += s.residual_seconds;
+  }
+  const int steps = state.solve.total_accepted_steps;
+  j["result"] = {{"ok", state.solve.ok},
+                 {"error", state.solve.error},
+                 {"termination", state.solve.termination},
+                 {"iterations", steps},
+                 {"stages", state.solve.stages.size()},
+                 {"solve_seconds", state.solve.seconds},
+                 {"jacobian_seconds", jac},
+                 {"residual_seconds", res},
+                 {"linear_solver_seconds", lin},
+                 {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
+                 {"total_seconds", total_seconds},
+                 {"curl_max_reduction",
+                  final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
+                 {"diagnostics", Diagnostics(final_d)}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace ipvf

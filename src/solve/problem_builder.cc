@@ -1,0 +1,169 @@
+#include "solve/problem_builder.h"
+
+#include <algorithm>
+
+#include "cost_functions/barrier_term.h"
+#include "cost_functions/closeness_term.h"
+#include "cost_functions/polycurl_term.h"
+#include "cost_functions/polyquotient_term.h"
+#include "cost_functions/smoothness_term.h"
+
+namespace ipvf {
+
+const char* TermName(Term term) {
+  switch (term) {
+    case Term::kSmoothness: return "smoothness";
+    case Term::kPolyCurl: return "polycurl";
+    case Term::kPolyQuotient: return "polyquotient";
+    case Term::kBarrier: return "barrier";
+    case Term::kConstraint: return "constraint";
+    case Term::kRegularization: return "regularization";
+  }
+  return "?";
+}
+
+IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
+                                               const std::vector<FaceConstraint>& constraints,
+                                               const SolverOptions& options, FrameField* field)
+    : field_(field), w_s_(options.w_smooth) {
+  ceres::Problem::Options problem_options;
+  problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // we own the wrapper
+  problem_ = std::make_unique<ceres::Problem>(problem_options);
+  const int num_faces = field->num_faces();
+  anchor_ = field->data();
+  target_.assign(field->data().size(), 0.0);
+  for (int f = 0; f < num_faces; ++f) problem_->AddParameterBlock(field->face(f), kFaceBlockSize);
+
+  const bool hand = options.hand_coded_jacobians;
+  // Eq. 18: unit residual scale; w_s enters as ScaledLoss(w_s) so that it can change between
+  // stages without rebuilding the problem (rho(s) = w_s s is the same as scaling r by sqrt(w_s)).
+  smoothness_loss_ = std::make_unique<ceres::LossFunctionWrapper>(
+      new ceres::ScaledLoss(nullptr, w_s_, ceres::DO_NOT_TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
+  // Eq. 19: energy w_p^2 (Delta c0)^2 + w_p (Delta c2)^2.
+  const double curl_scale0 = ResidualScale(options.w_polycurl * options.w_polycurl);
+  const double curl_scale2 = ResidualScale(options.w_polycurl);
+  const double quotient_scale = ResidualScale(options.w_polyquotient);  // Eq. 21
+  const double barrier_scale = ResidualScale(options.w_barrier);        // Eq. 22
+
+  for (const InteriorEdge& edge : geometry.interior_edges) {
+    double* zf = field->face(edge.f);
+    double* zg = field->face(edge.g);
+    const EdgeConstants& c = edge.constants;
+    AddBlock(Term::kSmoothness,
+             hand ? static_cast<ceres::CostFunction*>(new SmoothnessCost(c, 1.0))
+                  : SmoothnessFunctor::Create(c, 1.0),
+             smoothness_loss_.get(), zf, zg);
+    AddBlock(Term::kPolyCurl,
+             hand ? static_cast<ceres::CostFunction*>(new PolyCurlCost(c, curl_scale0, curl_scale2))
+                  : PolyCurlFunctor::Create(c, curl_scale0, curl_scale2),
+             nullptr, zf, zg);
+    if (options.w_polyquotient > 0.0)
+      AddBlock(Term::kPolyQuotient,
+               hand ? static_cast<ceres::CostFunction*>(new PolyQuotientCost(c, quotient_scale))
+                    : PolyQuotientFunctor::Create(c, quotient_scale),
+               nullptr, zf, zg);
+  }
+
+  // Eq. 22 on every face. With w_b = 0 the barrier still rejects steps that reverse a frame.
+  for (int f = 0; f < num_faces; ++f)
+    AddBlock(Term::kBarrier,
+             hand ? static_cast<ceres::CostFunction*>(new BarrierCost(options.barrier_s, barrier_scale))
+                  : BarrierFunctor::Create(options.barrier_s, barrier_scale),
+             nullptr, field->face(f));
+
+  // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only), free entries to z_prev.
+  any_constraint_ = !constraints.empty();
+  w_r_ = any_constraint_ ? options.w_regularization : options.w_regularization_unconstrained;
+  const double cn_scale = ResidualScale(options.w_constraint);
+  const double r_scale = ResidualScale(w_r_);
+  std::vector<int> kind(num_faces, 0);  // 0 free, 1 partial, 2 full
+  for (const FaceConstraint& fc : constraints) {
+    kind[fc.face] = fc.full ? 2 : 1;
+    double* t = target_.data() + static_cast<size_t>(fc.face) * kFaceBlockSize;
+    t[0] = fc.alpha.real();
+    t[1] = fc.alpha.imag();
+    t[2] = fc.beta.real();
+    t[3] = fc.beta.imag();
+  }
+  for (int f = 0; f < num_faces; ++f) {
+    double* z = field->face(f);
+    const double* anchor = anchor_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+    const double* target = target_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+    if (kind[f] == 2) {
+      AddBlock(Term::kConstraint,
+               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(target, 0, cn_scale))
+                    : ClosenessFunctor<4>::Create(target, 0, cn_scale),
+               nullptr, z);
+    } else if (kind[f] == 1) {
+      AddBlock(Term::kConstraint,
+               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(target, 0, cn_scale))
+                    : ClosenessFunctor<2>::Create(target, 0, cn_scale),
+               nullptr, z);
+      AddBlock(Term::kRegularization,
+               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(anchor + 2, 2, r_scale))
+                    : ClosenessFunctor<2>::Create(anchor + 2, 2, r_scale),
+               nullptr, z);
+    } else {
+      AddBlock(Term::kRegularization,
+               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(anchor, 0, r_scale))
+                    : ClosenessFunctor<4>::Create(anchor, 0, r_scale),
+               nullptr, z);
+    }
+  }
+}
+
+void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost, ceres::LossFunction* loss,
+                                      double* z0, double* z1) {
+  ceres::ResidualBlockId id = z1 == nullptr ? problem_->AddResidualBlock(cost, loss, z0)
+                                            : problem_->AddResidualBlock(cost, loss, z0, z1);
+  blocks_[static_cast<int>(term)].push_back(id);
+}
+
+void IntegrableFieldProblem::SetSmoothnessWeight(double w_s) {
+  w_s_ = w_s;
+  smoothness_loss_->Reset(new ceres::ScaledLoss(nullptr, w_s, ceres::DO_NOT_TAKE_OWNERSHIP),
+                          ceres::TAKE_OWNERSHIP);
+}
+
+void IntegrableFieldProblem::ResetAnchorToCurrentField() {
+  // Copy in place: the cost functions hold pointers into anchor_.
+  std::copy(field_->data().begin(), field_->data().end(), anchor_.begin());
+}
+
+bool IntegrableFieldProblem::EvaluateEnergies(TermEnergies* energies) {
+  for (int t = 0; t < kNumTerms; ++t) {
+    energies->energy[t] = 0.0;
+    if (blocks_[t].empty()) continue;
+    ceres::Problem::EvaluateOptions evaluate_options;
+    evaluate_options.residual_blocks = blocks_[t];
+    double cost = 0.0;
+    if (!problem_->Evaluate(evaluate_options, &cost, nullptr, nullptr, nullptr)) return false;
+    energies->energy[t] = 2.0 * cost;
+  }
+  return true;
+}
+
+}  // namespace ipvf
+
+namespace ipvf {
+
+TermMeasures ComputeTermMeasures(const MeshGeometry& geometry, const FrameField& field) {
+  TermMeasures m;
+  for (const InteriorEdge& edge : geometry.interior_edges) {
+    double r[2], q;
+    PolyCurlResidual(field.face(edge.f), field.face(edge.g), edge.constants, 1.0, 1.0, r);
+    PolyQuotientResidual(field.face(edge.f), field.face(edge.g), edge.constants, 1.0, &q);
+    const double curl = std::hypot(r[0], r[1]);
+    m.polycurl_max = std::max(m.polycurl_max, curl);
+    m.polycurl_mean += curl;
+    m.polyquotient_max = std::max(m.polyquotient_max, std::fabs(q));
+    m.polyquotient_mean += std::fabs(q);
+  }
+  if (!geometry.interior_edges.empty()) {
+    m.polycurl_mean /= geometry.interior_edges.size();
+    m.polyquotient_mean /= geometry.interior_edges.size();
+  }
+  return m;
+}
+
+}  // namespace ipvf

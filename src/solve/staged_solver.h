@@ -1,0 +1,74 @@
+// The staged Gauss-Newton solve of paper §5.
+//
+// Ceres requires the objective to stay the same inside one Solve: if a callback changed w_s
+// mid-solve, the next step would come from the old Jacobian and its acceptance ratio would
+// compare costs of two different objectives (measured: rho = 1.05, 9.0, 4994 right after three
+// halvings, ~1 otherwise). So the run is a sequence of stages on one Problem: an
+// IterationCallback ends a stage after `iterations_per_stage` accepted steps; between stages
+// w_s *= smoothness_decay (paper: halved every 5 iterations) and the regularization anchor
+// z_prev of Eq. 23 moves to the current field; then Solve runs again.
+//
+// DEPARTURE FROM THE AUTHORS' CODE (NOTES.md item 11): there the regularization pulls to the
+// previous *iterate*, which changes the objective every iteration; here the anchor moves only
+// between stages, so each Solve minimizes one fixed objective.
+// DEPARTURE FROM THE PAPER (§5 "Optimization"): the paper's step is Gauss-Newton with a
+// backtracking line search; here Ceres' trust region (dogleg by default, with a large initial
+// radius, so that the steps are Gauss-Newton steps where the model is good) provides the
+// globalization.
+#ifndef IPVF_SOLVE_STAGED_SOLVER_H_
+#define IPVF_SOLVE_STAGED_SOLVER_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "field/constraints.h"
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+#include "solve/problem_builder.h"
+#include "solve/solver_options.h"
+
+namespace ipvf {
+
+struct StageReport {
+  int stage = 0;
+  double w_smooth = 0.0;
+  int accepted_steps = 0;
+  int ceres_iterations = 0;        // including rejected steps
+  int total_accepted_steps = 0;    // over all stages so far
+  TermEnergies start, end;         // with this stage's weights
+  std::string ceres_termination;   // Ceres' message
+  bool ended_by_callback = false;  // true: the stage's step budget; false: Ceres stopped
+  double max_step_ratio = 0.0;     // largest accepted relative_decrease (rho) in the stage
+  double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
+  double min_orientation = 0.0;    // min over faces of Im(beta conj(alpha)) at the stage's end
+};
+
+struct SolveReport {
+  std::vector<StageReport> stages;
+  int total_accepted_steps = 0;
+  double seconds = 0.0;
+  std::string termination;  // why the run ended
+  bool ok = true;           // false: a numerical failure (message in `error`)
+  std::string error;
+};
+
+// Called after every stage (progress lines, diagnostics). Returning false stops the run
+// (the hook for the stopping test of the integration stage).
+using StageObserver = std::function<bool(const StageReport&, const FrameField&)>;
+
+class StagedSolver {
+ public:
+  explicit StagedSolver(const SolverOptions& options) : options_(options) {}
+  // Optimizes `field` in place from its current value (the initial field). Every face must
+  // have Im(beta conj(alpha)) > 0 on entry.
+  SolveReport Solve(const MeshGeometry& geometry, const std::vector<FaceConstraint>& constraints,
+                    FrameField* field, const StageObserver& observer = nullptr) const;
+
+ private:
+  SolverOptions options_;
+};
+
+}  // namespace ipvf
+
+#endif  // IPVF_SOLVE_STAGED_SOLVER_H_

@@ -1,0 +1,190 @@
+// ipvf: integrable frame field on a triangle mesh (Diamanti et al. 2015).
+//   ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC]
+//        [--init_field=F.rawfield] [--flagfile=configs/paper.flags]
+// Writes D/initial_field.rawfield, D/field.rawfield, D/report.json, D/run.flags.
+// Exit codes: 0 done; 1 bad input or flags (nothing written); 2 numerical failure (the best
+// field so far is written and report.json says so).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
+#include "field/field_io.h"
+#include "pipeline/field_pipeline.h"
+#include "report/report.h"
+#include "solve/solver_options.h"
+#include "util/atomic_file.h"
+
+// ---- Inputs and outputs ----
+DEFINE_string(mesh, "", "Input triangle mesh (.obj, .off, .ply, .stl).");
+DEFINE_string(output_dir, "", "Folder for the results (created if missing).");
+DEFINE_string(constraints, "",
+              "Constraint file: per line 'face_id ax ay az [bx by bz]', world coordinates, the "
+              "directions iso-lines should follow; '#' comments; 0-based face ids.");
+DEFINE_string(constraints_dmat, "",
+              "libigl DMAT pair 'B.dmat,BC.dmat': #b x 1 face ids and #b x 6 vectors.");
+DEFINE_int32(constraints_dmat_level, 2,
+             "2: a DMAT row constrains both vectors; 1: only the first (libigl tutorial 510).");
+DEFINE_string(init_field, "", "Directional .rawfield to start from instead of the computed initial field.");
+DEFINE_string(init_field_convention, "gradient",
+              "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
+              "holds iso-line directions and is rotated by pi/2 like constraints.");
+DEFINE_bool(quiet, false, "No progress lines.");
+
+// ---- Energy weights (paper Eq. 16-23; defaults = paper §5) ----
+DEFINE_double(w_smooth, 1.0, "w_s, smoothness (Eq. 18), initial value.");
+DEFINE_double(w_polycurl, 10.0, "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
+DEFINE_double(w_polyquotient, 10.0, "w_q, PolyQuotient (Eq. 21).");
+DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
+DEFINE_double(barrier_s, 0.5, "s, where the barrier starts to act (Eq. 22).");
+DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
+DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
+DEFINE_double(w_regularization_unconstrained, 1.0, "w_r when no face is constrained (paper §5).");
+
+// ---- Schedule ----
+DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
+DEFINE_double(smoothness_decay, 0.5, "w_s is multiplied by this between stages (paper: 0.5).");
+DEFINE_int32(max_iterations, 100, "Accepted steps in total.");
+
+// ---- Ceres ----
+DEFINE_string(minimizer, "dogleg", "Trust-region strategy: dogleg or levenberg_marquardt.");
+DEFINE_string(linear_solver, "sparse_normal_cholesky",
+              "sparse_normal_cholesky, cgnr, dense_qr or dense_normal_cholesky (tiny meshes).");
+DEFINE_string(sparse_linear_algebra_library, "suite_sparse", "suite_sparse, eigen_sparse or cx_sparse.");
+DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
+DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
+DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
+DEFINE_double(function_tolerance, 1e-10, "Ceres' relative cost-change convergence test.");
+
+namespace {
+
+ipvf::SolverOptions OptionsFromFlags() {
+  ipvf::SolverOptions o;
+  o.w_smooth = FLAGS_w_smooth;
+  o.w_polycurl = FLAGS_w_polycurl;
+  o.w_polyquotient = FLAGS_w_polyquotient;
+  o.w_barrier = FLAGS_w_barrier;
+  o.barrier_s = FLAGS_barrier_s;
+  o.w_constraint = FLAGS_w_constraint;
+  o.w_regularization = FLAGS_w_regularization;
+  o.w_regularization_unconstrained = FLAGS_w_regularization_unconstrained;
+  o.iterations_per_stage = FLAGS_iterations_per_stage;
+  o.smoothness_decay = FLAGS_smoothness_decay;
+  o.max_iterations = FLAGS_max_iterations;
+  o.minimizer = FLAGS_minimizer;
+  o.linear_solver = FLAGS_linear_solver;
+  o.sparse_linear_algebra_library = FLAGS_sparse_linear_algebra_library;
+  o.initial_trust_region_radius = FLAGS_initial_trust_region_radius;
+  o.num_threads = FLAGS_num_threads;
+  o.hand_coded_jacobians = FLAGS_hand_coded_jacobians;
+  o.function_tolerance = FLAGS_function_tolerance;
+  return o;
+}
+
+// The flags this file defines, with their effective values.
+std::map<std::string, std::string> EffectiveFlags() {
+  std::vector<gflags::CommandLineFlagInfo> all;
+  gflags::GetAllFlags(&all);
+  std::map<std::string, std::string> flags;
+  for (const auto& f : all)
+    if (f.filename.find("tools/ipvf.cc") != std::string::npos) flags[f.name] = f.current_value;
+  return flags;
+}
+
+int Fail(const std::string& message) {
+  std::fprintf(stderr, "ipvf: %s\n", message.c_str());
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto start = std::chrono::steady_clock::now();
+  gflags::SetUsageMessage(
+      "integrable frame fields on triangle meshes\n"
+      "  ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC] "
+      "[--flagfile=configs/paper.flags]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  FLAGS_logtostderr = true;
+  if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "' (flags are --name=value)");
+
+  if (FLAGS_mesh.empty()) return Fail("--mesh is required");
+  if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
+  if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
+    return Fail("--constraints_dmat_level must be 1 or 2 (got " +
+                std::to_string(FLAGS_constraints_dmat_level) + ")");
+  if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
+    return Fail("--init_field_convention must be gradient or isoline (got '" +
+                FLAGS_init_field_convention + "')");
+  const ipvf::SolverOptions options = OptionsFromFlags();
+  std::string error;
+  if (!options.IsValid(&error)) return Fail("--" + error);
+
+  ipvf::FieldInputs inputs;
+  inputs.mesh_path = FLAGS_mesh;
+  inputs.constraints_path = FLAGS_constraints;
+  if (!FLAGS_constraints_dmat.empty()) {
+    const size_t comma = FLAGS_constraints_dmat.find(',');
+    if (comma == std::string::npos || comma == 0 || comma + 1 == FLAGS_constraints_dmat.size())
+      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' (got '" + FLAGS_constraints_dmat + "')");
+    inputs.constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
+    inputs.constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
+  }
+  inputs.constraints_dmat_level = FLAGS_constraints_dmat_level;
+  inputs.init_field_path = FLAGS_init_field;
+  inputs.init_field_convention = FLAGS_init_field_convention;
+
+  ipvf::FieldState state;
+  if (!ipvf::PrepareField(inputs, &state, &error)) return Fail(error);
+
+  std::error_code ec;
+  std::filesystem::create_directories(FLAGS_output_dir, ec);
+  if (ec) return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
+  const std::string dir = FLAGS_output_dir + "/";
+  if (!ipvf::WriteFileAtomically(dir + "initial_field.rawfield",
+                                 ipvf::FormatRawField(state.initial_field, state.geometry), &error))
+    return Fail(error);
+
+  auto progress = [](const std::string& line) {
+    if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
+  };
+  if (!FLAGS_quiet)
+    std::printf("ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
+                FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
+                state.initial_source.c_str(), state.initial_info.seconds,
+                state.initial_diagnostics.curl.max);
+  ipvf::SolveField(options, &state, progress);
+
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto flags = EffectiveFlags();
+  std::string run_flags;
+  for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
+  const ipvf::FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
+  if (!ipvf::WriteFileAtomically(dir + "field.rawfield", ipvf::FormatRawField(result, state.geometry), &error) ||
+      !ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) ||
+      !ipvf::WriteFileAtomically(dir + "report.json",
+                                 ipvf::BuildReportJson(inputs, state, flags, seconds), &error))
+    return Fail(error);
+
+  const ipvf::FieldDiagnostics& d =
+      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
+  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n",
+              state.solve.ok ? "done" : "FAILED", state.solve.total_accepted_steps, seconds,
+              state.solve.termination.c_str());
+  std::printf("ipvf: max curl %.2e -> %.2e (%.0fx lower), reversed frames %d\n",
+              state.initial_diagnostics.curl.max, d.curl.max,
+              d.curl.max > 0 ? state.initial_diagnostics.curl.max / d.curl.max : 0.0, d.reversed_faces);
+  std::printf("ipvf: results in %s (field.rawfield, initial_field.rawfield, report.json, run.flags)\n",
+              std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str());
+  if (!state.solve.ok) {
+    std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
+    return 2;
+  }
+  return 0;
+}
