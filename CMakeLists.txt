@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(IPVF_BUILD_TESTS "Build the test suite" ON)
-option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" OFF)
+option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
@@ -56,6 +56,7 @@ add_library(ipvf_core STATIC
   src/report/report.cc
   src/pipeline/field_pipeline.cc
   src/util/atomic_file.cc
+  src/util/blas_threads.cc
 )
 target_include_directories(ipvf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
                                      PRIVATE ${CHOLMOD_INCLUDE_DIR})

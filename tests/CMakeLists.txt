@@ -1,1 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One test binary (links once; 2-core machines). Tests pair 1:1 with what they test.
+add_executable(ipvf_tests
+  test_meshes.cc
+  # cost_functions/
+  smoothness_term_test.cc
+  polycurl_term_test.cc
+  polyquotient_term_test.cc
+  barrier_term_test.cc
+  closeness_term_test.cc
+  # src/
+  mesh_geometry_test.cc
+  field_io_test.cc
+  constraints_test.cc
+  initial_field_test.cc
+  curl_measure_test.cc
+  staged_solver_test.cc
+  end_to_end_test.cc
+)
+target_link_libraries(ipvf_tests PRIVATE ipvf_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(ipvf_tests PRIVATE
+  IPVF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IPVF_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  IPVF_BINARY="$<TARGET_FILE:ipvf>")
+add_dependencies(ipvf_tests ipvf)
+ipvf_warnings(ipvf_tests)
+gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -18,6 +18,7 @@
 #include "report/report.h"
 #include "solve/solver_options.h"
 #include "util/atomic_file.h"
+#include "util/blas_threads.h"
 
 // ---- Inputs and outputs ----
 DEFINE_string(mesh, "", "Input triangle mesh (.obj, .off, .ply, .stl).");
@@ -43,7 +44,8 @@ DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
 DEFINE_double(barrier_s, 0.5, "s, where the barrier starts to act (Eq. 22).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
-DEFINE_double(w_regularization_unconstrained, 1.0, "w_r when no face is constrained (paper §5).");
+DEFINE_double(w_regularization_unconstrained, 1e-3,
+              "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-3).");
 
 // ---- Schedule ----
 DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
@@ -59,6 +61,9 @@ DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
 DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
 DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
 DEFINE_double(function_tolerance, 1e-10, "Ceres' relative cost-change convergence test.");
+DEFINE_int32(blas_threads, 1,
+             "OpenBLAS threads for CHOLMOD (0 = OpenBLAS default). 1 measured fastest on 2 cores: "
+             "see benchmarks/README.md.");
 
 namespace {
 
@@ -118,6 +123,8 @@ int main(int argc, char** argv) {
   if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
     return Fail("--constraints_dmat_level must be 1 or 2 (got " +
                 std::to_string(FLAGS_constraints_dmat_level) + ")");
+  if (FLAGS_blas_threads < 0)
+    return Fail("--blas_threads must be >= 0 (got " + std::to_string(FLAGS_blas_threads) + ")");
   if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
     return Fail("--init_field_convention must be gradient or isoline (got '" +
                 FLAGS_init_field_convention + "')");
@@ -139,6 +146,7 @@ int main(int argc, char** argv) {
   inputs.init_field_path = FLAGS_init_field;
   inputs.init_field_convention = FLAGS_init_field_convention;
 
+  ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldState state;
   if (!ipvf::PrepareField(inputs, &state, &error)) return Fail(error);
 

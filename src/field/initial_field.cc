@@ -301,7 +301,10 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
       const int u = unknown_of_face[f];
       if (u < 0) continue;
       const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^4
-      Complex alpha = std::abs(c) > 0.0 ? std::pow(c, 0.25) : Complex(1.0, 0.0);
+      // Knöppel et al. keep only the direction: |alpha| = 1 per face. (The eigenvector's
+      // magnitude varies strongly, e.g. it nearly vanishes around singularities; kept, it
+      // would start the barrier of Eq. 22 active on those faces.)
+      Complex alpha = std::abs(c) > 0.0 ? std::pow(c / std::abs(c), 0.25) : Complex(1.0, 0.0);
       if (std::abs(c) == 0.0) ++info->nudged_faces;
       field->set(f, alpha, Complex(0.0, 1.0) * alpha);
     }

@@ -12,7 +12,8 @@
 // A connected component without constraints gets the smoothest cross field (Knöppel et al.
 // 2013): the eigenvector of the smallest eigenvalue of the 4-connection Laplacian on
 // c = alpha^4 (the C0 part of the energy above), by inverse power iteration with one
-// factorization; beta = i alpha.
+// factorization; per face alpha = (c/|c|)^(1/4) (unit length, the eigenvector's direction only)
+// and beta = i alpha.
 //
 // Finally each component is scaled to unit mean length (barrier scale, NOTES.md item 6), and
 // the constraints on it by the same factor, so that z^(0) still meets them exactly.

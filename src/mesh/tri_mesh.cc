@@ -23,7 +23,14 @@ bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error) {
   }
   mesh->clear();
   OpenMesh::IO::Options options;
-  if (!OpenMesh::IO::read_mesh(*mesh, path, options)) {
+  // OpenMesh prints its own warnings (e.g. a missing .mtl next to an OBJ) to std::cerr;
+  // ipvf reports problems itself, one line each.
+  omerr().disable();
+  omlog().disable();
+  const bool read = OpenMesh::IO::read_mesh(*mesh, path, options);
+  omerr().enable();
+  omlog().enable();
+  if (!read) {
     *error = path + ": could not be read as a mesh";
     return false;
   }

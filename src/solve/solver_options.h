@@ -16,7 +16,11 @@ struct SolverOptions {
   double barrier_s = 0.5;           // s, Eq. 22: where the barrier starts to act
   double w_constraint = 10.0;       // w_cn, Eq. 23
   double w_regularization = 1e-3;   // w_r, Eq. 23 (some face constrained)
-  double w_regularization_unconstrained = 1.0;  // w_r when nothing is constrained (paper §5)
+  // w_r when nothing is constrained. DEPARTURE FROM THE PAPER (§5: w_r = 1): measured on
+  // fertility_tri (28k faces, no constraints, 100 iterations), w_r = 1 lowers the largest
+  // order-preserving curl only 2x (0.56 -> 0.30), w_r = 1e-3 439x (0.70 -> 1.6e-3): with the
+  // field at unit length, w_r = 1 holds the proximal step too tightly. configs/paper.flags keeps 1.
+  double w_regularization_unconstrained = 1e-3;
 
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;     // accepted steps per Solve

@@ -115,6 +115,8 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     s.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
     s.ended_by_callback = callback.reached_limit();
     s.ceres_termination = summary.message;
+    s.ceres_initial_cost = summary.initial_cost;
+    s.ceres_final_cost = summary.final_cost;
     s.max_step_ratio = callback.max_ratio();
     s.seconds = summary.total_time_in_seconds;
     s.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;

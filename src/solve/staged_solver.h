@@ -37,6 +37,7 @@ struct StageReport {
   int ceres_iterations = 0;        // including rejected steps
   int total_accepted_steps = 0;    // over all stages so far
   TermEnergies start, end;         // with this stage's weights
+  double ceres_initial_cost = 0.0, ceres_final_cost = 0.0;  // Ceres' own 1/2 sum r^2
   std::string ceres_termination;   // Ceres' message
   bool ended_by_callback = false;  // true: the stage's step budget; false: Ceres stopped
   double max_step_ratio = 0.0;     // largest accepted relative_decrease (rho) in the stage

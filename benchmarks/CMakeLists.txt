@@ -1,0 +1,4 @@
+add_executable(factorization_floor factorization_floor.cc)
+target_include_directories(factorization_floor PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(factorization_floor PRIVATE ipvf_core gflags ${CHOLMOD_LIBRARY})
+ipvf_warnings(factorization_floor)

@@ -1,0 +1,261 @@
+// Tests of the constraint / regularization term, Eq. 23 (cost_functions/closeness_term.h),
+// in three layers: hand-coded Jacobian == autodiff; ceres::GradientChecker; the residual
+// scale (z[offset + i] - target[i]) for the three block shapes (alpha only, beta only, both)
+// and the target read through its pointer (how the staged solver moves its anchor).
+#include "cost_functions/closeness_term.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ceres/gradient_checker.h"
+
+namespace ipvf {
+namespace {
+
+using Face = std::array<double, kFaceBlockSize>;
+
+constexpr double kScale = 10.0;  // sqrt(w_cn) for the code's w_cn = 100 (NOTES.md item 10)
+constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
+constexpr int kNumRandomPoints = 50;
+
+// ---- Shared comparison helpers (duplicated in each *_term_test.cc) -------------------
+
+// |a - b| relative to the larger magnitude; the floor lets two tiny values agree.
+double RelativeError(double a, double b, double floor = 1e-12) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
+}
+
+// One Evaluate call. Block i of the Jacobian is requested iff requested[i]; an empty
+// `requested` passes jacobians == nullptr. Outputs start as NaN, so an entry the cost
+// function forgot to write fails every comparison.
+struct Evaluation {
+  bool ok = false;
+  std::vector<bool> requested;
+  std::vector<double> residuals;
+  std::vector<std::vector<double>> jacobians;  // row-major, num_residuals x block size
+};
+
+Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const double*>& params,
+                        const std::vector<bool>& requested) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<int32_t>& sizes = cost.parameter_block_sizes();
+  Evaluation eval;
+  eval.requested = requested;
+  eval.requested.resize(sizes.size(), false);
+  eval.residuals.assign(cost.num_residuals(), nan);
+  eval.jacobians.resize(sizes.size());
+  std::vector<double*> blocks(sizes.size(), nullptr);
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    eval.jacobians[i].assign(cost.num_residuals() * sizes[i], nan);
+    if (eval.requested[i]) blocks[i] = eval.jacobians[i].data();
+  }
+  eval.ok = cost.Evaluate(params.data(), eval.residuals.data(),
+                          requested.empty() ? nullptr : blocks.data());
+  return eval;
+}
+
+// Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
+// (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
+                            double tolerance, double jacobian_floor = 1e-12) {
+  ASSERT_EQ(expected.ok, actual.ok);
+  if (!expected.ok) return;  // nothing is defined where Evaluate fails
+  ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
+  for (size_t k = 0; k < expected.residuals.size(); ++k) {
+    EXPECT_LE(RelativeError(expected.residuals[k], actual.residuals[k]), tolerance)
+        << "residual " << k << ": " << expected.residuals[k] << " vs " << actual.residuals[k];
+  }
+  for (size_t b = 0; b < expected.jacobians.size(); ++b) {
+    if (!expected.requested[b] || !actual.requested[b]) continue;
+    const size_t cols = expected.jacobians[b].size() / expected.residuals.size();
+    for (size_t k = 0; k < expected.jacobians[b].size(); ++k) {
+      EXPECT_LE(RelativeError(expected.jacobians[b][k], actual.jacobians[b][k], jacobian_floor),
+                tolerance)
+          << "jacobian block " << b << " (" << k / cols << ", " << k % cols
+          << "): " << expected.jacobians[b][k] << " vs " << actual.jacobians[b][k];
+    }
+  }
+}
+
+// ceres::GradientChecker (Ridders' finite differences) on `cost`; the log on failure.
+void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
+                                 const std::vector<const double*>& params,
+                                 const ceres::NumericDiffOptions& options = {}) {
+  // The typed null pointer picks the Manifold constructor (Ceres 2.1 has two).
+  const ceres::GradientChecker checker(
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
+  ceres::GradientChecker::ProbeResults results;
+  EXPECT_TRUE(checker.Probe(params.data(), 1e-6, &results)) << results.error_log;
+}
+
+// ---- Points -------------------------------------------------------------------------
+
+Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
+  std::uniform_real_distribution<double> u(-2.0 * magnitude, 2.0 * magnitude);
+  Face z;
+  for (double& v : z) v = u(*rng);
+  return z;
+}
+
+template <int kCount>
+void ExpectHandCodedMatchesAutodiff(const double* target, int offset, const Face& z) {
+  const std::unique_ptr<ceres::CostFunction> autodiff(
+      ClosenessFunctor<kCount>::Create(target, offset, kScale));
+  const ClosenessCost<kCount> hand_coded(target, offset, kScale);
+  const std::vector<const double*> params = {z.data()};
+  const Evaluation expected = EvaluateCost(*autodiff, params, {true});
+  const Evaluation actual = EvaluateCost(hand_coded, params, {true});
+  ASSERT_TRUE(expected.ok);
+  ExpectEvaluationsAgree(expected, actual, kTolerance);
+}
+
+// Runs `check(std::integral_constant<int, kCount>, offset, name)` for the three block shapes
+// of closeness_term.h.
+template <typename Check>
+void ForEachShape(Check check) {
+  check(std::integral_constant<int, 2>(), 0, "alpha only (kCount 2, offset 0)");
+  check(std::integral_constant<int, 2>(), 2, "beta only (kCount 2, offset 2)");
+  check(std::integral_constant<int, 4>(), 0, "both (kCount 4, offset 0)");
+}
+
+// ---- Layer 1: hand-coded == autodiff ---------------------------------------------------
+
+TEST(ClosenessTermTest, HandCodedMatchesAutodiffAtRandomPoints) {
+  std::mt19937 rng(20150705);
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    for (int k = 0; k < kNumRandomPoints; ++k) {
+      SCOPED_TRACE(name + ", random point " + std::to_string(k));
+      const Face target = RandomFace(&rng), z = RandomFace(&rng);
+      ExpectHandCodedMatchesAutodiff<kCount>(target.data(), offset, z);
+    }
+  });
+}
+
+TEST(ClosenessTermTest, HandCodedMatchesAutodiffAtTargetedPoints) {
+  std::mt19937 rng(7);
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    const Face target = RandomFace(&rng);
+    std::vector<std::pair<std::string, Face>> points = {
+        {"zero field", Face{0.0, 0.0, 0.0, 0.0}},
+        {"small magnitudes (1e-3)", RandomFace(&rng, 1e-3)},
+        {"large magnitudes (1e3)", RandomFace(&rng, 1e3)},
+    };
+    // z equal to the target on the constrained entries: zero residual.
+    Face on_target = RandomFace(&rng);
+    for (int i = 0; i < kCount; ++i) on_target[offset + i] = target[i];
+    points.push_back({"on target", on_target});
+    for (const auto& [point_name, z] : points) {
+      SCOPED_TRACE(name + ", " + point_name);
+      ExpectHandCodedMatchesAutodiff<kCount>(target.data(), offset, z);
+    }
+  });
+}
+
+TEST(ClosenessTermTest, PartialJacobianRequestsGiveSameResidualsAndJacobian) {
+  std::mt19937 rng(21);
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    const Face target = RandomFace(&rng), z = RandomFace(&rng);
+    const ClosenessCost<kCount> cost(target.data(), offset, kScale);
+    const Evaluation full = EvaluateCost(cost, {z.data()}, {true});
+    ASSERT_TRUE(full.ok);
+    for (const std::vector<bool>& mask : {std::vector<bool>{false}, std::vector<bool>{}}) {
+      SCOPED_TRACE(name + ", mask of size " + std::to_string(mask.size()));
+      ExpectEvaluationsAgree(full, EvaluateCost(cost, {z.data()}, mask), 0.0);
+    }
+  });
+}
+
+// ---- Layer 2: finite differences ----------------------------------------------------
+
+TEST(ClosenessTermTest, GradientCheckerAcceptsHandCodedJacobian) {
+  std::mt19937 rng(22);
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    for (int k = 0; k < 5; ++k) {
+      SCOPED_TRACE(name + ", point " + std::to_string(k));
+      const Face target = RandomFace(&rng), z = RandomFace(&rng);
+      const ClosenessCost<kCount> cost(target.data(), offset, kScale);
+      ExpectGradientCheckerPasses(cost, {z.data()});
+    }
+  });
+}
+
+// ---- Layer 3: residual and Jacobian values -------------------------------------------
+
+// Eq. 23: r_i = scale (z[offset + i] - target[i]); the Jacobian selects the constrained
+// entries: scale at (i, offset + i), 0 elsewhere (so a partial constraint leaves beta free).
+TEST(ClosenessTermTest, ResidualIsScaledDifferenceOnTheConstrainedEntries) {
+  const Face z = {1.0, -2.0, 3.5, 0.25};
+  const double target[4] = {0.5, 0.5, -1.0, 2.0};
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    SCOPED_TRACE(name);
+    const ClosenessCost<kCount> cost(target, offset, kScale);
+    const Evaluation eval = EvaluateCost(cost, {z.data()}, {true});
+    ASSERT_TRUE(eval.ok);
+    ASSERT_EQ(static_cast<int>(eval.residuals.size()), kCount);
+    for (int i = 0; i < kCount; ++i) {
+      EXPECT_DOUBLE_EQ(eval.residuals[i], kScale * (z[offset + i] - target[i])) << "residual " << i;
+      for (int j = 0; j < kFaceBlockSize; ++j) {
+        EXPECT_EQ(eval.jacobians[0][i * kFaceBlockSize + j], j == offset + i ? kScale : 0.0)
+            << "jacobian (" << i << ", " << j << ")";
+      }
+    }
+  });
+  // Golden values: alpha only gives 10 (1 - 0.5, -2 - 0.5); beta only 10 (3.5 - 0.5, 0.25 - 0.5).
+  double r[2];
+  const double* params[] = {z.data()};
+  ASSERT_TRUE(ClosenessCost<2>(target, 0, kScale).Evaluate(params, r, nullptr));
+  EXPECT_DOUBLE_EQ(r[0], 5.0);
+  EXPECT_DOUBLE_EQ(r[1], -25.0);
+  ASSERT_TRUE(ClosenessCost<2>(target, 2, kScale).Evaluate(params, r, nullptr));
+  EXPECT_DOUBLE_EQ(r[0], 30.0);
+  EXPECT_DOUBLE_EQ(r[1], -2.5);
+}
+
+// The target is read through the pointer at every Evaluate, not copied at construction: the
+// staged solver moves the anchor z_prev between stages by writing the array.
+TEST(ClosenessTermTest, TargetIsReadThroughThePointer) {
+  const Face z = {1.0, 2.0, 3.0, 4.0};
+  ForEachShape([&](auto count, int offset, const std::string& name) {
+    constexpr int kCount = decltype(count)::value;
+    SCOPED_TRACE(name);
+    std::array<double, kCount> target;
+    target.fill(0.0);
+    const ClosenessCost<kCount> hand_coded(target.data(), offset, kScale);
+    const std::unique_ptr<ceres::CostFunction> autodiff(
+        ClosenessFunctor<kCount>::Create(target.data(), offset, kScale));
+    const std::vector<const double*> params = {z.data()};
+    const Evaluation before = EvaluateCost(hand_coded, params, {true});
+    for (int i = 0; i < kCount; ++i) EXPECT_DOUBLE_EQ(before.residuals[i], kScale * z[offset + i]);
+    // Move the anchor onto z: both cost functions now see a zero residual.
+    for (int i = 0; i < kCount; ++i) target[i] = z[offset + i];
+    const Evaluation after = EvaluateCost(hand_coded, params, {true});
+    const Evaluation after_autodiff = EvaluateCost(*autodiff, params, {true});
+    for (int i = 0; i < kCount; ++i) {
+      EXPECT_EQ(after.residuals[i], 0.0) << "residual " << i;
+      EXPECT_EQ(after_autodiff.residuals[i], 0.0) << "residual " << i;
+    }
+    // And once more to a different anchor.
+    for (int i = 0; i < kCount; ++i) target[i] = -1.0 - i;
+    const Evaluation moved = EvaluateCost(hand_coded, params, {});
+    for (int i = 0; i < kCount; ++i)
+      EXPECT_DOUBLE_EQ(moved.residuals[i], kScale * (z[offset + i] + 1.0 + i)) << "residual " << i;
+  });
+}
+
+}  // namespace
+}  // namespace ipvf

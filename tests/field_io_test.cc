@@ -1,0 +1,137 @@
+#include "field/field_io.h"
+
+#include <fstream>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+std::string WriteTemp(const std::string& name, const std::string& content) {
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+class FieldIoTest : public testing::Test {
+ protected:
+  void SetUp() override {
+    mesh_ = test::MakeGridMesh(3, 2, [](double x, double y) { return 0.2 * x * x - 0.1 * y; });
+    std::string error;
+    ASSERT_TRUE(ComputeMeshGeometry(mesh_, &geometry_, &error));
+    field_ = FrameField(geometry_.num_faces());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int f = 0; f < geometry_.num_faces(); ++f) {
+      const std::complex<double> a(u(rng), u(rng));
+      field_.set(f, a, a * std::complex<double>(0.2, 0.9 + 0.1 * u(rng)));
+    }
+  }
+  TriMesh mesh_;
+  MeshGeometry geometry_;
+  FrameField field_;
+};
+
+TEST_F(FieldIoTest, RawFieldRoundTrip) {
+  const std::string path = WriteTemp("round.rawfield", FormatRawField(field_, geometry_));
+  RawField raw;
+  std::string error;
+  ASSERT_TRUE(ReadRawField(path, &raw, &error)) << error;
+  EXPECT_EQ(raw.n, 4);
+  FrameField back;
+  ASSERT_TRUE(RawFieldToFrameField(raw, geometry_, path, &back, &error)) << error;
+  for (int f = 0; f < field_.num_faces(); ++f) {
+    EXPECT_NEAR(std::abs(back.alpha(f) - field_.alpha(f)), 0.0, 1e-14);
+    EXPECT_NEAR(std::abs(back.beta(f) - field_.beta(f)), 0.0, 1e-14);
+  }
+}
+
+TEST_F(FieldIoTest, UnorderedVectorsGiveTheSameFrameUpToItsSymmetry) {
+  // Shuffle the 4 vectors per face: the frame {a, b, -a, -b} must be recovered as a set with
+  // counter-clockwise order.
+  RawField raw;
+  raw.n = 4;
+  std::mt19937 rng(3);
+  for (int f = 0; f < field_.num_faces(); ++f) {
+    const Eigen::Vector3d a = geometry_.ToWorld(f, field_.alpha(f));
+    const Eigen::Vector3d b = geometry_.ToWorld(f, field_.beta(f));
+    std::vector<Eigen::Vector3d> v = {a, b, -a, -b};
+    std::shuffle(v.begin(), v.end(), rng);
+    raw.vectors.push_back(v);
+  }
+  FrameField back;
+  std::string error;
+  ASSERT_TRUE(RawFieldToFrameField(raw, geometry_, "x", &back, &error)) << error;
+  for (int f = 0; f < field_.num_faces(); ++f) {
+    EXPECT_GT(back.orientation(f), 0.0);
+    const std::complex<double> a = field_.alpha(f), b = field_.beta(f);
+    const std::complex<double> cyc[4][2] = {{a, b}, {b, -a}, {-a, -b}, {-b, a}};
+    double best = 1e9;
+    for (auto& c : cyc)
+      best = std::min(best, std::abs(back.alpha(f) - c[0]) + std::abs(back.beta(f) - c[1]));
+    EXPECT_LT(best, 1e-13);
+  }
+}
+
+TEST_F(FieldIoTest, RawFieldErrorsNameFileAndLine) {
+  RawField raw;
+  std::string error;
+  EXPECT_FALSE(ReadRawField(WriteTemp("t.rawfield", "4 2\n1 2 3 4 5 6 7 8 9 10 11 12\n1 2 x\n"),
+                            &raw, &error));
+  EXPECT_NE(error.find("t.rawfield:3"), std::string::npos) << error;
+  EXPECT_NE(error.find("'x' is not a number"), std::string::npos) << error;
+  EXPECT_FALSE(ReadRawField(WriteTemp("t2.rawfield", "4 2\n1 2 3\n"), &raw, &error));
+  EXPECT_NE(error.find("ends early"), std::string::npos) << error;
+  // Wrong face count for this mesh.
+  ASSERT_TRUE(ReadRawField(WriteTemp("t3.rawfield", "2 1\n1 0 0 0 1 0\n"), &raw, &error));
+  FrameField back;
+  EXPECT_FALSE(RawFieldToFrameField(raw, geometry_, "t3.rawfield", &back, &error));
+  EXPECT_NE(error.find("has 1 faces, the mesh has"), std::string::npos) << error;
+}
+
+TEST(DmatTest, AsciiIsColumnMajor) {
+  Eigen::MatrixXd m;
+  std::string error;
+  ASSERT_TRUE(ReadDmat(WriteTemp("a.dmat", "2 3\n1\n2\n3\n4\n5\n6\n"), &m, &error)) << error;
+  ASSERT_EQ(m.rows(), 3);
+  ASSERT_EQ(m.cols(), 2);
+  EXPECT_EQ(m(0, 0), 1);
+  EXPECT_EQ(m(2, 0), 3);
+  EXPECT_EQ(m(0, 1), 4);
+  EXPECT_EQ(m(2, 1), 6);
+}
+
+TEST(DmatTest, Binary) {
+  std::string content = "0 0\n2 2\n";
+  const double values[4] = {1.5, -2.0, 3.25, 4.0};
+  content.append(reinterpret_cast<const char*>(values), sizeof(values));
+  Eigen::MatrixXd m;
+  std::string error;
+  ASSERT_TRUE(ReadDmat(WriteTemp("b.dmat", content), &m, &error)) << error;
+  EXPECT_EQ(m(1, 0), -2.0);
+  EXPECT_EQ(m(0, 1), 3.25);
+}
+
+TEST(DmatTest, TruncatedAndBadHeader) {
+  Eigen::MatrixXd m;
+  std::string error;
+  EXPECT_FALSE(ReadDmat(WriteTemp("c.dmat", "1 3\n1\n2\n"), &m, &error));
+  EXPECT_NE(error.find("ends early"), std::string::npos) << error;
+  EXPECT_FALSE(ReadDmat(WriteTemp("d.dmat", "one two\n"), &m, &error));
+  EXPECT_NE(error.find("d.dmat:1: bad DMAT header"), std::string::npos) << error;
+}
+
+TEST(DmatTest, ReadsTheAuthorsTutorialConstraints) {
+  IPVF_REQUIRE_SHARED_MESH(b, "inspired_mesh_510_b.dmat");
+  Eigen::MatrixXd m;
+  std::string error;
+  ASSERT_TRUE(ReadDmat(b, &m, &error)) << error;
+  EXPECT_EQ(m.rows(), 42);
+  EXPECT_EQ(m.cols(), 1);
+}
+
+}  // namespace
+}  // namespace ipvf

@@ -1,0 +1,404 @@
+// Tests of the PolyCurl term, Eq. 9-11 and 19 (cost_functions/polycurl_term.h), in three
+// layers: hand-coded Jacobian == autodiff; ceres::GradientChecker; math invariants (the
+// residual vanishes for the gradients of piecewise-linear functions on curved meshes, under
+// all eight matchings of the frame, and is even in each vector).
+#include "cost_functions/polycurl_term.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ceres/gradient_checker.h"
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+using Face = std::array<double, kFaceBlockSize>;
+
+// Eq. 19 weights Delta c0 by w_p^2 and Delta c2 by w_p: residual scales w_p and sqrt(w_p)
+// with the paper's w_p = 10. Distinct values catch a swapped scale in either cost.
+constexpr double kScale0 = 10.0;
+const double kScale2 = std::sqrt(10.0);
+constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
+constexpr int kNumRandomPoints = 50;
+
+// ---- Shared comparison helpers (duplicated in each *_term_test.cc) -------------------
+
+// |a - b| relative to the larger magnitude; the floor lets two tiny values agree.
+double RelativeError(double a, double b, double floor = 1e-12) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
+}
+
+// One Evaluate call. Block i of the Jacobian is requested iff requested[i]; an empty
+// `requested` passes jacobians == nullptr. Outputs start as NaN, so an entry the cost
+// function forgot to write fails every comparison.
+struct Evaluation {
+  bool ok = false;
+  std::vector<bool> requested;
+  std::vector<double> residuals;
+  std::vector<std::vector<double>> jacobians;  // row-major, num_residuals x block size
+};
+
+Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const double*>& params,
+                        const std::vector<bool>& requested) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<int32_t>& sizes = cost.parameter_block_sizes();
+  Evaluation eval;
+  eval.requested = requested;
+  eval.requested.resize(sizes.size(), false);
+  eval.residuals.assign(cost.num_residuals(), nan);
+  eval.jacobians.resize(sizes.size());
+  std::vector<double*> blocks(sizes.size(), nullptr);
+  for (size_t i = 0; i < sizes.size(); ++i) {
+    eval.jacobians[i].assign(cost.num_residuals() * sizes[i], nan);
+    if (eval.requested[i]) blocks[i] = eval.jacobians[i].data();
+  }
+  eval.ok = cost.Evaluate(params.data(), eval.residuals.data(),
+                          requested.empty() ? nullptr : blocks.data());
+  return eval;
+}
+
+// Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
+// (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
+                            double tolerance, double jacobian_floor = 1e-12) {
+  ASSERT_EQ(expected.ok, actual.ok);
+  if (!expected.ok) return;  // nothing is defined where Evaluate fails
+  ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
+  for (size_t k = 0; k < expected.residuals.size(); ++k) {
+    EXPECT_LE(RelativeError(expected.residuals[k], actual.residuals[k]), tolerance)
+        << "residual " << k << ": " << expected.residuals[k] << " vs " << actual.residuals[k];
+  }
+  for (size_t b = 0; b < expected.jacobians.size(); ++b) {
+    if (!expected.requested[b] || !actual.requested[b]) continue;
+    const size_t cols = expected.jacobians[b].size() / expected.residuals.size();
+    for (size_t k = 0; k < expected.jacobians[b].size(); ++k) {
+      EXPECT_LE(RelativeError(expected.jacobians[b][k], actual.jacobians[b][k], jacobian_floor),
+                tolerance)
+          << "jacobian block " << b << " (" << k / cols << ", " << k % cols
+          << "): " << expected.jacobians[b][k] << " vs " << actual.jacobians[b][k];
+    }
+  }
+}
+
+// ceres::GradientChecker (Ridders' finite differences) on `cost`; the log on failure.
+void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
+                                 const std::vector<const double*>& params,
+                                 const ceres::NumericDiffOptions& options = {}) {
+  // The typed null pointer picks the Manifold constructor (Ceres 2.1 has two).
+  const ceres::GradientChecker checker(
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
+  ceres::GradientChecker::ProbeResults results;
+  EXPECT_TRUE(checker.Probe(params.data(), 1e-6, &results)) << results.error_log;
+}
+
+// ---- Points -------------------------------------------------------------------------
+
+Complex RandomUnit(std::mt19937* rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  return std::polar(1.0, angle(*rng));
+}
+
+// e_f, e_g random unit complex numbers, t_fg = conj(e_f) e_g as in mesh_geometry.cc.
+EdgeConstants MakeEdge(Complex e_f, Complex e_g) {
+  EdgeConstants edge;
+  edge.e_f = e_f;
+  edge.e_g = e_g;
+  edge.t_fg = std::conj(e_f) * e_g;
+  return edge;
+}
+
+EdgeConstants RandomEdge(std::mt19937* rng) {
+  const Complex e_f = RandomUnit(rng);
+  return MakeEdge(e_f, RandomUnit(rng));
+}
+
+Face MakeFace(Complex alpha, Complex beta) {
+  return {alpha.real(), alpha.imag(), beta.real(), beta.imag()};
+}
+
+Complex RandomComplex(std::mt19937* rng, double magnitude = 1.0) {
+  std::uniform_real_distribution<double> u(-2.0 * magnitude, 2.0 * magnitude);
+  const double re = u(*rng);
+  return {re, u(*rng)};
+}
+
+Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
+  const Complex alpha = RandomComplex(rng, magnitude);
+  return MakeFace(alpha, RandomComplex(rng, magnitude));
+}
+
+Complex Alpha(const Face& z) { return {z[0], z[1]}; }
+Complex Beta(const Face& z) { return {z[2], z[3]}; }
+
+// x = <v, e> = Re(v conj(e)) (Eq. 8, NOTES.md item 2).
+double Project(Complex v, Complex e) { return (v * std::conj(e)).real(); }
+
+struct EdgePoint {
+  std::string name;
+  EdgeConstants edge;
+  Face z_f, z_g;
+};
+
+// Special configurations where a sign or a missing term would show.
+std::vector<EdgePoint> TargetedPoints() {
+  std::mt19937 rng(7);
+  std::vector<EdgePoint> points;
+  const auto add = [&](const std::string& name, const EdgeConstants& edge, const Face& z_f,
+                       const Face& z_g) { points.push_back({name, edge, z_f, z_g}); };
+  EdgeConstants edge = RandomEdge(&rng);
+  const Complex i(0.0, 1.0);
+  // alpha_f perpendicular to the edge: x_f = 0.
+  add("x_f = 0", edge, MakeFace(1.3 * i * edge.e_f, RandomComplex(&rng)), RandomFace(&rng));
+  edge = RandomEdge(&rng);
+  add("y_f = 0 and x_g = 0", edge, MakeFace(RandomComplex(&rng), -0.7 * i * edge.e_f),
+      MakeFace(2.1 * i * edge.e_g, RandomComplex(&rng)));
+  edge = RandomEdge(&rng);
+  add("x = y = 0 on g", edge, RandomFace(&rng), MakeFace(0.4 * i * edge.e_g, -1.9 * i * edge.e_g));
+  edge = RandomEdge(&rng);
+  {
+    const Complex a_f = RandomComplex(&rng), a_g = RandomComplex(&rng);
+    add("beta = i alpha on both faces", edge, MakeFace(a_f, i * a_f), MakeFace(a_g, i * a_g));
+    add("alpha == beta on f", edge, MakeFace(a_f, a_f), RandomFace(&rng));
+  }
+  add("zero field on g", RandomEdge(&rng), RandomFace(&rng), Face{0.0, 0.0, 0.0, 0.0});
+  add("axis-aligned edges e_f = 1, e_g = i", MakeEdge(1.0, i), RandomFace(&rng),
+      RandomFace(&rng));
+  add("axis-aligned edges e_f = -i, e_g = -1", MakeEdge(-i, -1.0), RandomFace(&rng),
+      RandomFace(&rng));
+  add("small magnitudes (1e-3)", RandomEdge(&rng), RandomFace(&rng, 1e-3), RandomFace(&rng, 1e-3));
+  add("large magnitudes (1e3)", RandomEdge(&rng), RandomFace(&rng, 1e3), RandomFace(&rng, 1e3));
+  add("mixed magnitudes (1e-2 on f, 1e2 on g)", RandomEdge(&rng), RandomFace(&rng, 1e-2),
+      RandomFace(&rng, 1e2));
+  {
+    // A curl-free pair: the same projections on both sides (the solution set).
+    edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng);
+    const double x = Project(Alpha(z_f), edge.e_f), y = Project(Beta(z_f), edge.e_f);
+    add("curl-free pair", edge, z_f,
+        MakeFace((x + 0.8 * i) * edge.e_g, (y - 1.4 * i) * edge.e_g));
+  }
+  return points;
+}
+
+void ExpectHandCodedMatchesAutodiff(const EdgeConstants& edge, const Face& z_f, const Face& z_g) {
+  const std::unique_ptr<ceres::CostFunction> autodiff(
+      PolyCurlFunctor::Create(edge, kScale0, kScale2));
+  const PolyCurlCost hand_coded(edge, kScale0, kScale2);
+  const std::vector<const double*> params = {z_f.data(), z_g.data()};
+  const Evaluation expected = EvaluateCost(*autodiff, params, {true, true});
+  const Evaluation actual = EvaluateCost(hand_coded, params, {true, true});
+  ASSERT_TRUE(expected.ok);
+  ExpectEvaluationsAgree(expected, actual, kTolerance);
+}
+
+// ---- Layer 1: hand-coded == autodiff ---------------------------------------------------
+
+TEST(PolyCurlTermTest, HandCodedMatchesAutodiffAtRandomPoints) {
+  std::mt19937 rng(20150701);
+  for (int k = 0; k < kNumRandomPoints; ++k) {
+    SCOPED_TRACE("random point " + std::to_string(k));
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    ExpectHandCodedMatchesAutodiff(edge, z_f, z_g);
+  }
+}
+
+TEST(PolyCurlTermTest, HandCodedMatchesAutodiffAtTargetedPoints) {
+  for (const EdgePoint& p : TargetedPoints()) {
+    SCOPED_TRACE(p.name);
+    ExpectHandCodedMatchesAutodiff(p.edge, p.z_f, p.z_g);
+  }
+}
+
+TEST(PolyCurlTermTest, PartialJacobianRequestsGiveSameResidualsAndBlocks) {
+  std::mt19937 rng(11);
+  for (int k = 0; k < 10; ++k) {
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    const PolyCurlCost cost(edge, kScale0, kScale2);
+    const std::vector<const double*> params = {z_f.data(), z_g.data()};
+    const Evaluation full = EvaluateCost(cost, params, {true, true});
+    ASSERT_TRUE(full.ok);
+    const std::vector<std::vector<bool>> masks = {{true, false}, {false, true}, {false, false}, {}};
+    for (const std::vector<bool>& mask : masks) {
+      SCOPED_TRACE("point " + std::to_string(k) + ", mask of size " + std::to_string(mask.size()));
+      const Evaluation partial = EvaluateCost(cost, params, mask);
+      ExpectEvaluationsAgree(full, partial, 0.0);  // bitwise: the same code path
+    }
+  }
+}
+
+// ---- Layer 2: finite differences ----------------------------------------------------
+
+TEST(PolyCurlTermTest, GradientCheckerAcceptsHandCodedJacobian) {
+  std::mt19937 rng(3);
+  for (int k = 0; k < 10; ++k) {
+    SCOPED_TRACE("point " + std::to_string(k));
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    const PolyCurlCost cost(edge, kScale0, kScale2);
+    ExpectGradientCheckerPasses(cost, {z_f.data(), z_g.data()});
+  }
+}
+
+// ---- Layer 3: math invariants and golden values -------------------------------------
+
+double PolyCurlAt(const EdgeConstants& edge, const Face& z_f, const Face& z_g, int k) {
+  double r[2];
+  PolyCurlResidual(z_f.data(), z_g.data(), edge, kScale0, kScale2, r);
+  return r[k];
+}
+
+TEST(PolyCurlTermTest, GoldenValue) {
+  // x_f = <(1,2), (0.6,0.8)> = 2.2, y_f = <(-1,1), (0.6,0.8)> = 0.2, x_g = 3, y_g = -1:
+  // c0_f = 0.1936, c0_g = 9, c2_f = -4.88, c2_g = -10 (Eq. 11).
+  const EdgeConstants edge = MakeEdge({0.6, 0.8}, {0.0, 1.0});
+  const Face z_f = {1.0, 2.0, -1.0, 1.0}, z_g = {5.0, 3.0, 7.0, -1.0};
+  EXPECT_NEAR(PolyCurlAt(edge, z_f, z_g, 0), kScale0 * (0.1936 - 9.0), 1e-12);
+  EXPECT_NEAR(PolyCurlAt(edge, z_f, z_g, 1), kScale2 * (-4.88 + 10.0), 1e-12);
+}
+
+// The eight matchings of {alpha, beta, -alpha, -beta}: the first four keep the cyclic
+// order (Fig. 6), the last four reverse it.
+struct Matching {
+  std::string name;
+  bool order_preserving;
+  Face (*apply)(const Face&);
+};
+
+std::vector<Matching> AllMatchings() {
+  return {
+      {"identity", true, [](const Face& z) { return MakeFace(Alpha(z), Beta(z)); }},
+      {"(beta, -alpha)", true, [](const Face& z) { return MakeFace(Beta(z), -Alpha(z)); }},
+      {"(-alpha, -beta)", true, [](const Face& z) { return MakeFace(-Alpha(z), -Beta(z)); }},
+      {"(-beta, alpha)", true, [](const Face& z) { return MakeFace(-Beta(z), Alpha(z)); }},
+      {"(beta, alpha)", false, [](const Face& z) { return MakeFace(Beta(z), Alpha(z)); }},
+      {"(alpha, -beta)", false, [](const Face& z) { return MakeFace(Alpha(z), -Beta(z)); }},
+      {"(-alpha, beta)", false, [](const Face& z) { return MakeFace(-Alpha(z), Beta(z)); }},
+      {"(-beta, -alpha)", false, [](const Face& z) { return MakeFace(-Beta(z), -Alpha(z)); }},
+  };
+}
+
+double SmoothU(const Eigen::Vector3d& p) { return std::sin(2.0 * p.x()) + p.y() * p.z() + 0.5 * p.z(); }
+double SmoothV(const Eigen::Vector3d& p) {
+  return std::cos(1.5 * p.y() + 0.3 * p.x()) + p.x() * p.x() - p.z();
+}
+
+struct NamedMesh {
+  std::string name;
+  TriMesh mesh;
+};
+
+std::vector<NamedMesh> CurvedMeshes() {
+  std::vector<NamedMesh> meshes;
+  meshes.push_back({"grid z = 0.3 sin(3x) cos(2y)",
+                    test::MakeGridMesh(
+                        8, 8, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); })});
+  meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
+  return meshes;
+}
+
+// Lemma 4.1: alpha = grad u, beta = grad v of piecewise-linear u, v have equal projections
+// on every interior edge, so both curl coefficients match under every matching of g's frame.
+TEST(PolyCurlTermTest, VanishesForGradientsOfPiecewiseLinearFunctionsOnCurvedMeshes) {
+  for (const NamedMesh& m : CurvedMeshes()) {
+    SCOPED_TRACE(m.name);
+    MeshGeometry geometry;
+    std::string error;
+    ASSERT_TRUE(ComputeMeshGeometry(m.mesh, &geometry, &error)) << error;
+    ASSERT_FALSE(geometry.interior_edges.empty());
+    const FrameField field = test::GradientField(m.mesh, geometry, SmoothU, SmoothV);
+    const double mean_length = field.MeanLength();
+    ASSERT_GT(mean_length, 0.1);
+    int curved_edges = 0;  // edges whose transport is not the identity
+    double max_rotated = 0.0;
+    for (const InteriorEdge& e : geometry.interior_edges) {
+      if (std::abs(e.constants.t_fg - 1.0) > 1e-3) ++curved_edges;
+      Face z_f, z_g;
+      std::copy_n(field.face(e.f), 4, z_f.begin());
+      std::copy_n(field.face(e.g), 4, z_g.begin());
+      const double m_edge = std::max({std::abs(Alpha(z_f)), std::abs(Beta(z_f)),
+                                      std::abs(Alpha(z_g)), std::abs(Beta(z_g)), mean_length});
+      for (const Matching& matching : AllMatchings()) {
+        const Face z_g_matched = matching.apply(z_g);
+        EXPECT_LT(std::abs(PolyCurlAt(e.constants, z_f, z_g_matched, 0)),
+                  kScale0 * 1e-10 * std::pow(m_edge, 4))
+            << "edge " << e.edge_index << ", matching " << matching.name;
+        EXPECT_LT(std::abs(PolyCurlAt(e.constants, z_f, z_g_matched, 1)),
+                  kScale2 * 1e-10 * m_edge * m_edge)
+            << "edge " << e.edge_index << ", matching " << matching.name;
+      }
+      // Control: the field rotated by 90 degrees on g only is not curl-free.
+      const Face z_g_rotated =
+          MakeFace(Complex(0, 1) * Alpha(z_g), Complex(0, 1) * Beta(z_g));
+      max_rotated = std::max(max_rotated, std::abs(PolyCurlAt(e.constants, z_f, z_g_rotated, 1)) /
+                                              (kScale2 * m_edge * m_edge));
+    }
+    EXPECT_GT(curved_edges, 0) << "the mesh is not curved";
+    EXPECT_GT(max_rotated, 0.1) << "the control field should have curl";
+  }
+}
+
+// Eq. 11 is even in each of x, y and symmetric in (x, y): swapping alpha and beta or
+// flipping the sign of either, on either face, leaves both residuals unchanged.
+TEST(PolyCurlTermTest, InvariantUnderSwapAndSignFlipsOnEitherFace) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 20; ++k) {
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    const double r0 = PolyCurlAt(edge, z_f, z_g, 0), r1 = PolyCurlAt(edge, z_f, z_g, 1);
+    ASSERT_GT(std::abs(r0) + std::abs(r1), 1e-3);  // a generic, non-vanishing point
+    for (const Matching& matching : AllMatchings()) {
+      SCOPED_TRACE("point " + std::to_string(k) + ", matching " + matching.name);
+      const Face f_changed = matching.apply(z_f), g_changed = matching.apply(z_g);
+      EXPECT_NEAR(PolyCurlAt(edge, f_changed, z_g, 0), r0, 1e-13 * std::abs(r0) + 1e-15);
+      EXPECT_NEAR(PolyCurlAt(edge, f_changed, z_g, 1), r1, 1e-13 * std::abs(r1) + 1e-15);
+      EXPECT_NEAR(PolyCurlAt(edge, z_f, g_changed, 0), r0, 1e-13 * std::abs(r0) + 1e-15);
+      EXPECT_NEAR(PolyCurlAt(edge, z_f, g_changed, 1), r1, 1e-13 * std::abs(r1) + 1e-15);
+      EXPECT_NEAR(PolyCurlAt(edge, f_changed, g_changed, 0), r0, 1e-13 * std::abs(r0) + 1e-15);
+    }
+  }
+}
+
+// NOTES.md item 4: the curl polynomials are even in e, so the edge orientation is irrelevant.
+TEST(PolyCurlTermTest, InvariantUnderEdgeOrientation) {
+  std::mt19937 rng(6);
+  for (int k = 0; k < 10; ++k) {
+    const EdgeConstants edge = RandomEdge(&rng);
+    const EdgeConstants reversed = MakeEdge(-edge.e_f, -edge.e_g);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    for (int r = 0; r < 2; ++r) {
+      const double expected = PolyCurlAt(edge, z_f, z_g, r);
+      EXPECT_NEAR(PolyCurlAt(reversed, z_f, z_g, r), expected, 1e-13 * std::abs(expected));
+    }
+  }
+}
+
+// The control for the invariants above: a rotation of alpha on one face is not a matching,
+// and the residual changes.
+TEST(PolyCurlTermTest, ChangesWhenAlphaRotates) {
+  std::mt19937 rng(8);
+  for (int k = 0; k < 10; ++k) {
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
+    const Face z_f_rotated = MakeFace(Alpha(z_f) * std::polar(1.0, 0.3), Beta(z_f));
+    EXPECT_GT(std::abs(PolyCurlAt(edge, z_f_rotated, z_g, 1) - PolyCurlAt(edge, z_f, z_g, 1)),
+              1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace ipvf

@@ -1,0 +1,132 @@
+#include "solve/staged_solver.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "field/curl_measure.h"
+#include "field/initial_field.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+
+// A small curved torus, no constraints, initial field = the smoothest cross field with noise.
+struct Problem {
+  Problem() : mesh(test::MakeTorusMesh(2.0, 0.8, 24, 10)) {
+    std::string error;
+    EXPECT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
+    std::vector<int> components;
+    const int n = FaceComponents(mesh, &components);
+    InitialFieldInfo info;
+    std::vector<FaceConstraint> none;
+    EXPECT_TRUE(ComputeInitialField(geometry, components, n, &none, &field, &info, &error));
+    std::mt19937 rng(1);
+    std::normal_distribution<double> noise(0.0, 0.1);
+    for (int f = 0; f < field.num_faces(); ++f)
+      field.set(f, field.alpha(f) * std::polar(1.0 + noise(rng), noise(rng)),
+                field.beta(f) * std::polar(1.0 + noise(rng), noise(rng)));
+    RepairOrientation(&field);
+  }
+  TriMesh mesh;
+  MeshGeometry geometry;
+  FrameField field;
+};
+
+TEST(StagedSolverTest, StagesOfFiveStepsWithHalvedSmoothnessAndAConstantObjectivePerSolve) {
+  Problem p;
+  SolverOptions options;
+  options.max_iterations = 23;
+  options.num_threads = 1;
+  StagedSolver solver(options);
+  const SolveReport report = solver.Solve(p.geometry, {}, &p.field);
+  ASSERT_TRUE(report.ok) << report.error;
+  ASSERT_EQ(report.stages.size(), 5u);  // 5 + 5 + 5 + 5 + 3
+  EXPECT_EQ(report.total_accepted_steps, 23);
+  for (size_t k = 0; k < report.stages.size(); ++k) {
+    const StageReport& s = report.stages[k];
+    EXPECT_EQ(s.accepted_steps, k + 1 < report.stages.size() ? 5 : 3);
+    EXPECT_DOUBLE_EQ(s.w_smooth, std::pow(0.5, static_cast<double>(k)));
+    // Ceres saw exactly the objective we evaluate with this stage's weights, at both ends of
+    // the Solve: nothing changed it inside (ceres cost = E / 2).
+    EXPECT_NEAR(2.0 * s.ceres_initial_cost, s.start.Total(), 1e-10 * s.start.Total());
+    EXPECT_NEAR(2.0 * s.ceres_final_cost, s.end.Total(), 1e-10 * s.end.Total());
+    EXPECT_LT(s.end.Total(), s.start.Total());
+    // Gain ratios of accepted steps stay in the range of a consistent model (the measured
+    // pathology of changing w_s inside a Solve gave 9.0 and 4994).
+    EXPECT_LT(s.max_step_ratio, 3.0);
+    if (k > 0) {
+      // Between stages: w_s halves and the anchor moves to the current field, so the next
+      // stage starts no higher than the previous one ended.
+      EXPECT_LE(s.start.Total(), report.stages[k - 1].end.Total() * (1 + 1e-12));
+      EXPECT_DOUBLE_EQ(s.start.energy[static_cast<int>(Term::kRegularization)], 0.0);
+    }
+    EXPECT_GT(s.min_orientation, 0.0);
+  }
+}
+
+TEST(StagedSolverTest, ReducesTheOrderPreservingCurl) {
+  Problem p;
+  const double before =
+      SummarizeCurl(p.geometry, OrderPreservingCurl(p.mesh, p.geometry, p.field), {}).max;
+  SolverOptions options;
+  options.max_iterations = 100;
+  StagedSolver solver(options);
+  const SolveReport report = solver.Solve(p.geometry, {}, &p.field);
+  ASSERT_TRUE(report.ok) << report.error;
+  const double after =
+      SummarizeCurl(p.geometry, OrderPreservingCurl(p.mesh, p.geometry, p.field), {}).max;
+  EXPECT_LT(after, before / 100.0) << before << " -> " << after;
+  for (int f = 0; f < p.field.num_faces(); ++f) EXPECT_GT(p.field.orientation(f), 0.0);
+}
+
+TEST(StagedSolverTest, HandCodedAndAutodiffJacobiansGiveTheSameRun) {
+  Problem a, b;
+  SolverOptions options;
+  options.max_iterations = 5;
+  options.num_threads = 1;
+  const SolveReport ra = StagedSolver(options).Solve(a.geometry, {}, &a.field);
+  options.hand_coded_jacobians = false;
+  const SolveReport rb = StagedSolver(options).Solve(b.geometry, {}, &b.field);
+  ASSERT_TRUE(ra.ok && rb.ok);
+  EXPECT_NEAR(ra.stages[0].end.Total(), rb.stages[0].end.Total(), 1e-8 * ra.stages[0].end.Total());
+  for (size_t i = 0; i < a.field.data().size(); ++i)
+    EXPECT_NEAR(a.field.data()[i], b.field.data()[i], 1e-7);
+}
+
+TEST(StagedSolverTest, ObserverCanStopTheRun) {
+  Problem p;
+  SolverOptions options;
+  options.max_iterations = 100;
+  int calls = 0;
+  const SolveReport report = StagedSolver(options).Solve(
+      p.geometry, {}, &p.field, [&](const StageReport&, const FrameField&) { return ++calls < 2; });
+  EXPECT_EQ(calls, 2);
+  EXPECT_EQ(report.stages.size(), 2u);
+  EXPECT_EQ(report.termination, "stopping test met");
+}
+
+TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
+  SolverOptions o;
+  std::string error;
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o.w_polycurl = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("w_polycurl must be > 0"), std::string::npos);
+  o = SolverOptions();
+  o.minimizer = "newton";
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("minimizer must be dogleg or levenberg_marquardt"), std::string::npos);
+  o = SolverOptions();
+  o.smoothness_decay = 1.5;
+  EXPECT_FALSE(o.IsValid(&error));
+  o = SolverOptions();
+  o.linear_solver = "iterative_schur";
+  EXPECT_FALSE(o.IsValid(&error));
+}
+
+}  // namespace
+}  // namespace ipvf

@@ -1,0 +1,85 @@
+#include "test_meshes.h"
+
+#include <cmath>
+#include <filesystem>
+#include <vector>
+
+namespace ipvf::test {
+
+TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>& height) {
+  TriMesh mesh;
+  std::vector<TriMesh::VertexHandle> v((nx + 1) * (ny + 1));
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) {
+      const double x = double(i) / nx, y = double(j) / ny;
+      v[j * (nx + 1) + i] = mesh.add_vertex(TriMesh::Point(x, y, height(x, y)));
+    }
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const auto a = v[j * (nx + 1) + i], b = v[j * (nx + 1) + i + 1];
+      const auto c = v[(j + 1) * (nx + 1) + i + 1], d = v[(j + 1) * (nx + 1) + i];
+      if ((i + j) % 2 == 0) {
+        mesh.add_face(a, b, c);
+        mesh.add_face(a, c, d);
+      } else {
+        mesh.add_face(a, b, d);
+        mesh.add_face(b, c, d);
+      }
+    }
+  return mesh;
+}
+
+TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
+  TriMesh mesh;
+  std::vector<TriMesh::VertexHandle> v(nu * nv);
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
+      v[i * nv + j] = mesh.add_vertex(TriMesh::Point((R + r * std::cos(b)) * std::cos(a),
+                                                     (R + r * std::cos(b)) * std::sin(a),
+                                                     r * std::sin(b)));
+    }
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const auto p = v[i * nv + j], q = v[((i + 1) % nu) * nv + j];
+      const auto s = v[((i + 1) % nu) * nv + (j + 1) % nv], t = v[i * nv + (j + 1) % nv];
+      mesh.add_face(p, q, s);
+      mesh.add_face(p, s, t);
+    }
+  return mesh;
+}
+
+FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,
+                         const std::function<double(const Eigen::Vector3d&)>& u,
+                         const std::function<double(const Eigen::Vector3d&)>& v) {
+  FrameField field(static_cast<int>(mesh.n_faces()));
+  for (const auto& fh : mesh.faces()) {
+    Eigen::Vector3d p[3];
+    int k = 0;
+    for (const auto& vh : fh.vertices()) {
+      const auto& q = mesh.point(vh);
+      p[k++] = Eigen::Vector3d(q[0], q[1], q[2]);
+    }
+    const int f = fh.idx();
+    const Eigen::Vector3d n = geometry.face_n[f];
+    const double twice_area = 2.0 * geometry.face_area[f];
+    // grad h = sum_i h_i (n x e_i) / (2A), e_i the edge opposite vertex i (ccw).
+    auto grad = [&](const std::function<double(const Eigen::Vector3d&)>& h) {
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      for (int i = 0; i < 3; ++i) {
+        const Eigen::Vector3d e = p[(i + 2) % 3] - p[(i + 1) % 3];
+        g += h(p[i]) * n.cross(e) / twice_area;
+      }
+      return g;
+    };
+    field.set(f, geometry.ToLocal(f, grad(u)), geometry.ToLocal(f, grad(v)));
+  }
+  return field;
+}
+
+std::string SharedMesh(const std::string& name) {
+  const std::string path = std::string(IPVF_SHARED_MESHES_DIR) + "/" + name;
+  return std::filesystem::exists(path) ? path : std::string();
+}
+
+}  // namespace ipvf::test

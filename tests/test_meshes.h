@@ -1,0 +1,39 @@
+// Meshes for tests: small procedural ones (always available) and the shared real meshes
+// (../shared/meshes, optional: tests that need them skip cleanly when the folder is absent).
+#ifndef IPVF_TESTS_TEST_MESHES_H_
+#define IPVF_TESTS_TEST_MESHES_H_
+
+#include <functional>
+#include <string>
+
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf::test {
+
+// An nx by ny grid on [0,1]^2 lifted to z = height(x, y) (curved when height is not affine).
+TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>& height);
+// A closed torus with major radius R, minor radius r, nu x nv quads split into triangles.
+TriMesh MakeTorusMesh(double R, double r, int nu, int nv);
+
+// Gradients of piecewise-linear functions u, v (values per vertex) as a frame field:
+// alpha_f = grad u, beta_f = grad v in each face's local frame.
+FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,
+                         const std::function<double(const Eigen::Vector3d&)>& u,
+                         const std::function<double(const Eigen::Vector3d&)>& v);
+
+// Path of a shared mesh, or "" when ../shared/meshes is absent.
+std::string SharedMesh(const std::string& name);
+
+}  // namespace ipvf::test
+
+// Skips the current test when the shared mesh is absent.
+#define IPVF_REQUIRE_SHARED_MESH(var, name)                                  \
+  const std::string var = ::ipvf::test::SharedMesh(name);                    \
+  if (var.empty()) GTEST_SKIP() << "../shared/meshes/" << name << " absent"
+
+#endif  // IPVF_TESTS_TEST_MESHES_H_
