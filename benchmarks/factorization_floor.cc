@@ -5,13 +5,13 @@
 //   factorization_floor --mesh=M [--repeats=5] [--ordering=amd|nesdis]
 // Prints one markdown table row: faces, unknowns, nnz(J), forming J^T J s, analyze s,
 // factorize s (median), solve s (median), nnz(L).
+#include <cholmod.h>
+#include <gflags/gflags.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <vector>
-
-#include <cholmod.h>
-#include <gflags/gflags.h>
 
 #include "ceres/crs_matrix.h"
 #include "pipeline/field_pipeline.h"
@@ -99,13 +99,17 @@ int main(int argc, char** argv) {
     cholmod_free_dense(&x, &common);
   }
   const double nnz_l = common.lnz;
-  if (common.status != CHOLMOD_OK) std::fprintf(stderr, "factorization_floor: CHOLMOD status %d\n", common.status);
+  if (common.status != CHOLMOD_OK)
+    std::fprintf(stderr, "factorization_floor: CHOLMOD status %d\n", common.status);
   if (FLAGS_header)
-    std::printf("| mesh | faces | unknowns | nnz(J) | ordering | J^T J s | analyze s | factorize s | solve s | nnz(L) |\n"
-                "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
-  std::printf("| %s | %zu | %d | %zu | %s | %.3f | %.3f | %.3f | %.3f | %.3g |\n", FLAGS_mesh.c_str(),
-              state.mesh.n_faces(), J.num_cols, J.values.size(), FLAGS_ordering.c_str(), form_normal,
-              analyze, Median(factor_times), Median(solve_times), nnz_l);
+    std::printf(
+        "| mesh | faces | unknowns | nnz(J) | ordering | J^T J s | analyze s | factorize s | solve "
+        "s | nnz(L) |\n"
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
+  std::printf("| %s | %zu | %d | %zu | %s | %.3f | %.3f | %.3f | %.3f | %.3g |\n",
+              FLAGS_mesh.c_str(), state.mesh.n_faces(), J.num_cols, J.values.size(),
+              FLAGS_ordering.c_str(), form_normal, analyze, Median(factor_times),
+              Median(solve_times), nnz_l);
   cholmod_free_dense(&b, &common);
   cholmod_free_factor(&L, &common);
   cholmod_free_sparse(&N, &common);

@@ -29,7 +29,9 @@ bool BarrierResidual(const T* z, double s, double scale, T* residual) {
   }
   const T u = x / s;
   const T b = u * (u * u - 3.0 * u + 3.0);
-  residual[0] = scale * (1.0 / b - 1.0);
+  // 1/b - 1 = (1 - b)/b and 1 - b_s = (1 - u)^3: this form has no cancellation near s.
+  const T one_minus_u = 1.0 - u;
+  residual[0] = scale * (one_minus_u * one_minus_u * one_minus_u / b);
   return true;
 }
 

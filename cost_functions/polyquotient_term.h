@@ -24,8 +24,7 @@ void PolyQuotientResidual(const T* z_f, const T* z_g, const EdgeConstants& edge,
   const T y_f = EdgeProjection(z_f[2], z_f[3], edge.e_f.real(), edge.e_f.imag());
   const T x_g = EdgeProjection(z_g[0], z_g[1], edge.e_g.real(), edge.e_g.imag());
   const T y_g = EdgeProjection(z_g[2], z_g[3], edge.e_g.real(), edge.e_g.imag());
-  residual[0] =
-      scale * ((x_f * x_f - y_f * y_f) * x_g * y_g - (x_g * x_g - y_g * y_g) * x_f * y_f);
+  residual[0] = scale * ((x_f * x_f - y_f * y_f) * x_g * y_g - (x_g * x_g - y_g * y_g) * x_f * y_f);
 }
 
 struct PolyQuotientFunctor {
@@ -36,15 +35,14 @@ struct PolyQuotientFunctor {
     return true;
   }
   static ceres::CostFunction* Create(const EdgeConstants& edge, double scale) {
-    return new ceres::AutoDiffCostFunction<PolyQuotientFunctor, 1, kFaceBlockSize,
-                                           kFaceBlockSize>(new PolyQuotientFunctor(edge, scale));
+    return new ceres::AutoDiffCostFunction<PolyQuotientFunctor, 1, kFaceBlockSize, kFaceBlockSize>(
+        new PolyQuotientFunctor(edge, scale));
   }
   EdgeConstants edge_;
   double scale_;
 };
 
-class PolyQuotientCost final
-    : public ceres::SizedCostFunction<1, kFaceBlockSize, kFaceBlockSize> {
+class PolyQuotientCost final : public ceres::SizedCostFunction<1, kFaceBlockSize, kFaceBlockSize> {
  public:
   PolyQuotientCost(const EdgeConstants& edge, double scale) : edge_(edge), scale_(scale) {}
   bool Evaluate(double const* const* parameters, double* residuals,

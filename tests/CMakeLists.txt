@@ -27,3 +27,6 @@ target_compile_definitions(ipvf_tests PRIVATE
 add_dependencies(ipvf_tests ipvf)
 ipvf_warnings(ipvf_tests)
 gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# Source formatting (.clang-format, Google base).
+add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

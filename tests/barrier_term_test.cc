@@ -3,6 +3,8 @@
 // barrier itself (infeasible for x <= 0, 1/b_s(x) - 1 on (0, s), zero from s on, C^1 at s).
 #include "cost_functions/barrier_term.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,8 +15,6 @@
 #include <string>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "ceres/gradient_checker.h"
 
 namespace ipvf {
@@ -23,8 +23,8 @@ namespace {
 using Complex = std::complex<double>;
 using Face = std::array<double, kFaceBlockSize>;
 
-constexpr double kS = 0.5;      // the paper's s (§5, "Parameters")
-constexpr double kScale = 0.3;  // sqrt(w_b) for some w_b; != 1 so that a lost scale shows
+constexpr double kS = 0.5;            // the paper's s (§5, "Parameters")
+constexpr double kScale = 0.3;        // sqrt(w_b) for some w_b; != 1 so that a lost scale shows
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
@@ -66,8 +66,8 @@ Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const
 
 // Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
 // (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
-                            double tolerance, double jacobian_floor = 1e-12) {
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
+                            double jacobian_floor = 1e-12) {
   ASSERT_EQ(expected.ok, actual.ok);
   if (!expected.ok) return;  // nothing is defined where Evaluate fails
   ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
@@ -160,7 +160,7 @@ std::vector<FacePoint> TargetedPoints() {
 // b'(x) s = 3 (1 - u)^2 is tiny, so its Jacobian carries an absolute error of a few ulps of
 // scale |z| / s (measured: relative 1.1e-10 at 1 - x/s = 1e-3, 1e-4 at 1e-6), while the
 // hand-coded 3 (u - 1)^2 / s is exact to rounding (ContinuousWithContinuousDerivativeAtS
-// checks it against the closed form). There the entries are compared relative to
+// checks it to 1e-11 against the closed form). There the entries are compared relative to
 // max(|a|, |b|, 1e-4 scale max|z| / s), i.e. to an absolute 1e-14 scale max|z| / s.
 void ExpectHandCodedMatchesAutodiff(const Face& z, bool near_s = false) {
   const std::unique_ptr<ceres::CostFunction> autodiff(BarrierFunctor::Create(kS, kScale));
@@ -171,8 +171,7 @@ void ExpectHandCodedMatchesAutodiff(const Face& z, bool near_s = false) {
   EXPECT_EQ(expected.ok, Orientation(z) > 0.0);
   double max_z = 0.0;
   for (double v : z) max_z = std::max(max_z, std::abs(v));
-  ExpectEvaluationsAgree(expected, actual, kTolerance,
-                         near_s ? 1e-4 * kScale * max_z / kS : 1e-12);
+  ExpectEvaluationsAgree(expected, actual, kTolerance, near_s ? 1e-4 * kScale * max_z / kS : 1e-12);
 }
 
 // ---- Layer 1: hand-coded == autodiff ---------------------------------------------------
@@ -338,13 +337,14 @@ TEST(BarrierTermTest, MatchesCubicSplineFormulaBelowS) {
   }
 }
 
-// Near 0+: b_s(x) ~ 3x/s, so phi_s(x) ~ s / (3x) grows without bound.
+// Near 0+: b_s(x) = 3u - 3u^2 + u^3 with u = x/s, so phi_s(x) = 1/(3u) - 2/3 + O(u) grows
+// without bound like s / (3x).
 TEST(BarrierTermTest, GrowsLikeSOverThreeXNearZero) {
   for (double x : {1e-6, 1e-8, 1e-10}) {
     const Face z = FrameWithOrientation({0.0, 1.0}, 0.0, x);  // alpha = i: x exact
     const BarrierValue value = EvaluateBarrier(z);
     ASSERT_TRUE(value.ok);
-    EXPECT_NEAR(value.residual * 3.0 * x / (kScale * kS), 1.0, 2.0 * x / kS + 1e-12) << x;
+    EXPECT_NEAR(value.residual * 3.0 * x / (kScale * kS), 1.0, 3.0 * x / kS + 1e-12) << x;
   }
 }
 
@@ -366,11 +366,10 @@ TEST(BarrierTermTest, ContinuousWithContinuousDerivativeAtS) {
     const double expected = kScale * (1.0 / (1.0 - d3) - 1.0);
     EXPECT_NEAR(value.residual, expected, 1e-6 * expected + 4e-16 * kScale);
     EXPECT_LT(value.residual, 2.0 * kScale * d * d * d + 4e-16 * kScale);
-    const double expected_dphi =
-        -kScale * 3.0 * d_exact * d_exact / (kS * (1.0 - d3) * (1.0 - d3));
+    const double expected_dphi = -kScale * 3.0 * d_exact * d_exact / (kS * (1.0 - d3) * (1.0 - d3));
     // dx/dz = (z3, -z2, -z1, z0) = (x, -0.3, 0, 1): check the entries with dx/dz = 1 and x.
-    EXPECT_NEAR(value.jacobian[3], expected_dphi, 1e-8 * std::abs(expected_dphi));
-    EXPECT_NEAR(value.jacobian[0], expected_dphi * z[3], 1e-8 * std::abs(expected_dphi));
+    EXPECT_NEAR(value.jacobian[3], expected_dphi, 1e-11 * std::abs(expected_dphi));
+    EXPECT_NEAR(value.jacobian[0], expected_dphi * z[3], 1e-11 * std::abs(expected_dphi));
     EXPECT_LT(std::abs(value.jacobian[3]), 4.0 * kScale * d * d / kS);
     // Versus the other side: within the slope change of phi' over the gap d.
     for (int i = 0; i < 4; ++i)

@@ -4,6 +4,8 @@
 // and the target read through its pointer (how the staged solver moves its anchor).
 #include "cost_functions/closeness_term.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -15,8 +17,6 @@
 #include <utility>
 #include <vector>
 
-#include <gtest/gtest.h>
-
 #include "ceres/gradient_checker.h"
 
 namespace ipvf {
@@ -24,7 +24,7 @@ namespace {
 
 using Face = std::array<double, kFaceBlockSize>;
 
-constexpr double kScale = 10.0;  // sqrt(w_cn) for the code's w_cn = 100 (NOTES.md item 10)
+constexpr double kScale = 10.0;       // sqrt(w_cn) for the code's w_cn = 100 (NOTES.md item 10)
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
@@ -66,8 +66,8 @@ Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const
 
 // Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
 // (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
-                            double tolerance, double jacobian_floor = 1e-12) {
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
+                            double jacobian_floor = 1e-12) {
   ASSERT_EQ(expected.ok, actual.ok);
   if (!expected.ok) return;  // nothing is defined where Evaluate fails
   ASSERT_EQ(expected.residuals.size(), actual.residuals.size());

@@ -1,8 +1,8 @@
 #include "field/constraints.h"
 
-#include <fstream>
-
 #include <gtest/gtest.h>
+
+#include <fstream>
 
 #include "test_meshes.h"
 
@@ -47,9 +47,9 @@ TEST_F(ConstraintsTest, RotatesByQuarterTurnToGradientConvention) {
   std::string error;
   ASSERT_TRUE(Prepare("1 2 0 0\n", &c, &error)) << error;
   const Eigen::Vector3d world = geometry_.ToWorld(1, c[0].alpha);
-  EXPECT_NEAR(world.normalized().dot(Eigen::Vector3d(0, 1, 0)) *
-                  (geometry_.face_n[1].z() > 0 ? 1 : -1),
-              1.0, 1e-12);
+  EXPECT_NEAR(
+      world.normalized().dot(Eigen::Vector3d(0, 1, 0)) * (geometry_.face_n[1].z() > 0 ? 1 : -1),
+      1.0, 1e-12);
   EXPECT_NEAR(std::abs(c[0].alpha), 1.0, 1e-12);  // unit mean length
 }
 

@@ -1,9 +1,9 @@
 #include "field/curl_measure.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "test_meshes.h"
 
@@ -50,8 +50,10 @@ TEST_F(CurlMeasureTest, ReflectedFramesAreNotCurlFreeUnderOrderPreservingMatchin
   double worst = 0.0;
   for (size_t i = 0; i < curl.size(); ++i) {
     const InteriorEdge& e = geometry_.interior_edges[i];
-    if (e.f == 7 || e.g == 7) worst = std::max(worst, curl[i]);
-    else EXPECT_LT(curl[i], 1e-12);
+    if (e.f == 7 || e.g == 7)
+      worst = std::max(worst, curl[i]);
+    else
+      EXPECT_LT(curl[i], 1e-12);
   }
   EXPECT_GT(worst, 1e-3);
 }
@@ -64,8 +66,10 @@ TEST_F(CurlMeasureTest, MatchesTheDefinitionOnOneEdge) {
   // Only alpha_g moved: the curl is |<0.01 x_g, e>| / mean length (where the identity
   // matching stays the best one).
   const Eigen::Vector3d shift = geometry_.ToWorld(e.g, Complex(0.01, 0.0));
-  const auto p0 = mesh_.point(mesh_.vertex_handle(e.v0)), p1 = mesh_.point(mesh_.vertex_handle(e.v1));
-  const Eigen::Vector3d d = Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
+  const auto p0 = mesh_.point(mesh_.vertex_handle(e.v0)),
+             p1 = mesh_.point(mesh_.vertex_handle(e.v1));
+  const Eigen::Vector3d d =
+      Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
   EXPECT_NEAR(curl[3], std::fabs(shift.dot(d)) / field.MeanLength(), 1e-12);
   const CurlStats stats = SummarizeCurl(geometry_, curl, {});
   EXPECT_GE(stats.max, curl[3]);

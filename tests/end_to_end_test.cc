@@ -1,12 +1,12 @@
 // Runs the ipvf binary as a user would and checks its outputs.
+#include <gtest/gtest.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_meshes.h"
 
@@ -37,9 +37,9 @@ TEST(EndToEndTest, BundledSampleReachesTheAcceptanceFigures) {
   const std::string src = IPVF_SOURCE_DIR;
   std::string log;
   ASSERT_EQ(RunIpvf("--mesh=" + src + "/data/inspired_mesh.obj --constraints=" + src +
-                    "/data/inspired_mesh.constraints --flagfile=" + src +
-                    "/configs/paper.flags --quiet --output_dir=" + out,
-                &log),
+                        "/data/inspired_mesh.constraints --flagfile=" + src +
+                        "/configs/paper.flags --quiet --output_dir=" + out,
+                    &log),
             0)
       << log;
   for (const char* f : {"field.rawfield", "initial_field.rawfield", "report.json", "run.flags"})
@@ -71,7 +71,10 @@ TEST(EndToEndTest, BadInputGivesOneLineAndNoOutput) {
   EXPECT_EQ(RunIpvf("--mesh=/nonexistent.obj --output_dir=" + out, &log), 1);
   EXPECT_NE(log.find("/nonexistent.obj: no such file"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
-  EXPECT_EQ(RunIpvf("--mesh=" + std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.obj --w_barrier=-1 --output_dir=" + out, &log), 1);
+  EXPECT_EQ(RunIpvf("--mesh=" + std::string(IPVF_SOURCE_DIR) +
+                        "/data/inspired_mesh.obj --w_barrier=-1 --output_dir=" + out,
+                    &log),
+            1);
   EXPECT_NE(log.find("--w_barrier must be >= 0"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
 }
@@ -80,7 +83,8 @@ TEST(EndToEndTest, SharedMeshWithoutConstraints) {
   IPVF_REQUIRE_SHARED_MESH(mesh, "bumpy.off");
   const std::string out = testing::TempDir() + "/e2e_bumpy";
   std::string log;
-  ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --max_iterations=60 --quiet --output_dir=" + out, &log), 0) << log;
+  ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --max_iterations=60 --quiet --output_dir=" + out, &log), 0)
+      << log;
   const auto report = ReadJson(out + "/report.json");
   EXPECT_EQ(report["initial_field"]["source"].get<std::string>(), "cross field");
   EXPECT_EQ(report["result"]["diagnostics"]["reversed_faces"].get<int>(), 0);

@@ -1,9 +1,9 @@
 #include "field/field_io.h"
 
+#include <gtest/gtest.h>
+
 #include <fstream>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "test_meshes.h"
 

@@ -1,9 +1,9 @@
 #include "field/initial_field.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "cost_functions/smoothness_term.h"
 #include "test_meshes.h"
@@ -43,7 +43,8 @@ TEST(InitialFieldTest, NoConstraintsGivesUnitCrossFieldParallelOnAFlatPatch) {
   InitialFieldInfo info;
   std::string error;
   ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &none, &field,
-                                  &info, &error)) << error;
+                                  &info, &error))
+      << error;
   EXPECT_EQ(info.cross_field_components, 1);
   EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
   for (int f = 0; f < field.num_faces(); ++f) {
@@ -61,7 +62,8 @@ TEST(InitialFieldTest, CrossFieldIsSmootherThanPerturbedOnesOnACurvedTorus) {
   InitialFieldInfo info;
   std::string error;
   ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &none, &field,
-                                  &info, &error)) << error;
+                                  &info, &error))
+      << error;
   const double e0 = SmoothnessEnergy(fx.geometry, field);
   // The eigenvector minimizes the Rayleigh quotient: perturbations with the same mean length
   // cannot have lower energy per squared length.
@@ -78,7 +80,8 @@ TEST(InitialFieldTest, CrossFieldIsSmootherThanPerturbedOnesOnACurvedTorus) {
 }
 
 TEST(InitialFieldTest, ConstraintsAreMetExactly) {
-  Fixture fx(test::MakeGridMesh(6, 6, [](double x, double y) { return 0.3 * std::sin(3 * x) * y; }));
+  Fixture fx(
+      test::MakeGridMesh(6, 6, [](double x, double y) { return 0.3 * std::sin(3 * x) * y; }));
   std::vector<FaceConstraint> c(3);
   c[0] = {0, true, Complex(1.0, 0.2), Complex(-0.1, 0.8)};
   c[1] = {40, false, Complex(0.5, 0.7), Complex()};
@@ -88,7 +91,8 @@ TEST(InitialFieldTest, ConstraintsAreMetExactly) {
   InitialFieldInfo info;
   std::string error;
   ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &scaled, &field,
-                                  &info, &error)) << error;
+                                  &info, &error))
+      << error;
   EXPECT_EQ(info.constrained_components, 1);
   EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
   const double s = std::abs(scaled[0].alpha) / std::abs(c[0].alpha);  // one common factor
@@ -115,16 +119,17 @@ TEST(InitialFieldTest, InterpolatesTheCoefficientsHarmonically) {
   FrameField field;
   InitialFieldInfo info;
   std::string error;
-  ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &c, &field,
-                                  &info, &error)) << error;
+  ASSERT_TRUE(
+      ComputeInitialField(fx.geometry, fx.components, fx.num_components, &c, &field, &info, &error))
+      << error;
   EXPECT_LT(SmoothnessEnergy(fx.geometry, field), 1e-12);
 }
 
 TEST(InitialFieldTest, RepairOrientationFlipsAndNudges) {
   FrameField field(3);
-  field.set(0, Complex(1, 0), Complex(0, -1));  // reversed: flip beta
-  field.set(1, Complex(1, 0), Complex(2, 0));   // parallel: nudge
-  field.set(2, Complex(1, 0), Complex(0.2, 1)); // fine
+  field.set(0, Complex(1, 0), Complex(0, -1));   // reversed: flip beta
+  field.set(1, Complex(1, 0), Complex(2, 0));    // parallel: nudge
+  field.set(2, Complex(1, 0), Complex(0.2, 1));  // fine
   EXPECT_EQ(RepairOrientation(&field), 1);
   for (int f = 0; f < 3; ++f) EXPECT_GT(field.orientation(f), 0.0);
   EXPECT_NEAR(std::abs(field.beta(0) - Complex(0, 1)), 0.0, 1e-15);

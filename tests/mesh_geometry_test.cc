@@ -1,9 +1,9 @@
 #include "mesh/mesh_geometry.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
-
-#include <gtest/gtest.h>
 
 #include "test_meshes.h"
 
@@ -31,7 +31,8 @@ TEST(MeshGeometryTest, FramesAreOrthonormalAndTransportIsUnit) {
     EXPECT_NEAR(std::abs(e.constants.e_f * e.constants.t_fg - e.constants.e_g), 0.0, 1e-12);
     // e_f is the 3-D edge direction in f's frame.
     const auto p0 = mesh.point(mesh.vertex_handle(e.v0)), p1 = mesh.point(mesh.vertex_handle(e.v1));
-    const Eigen::Vector3d d = Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
+    const Eigen::Vector3d d =
+        Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
     EXPECT_NEAR((g.ToWorld(e.f, e.constants.e_f) - d).norm(), 0.0, 1e-12);
     EXPECT_NEAR((g.ToWorld(e.g, e.constants.e_g) - d).norm(), 0.0, 1e-12);
   }

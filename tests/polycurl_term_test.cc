@@ -4,6 +4,8 @@
 // all eight matchings of the frame, and is even in each vector).
 #include "cost_functions/polycurl_term.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,8 +15,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "ceres/gradient_checker.h"
 #include "field/frame_field.h"
@@ -72,8 +72,8 @@ Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const
 
 // Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
 // (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
-                            double tolerance, double jacobian_floor = 1e-12) {
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
+                            double jacobian_floor = 1e-12) {
   ASSERT_EQ(expected.ok, actual.ok);
   if (!expected.ok) return;  // nothing is defined where Evaluate fails
   ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
@@ -157,7 +157,9 @@ std::vector<EdgePoint> TargetedPoints() {
   std::mt19937 rng(7);
   std::vector<EdgePoint> points;
   const auto add = [&](const std::string& name, const EdgeConstants& edge, const Face& z_f,
-                       const Face& z_g) { points.push_back({name, edge, z_f, z_g}); };
+                       const Face& z_g) {
+    points.push_back({name, edge, z_f, z_g});
+  };
   EdgeConstants edge = RandomEdge(&rng);
   const Complex i(0.0, 1.0);
   // alpha_f perpendicular to the edge: x_f = 0.
@@ -174,8 +176,7 @@ std::vector<EdgePoint> TargetedPoints() {
     add("alpha == beta on f", edge, MakeFace(a_f, a_f), RandomFace(&rng));
   }
   add("zero field on g", RandomEdge(&rng), RandomFace(&rng), Face{0.0, 0.0, 0.0, 0.0});
-  add("axis-aligned edges e_f = 1, e_g = i", MakeEdge(1.0, i), RandomFace(&rng),
-      RandomFace(&rng));
+  add("axis-aligned edges e_f = 1, e_g = i", MakeEdge(1.0, i), RandomFace(&rng), RandomFace(&rng));
   add("axis-aligned edges e_f = -i, e_g = -1", MakeEdge(-i, -1.0), RandomFace(&rng),
       RandomFace(&rng));
   add("small magnitudes (1e-3)", RandomEdge(&rng), RandomFace(&rng, 1e-3), RandomFace(&rng, 1e-3));
@@ -187,8 +188,7 @@ std::vector<EdgePoint> TargetedPoints() {
     edge = RandomEdge(&rng);
     const Face z_f = RandomFace(&rng);
     const double x = Project(Alpha(z_f), edge.e_f), y = Project(Beta(z_f), edge.e_f);
-    add("curl-free pair", edge, z_f,
-        MakeFace((x + 0.8 * i) * edge.e_g, (y - 1.4 * i) * edge.e_g));
+    add("curl-free pair", edge, z_f, MakeFace((x + 0.8 * i) * edge.e_g, (y - 1.4 * i) * edge.e_g));
   }
   return points;
 }
@@ -292,7 +292,9 @@ std::vector<Matching> AllMatchings() {
   };
 }
 
-double SmoothU(const Eigen::Vector3d& p) { return std::sin(2.0 * p.x()) + p.y() * p.z() + 0.5 * p.z(); }
+double SmoothU(const Eigen::Vector3d& p) {
+  return std::sin(2.0 * p.x()) + p.y() * p.z() + 0.5 * p.z();
+}
 double SmoothV(const Eigen::Vector3d& p) {
   return std::cos(1.5 * p.y() + 0.3 * p.x()) + p.x() * p.x() - p.z();
 }
@@ -304,9 +306,10 @@ struct NamedMesh {
 
 std::vector<NamedMesh> CurvedMeshes() {
   std::vector<NamedMesh> meshes;
-  meshes.push_back({"grid z = 0.3 sin(3x) cos(2y)",
-                    test::MakeGridMesh(
-                        8, 8, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); })});
+  meshes.push_back(
+      {"grid z = 0.3 sin(3x) cos(2y)", test::MakeGridMesh(8, 8, [](double x, double y) {
+         return 0.3 * std::sin(3 * x) * std::cos(2 * y);
+       })});
   meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
   return meshes;
 }
@@ -342,8 +345,7 @@ TEST(PolyCurlTermTest, VanishesForGradientsOfPiecewiseLinearFunctionsOnCurvedMes
             << "edge " << e.edge_index << ", matching " << matching.name;
       }
       // Control: the field rotated by 90 degrees on g only is not curl-free.
-      const Face z_g_rotated =
-          MakeFace(Complex(0, 1) * Alpha(z_g), Complex(0, 1) * Beta(z_g));
+      const Face z_g_rotated = MakeFace(Complex(0, 1) * Alpha(z_g), Complex(0, 1) * Beta(z_g));
       max_rotated = std::max(max_rotated, std::abs(PolyCurlAt(e.constants, z_f, z_g_rotated, 1)) /
                                               (kScale2 * m_edge * m_edge));
     }

@@ -5,6 +5,8 @@
 // item 1).
 #include "cost_functions/polyquotient_term.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,8 +16,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "ceres/gradient_checker.h"
 #include "cost_functions/polycurl_term.h"
@@ -29,7 +29,7 @@ namespace {
 using Complex = std::complex<double>;
 using Face = std::array<double, kFaceBlockSize>;
 
-constexpr double kScale = 3.0;  // sqrt(w_q) for some w_q; != 1 so that a lost scale shows
+constexpr double kScale = 3.0;        // sqrt(w_q) for some w_q; != 1 so that a lost scale shows
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
@@ -71,8 +71,8 @@ Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const
 
 // Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
 // (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
-                            double tolerance, double jacobian_floor = 1e-12) {
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
+                            double jacobian_floor = 1e-12) {
   ASSERT_EQ(expected.ok, actual.ok);
   if (!expected.ok) return;  // nothing is defined where Evaluate fails
   ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
@@ -156,7 +156,9 @@ std::vector<EdgePoint> TargetedPoints() {
   std::mt19937 rng(7);
   std::vector<EdgePoint> points;
   const auto add = [&](const std::string& name, const EdgeConstants& edge, const Face& z_f,
-                       const Face& z_g) { points.push_back({name, edge, z_f, z_g}); };
+                       const Face& z_g) {
+    points.push_back({name, edge, z_f, z_g});
+  };
   EdgeConstants edge = RandomEdge(&rng);
   const Complex i(0.0, 1.0);
   // alpha_f perpendicular to the edge: x_f = 0.
@@ -173,8 +175,7 @@ std::vector<EdgePoint> TargetedPoints() {
     add("alpha == beta on f", edge, MakeFace(a_f, a_f), RandomFace(&rng));
   }
   add("zero field on g", RandomEdge(&rng), RandomFace(&rng), Face{0.0, 0.0, 0.0, 0.0});
-  add("axis-aligned edges e_f = 1, e_g = i", MakeEdge(1.0, i), RandomFace(&rng),
-      RandomFace(&rng));
+  add("axis-aligned edges e_f = 1, e_g = i", MakeEdge(1.0, i), RandomFace(&rng), RandomFace(&rng));
   add("axis-aligned edges e_f = -i, e_g = -1", MakeEdge(-i, -1.0), RandomFace(&rng),
       RandomFace(&rng));
   add("small magnitudes (1e-3)", RandomEdge(&rng), RandomFace(&rng, 1e-3), RandomFace(&rng, 1e-3));
@@ -186,8 +187,7 @@ std::vector<EdgePoint> TargetedPoints() {
     edge = RandomEdge(&rng);
     const Face z_f = RandomFace(&rng);
     const double x = Project(Alpha(z_f), edge.e_f), y = Project(Beta(z_f), edge.e_f);
-    add("curl-free pair", edge, z_f,
-        MakeFace((x + 0.8 * i) * edge.e_g, (y - 1.4 * i) * edge.e_g));
+    add("curl-free pair", edge, z_f, MakeFace((x + 0.8 * i) * edge.e_g, (y - 1.4 * i) * edge.e_g));
   }
   return points;
 }
@@ -368,8 +368,8 @@ TEST(PolyQuotientTermTest, PrintedPlusSignWouldPenalizeValidCyclicShift) {
     const EdgeConstants edge = RandomEdge(&rng);
     const Face z_f = RandomFace(&rng);
     const double x = Project(Alpha(z_f), edge.e_f), y = Project(Beta(z_f), edge.e_f);
-    const Face z_g = MakeFace((x + 0.5 * Complex(0, 1)) * edge.e_g,
-                              (y - 1.5 * Complex(0, 1)) * edge.e_g);
+    const Face z_g =
+        MakeFace((x + 0.5 * Complex(0, 1)) * edge.e_g, (y - 1.5 * Complex(0, 1)) * edge.e_g);
     const Face shifted = MakeFace(Beta(z_g), -Alpha(z_g));
     const Projections p = ProjectAll(edge, z_f, shifted);
     EXPECT_LT(std::abs(PolyQuotientAt(edge, z_f, shifted)), kScale * 1e-12 * 256.0);
@@ -394,10 +394,10 @@ struct NamedMesh {
 
 std::vector<NamedMesh> CurvedMeshes() {
   std::vector<NamedMesh> meshes;
-  meshes.push_back({"grid z = 0.3 sin(3x) cos(2y)",
-                    test::MakeGridMesh(8, 8, [](double x, double y) {
-                      return 0.3 * std::sin(3 * x) * std::cos(2 * y);
-                    })});
+  meshes.push_back(
+      {"grid z = 0.3 sin(3x) cos(2y)", test::MakeGridMesh(8, 8, [](double x, double y) {
+         return 0.3 * std::sin(3 * x) * std::cos(2 * y);
+       })});
   meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
   return meshes;
 }
@@ -432,8 +432,8 @@ TEST(PolyQuotientTermTest, GradientsOfPiecewiseLinearFunctionsOnCurvedMeshes) {
       EXPECT_LT(std::abs(PolyQuotientAt(e.constants, z_f, shifted)), tolerance) << where;
       const Projections p = ProjectAll(e.constants, z_f, shifted);
       const double plus = PrintedPlusQuotient(p.x_f, p.y_f, p.x_g, p.y_g);
-      EXPECT_NEAR(plus, -2.0 * kScale * (p.x_f * p.x_f + p.y_f * p.y_f) * p.x_f * p.y_f,
-                  tolerance) << where;
+      EXPECT_NEAR(plus, -2.0 * kScale * (p.x_f * p.x_f + p.y_f * p.y_f) * p.x_f * p.y_f, tolerance)
+          << where;
       if (std::abs(plus) > 1e3 * tolerance) ++plus_penalized;
 
       const Face swapped = MakeFace(Beta(z_g), Alpha(z_g));  // reverses the order

@@ -4,6 +4,8 @@
 // C0 and C2 are symmetric in {alpha, beta, -alpha, -beta}; C0 is transported by t^4, C2 by t^2).
 #include "cost_functions/smoothness_term.h"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -13,8 +15,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "ceres/gradient_checker.h"
 #include "mesh/mesh_geometry.h"
@@ -26,7 +26,7 @@ namespace {
 using Complex = std::complex<double>;
 using Face = std::array<double, kFaceBlockSize>;
 
-constexpr double kScale = 1.7;  // sqrt(w_s) for some w_s; != 1 so that a lost scale shows
+constexpr double kScale = 1.7;        // sqrt(w_s) for some w_s; != 1 so that a lost scale shows
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
@@ -68,8 +68,8 @@ Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const
 
 // Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
 // (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual,
-                            double tolerance, double jacobian_floor = 1e-12) {
+void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
+                            double jacobian_floor = 1e-12) {
   ASSERT_EQ(expected.ok, actual.ok);
   if (!expected.ok) return;  // nothing is defined where Evaluate fails
   ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
@@ -155,7 +155,9 @@ std::vector<EdgePoint> TargetedPoints() {
   std::mt19937 rng(7);
   std::vector<EdgePoint> points;
   const auto add = [&](const std::string& name, const EdgeConstants& edge, const Face& z_f,
-                       const Face& z_g) { points.push_back({name, edge, z_f, z_g}); };
+                       const Face& z_g) {
+    points.push_back({name, edge, z_f, z_g});
+  };
   const Complex i(0.0, 1.0);
   add("t = 1", MakeEdge(1.0, 1.0), RandomFace(&rng), RandomFace(&rng));
   add("t = i", MakeEdge(1.0, i), RandomFace(&rng), RandomFace(&rng));
@@ -311,7 +313,8 @@ TEST(SmoothnessTermTest, VanishesForParallelTransportedFrameUnderAnyRelabeling) 
     }
     // Control: transporting by conj(t) instead is penalized unless t is real.
     if (std::abs(edge.t_fg.imag()) > 0.1) {
-      const std::array<double, 4> wrong = SmoothnessAt(edge, z_f, Transport(z_f, std::conj(edge.t_fg)));
+      const std::array<double, 4> wrong =
+          SmoothnessAt(edge, z_f, Transport(z_f, std::conj(edge.t_fg)));
       EXPECT_GT(MaxAbs(wrong), 1e-3 * kScale * m * m) << "point " << k;
     }
   }
@@ -321,7 +324,8 @@ TEST(SmoothnessTermTest, VanishesForParallelTransportedFrameUnderAnyRelabeling) 
 TEST(SmoothnessTermTest, VanishesForParallelTransportAcrossCurvedMeshEdges) {
   std::mt19937 rng(16);
   const TriMesh meshes[] = {
-      test::MakeGridMesh(8, 8, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); }),
+      test::MakeGridMesh(
+          8, 8, [](double x, double y) { return 0.3 * std::sin(3 * x) * std::cos(2 * y); }),
       test::MakeTorusMesh(1.0, 0.4, 16, 10)};
   for (const TriMesh& mesh : meshes) {
     MeshGeometry geometry;

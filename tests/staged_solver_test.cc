@@ -1,9 +1,9 @@
 #include "solve/staged_solver.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <random>
-
-#include <gtest/gtest.h>
 
 #include "field/curl_measure.h"
 #include "field/initial_field.h"

@@ -35,9 +35,9 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {
       const double a = 2 * M_PI * i / nu, b = 2 * M_PI * j / nv;
-      v[i * nv + j] = mesh.add_vertex(TriMesh::Point((R + r * std::cos(b)) * std::cos(a),
-                                                     (R + r * std::cos(b)) * std::sin(a),
-                                                     r * std::sin(b)));
+      v[i * nv + j] =
+          mesh.add_vertex(TriMesh::Point((R + r * std::cos(b)) * std::cos(a),
+                                         (R + r * std::cos(b)) * std::sin(a), r * std::sin(b)));
     }
   for (int i = 0; i < nu; ++i)
     for (int j = 0; j < nv; ++j) {

@@ -3,11 +3,11 @@
 #ifndef IPVF_TESTS_TEST_MESHES_H_
 #define IPVF_TESTS_TEST_MESHES_H_
 
-#include <functional>
-#include <string>
+#include <gtest/gtest.h>
 
 #include <Eigen/Core>
-#include <gtest/gtest.h>
+#include <functional>
+#include <string>
 
 #include "field/frame_field.h"
 #include "mesh/mesh_geometry.h"
@@ -32,8 +32,8 @@ std::string SharedMesh(const std::string& name);
 }  // namespace ipvf::test
 
 // Skips the current test when the shared mesh is absent.
-#define IPVF_REQUIRE_SHARED_MESH(var, name)                                  \
-  const std::string var = ::ipvf::test::SharedMesh(name);                    \
+#define IPVF_REQUIRE_SHARED_MESH(var, name)               \
+  const std::string var = ::ipvf::test::SharedMesh(name); \
   if (var.empty()) GTEST_SKIP() << "../shared/meshes/" << name << " absent"
 
 #endif  // IPVF_TESTS_TEST_MESHES_H_

@@ -5,7 +5,8 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config git
+  clang-format           # tools/check_format.sh (a test)
   libeigen3-dev          # Eigen 3.4
   libceres-dev           # Ceres Solver 2.1 (pulls SuiteSparse/CHOLMOD)
   libsuitesparse-dev     # CHOLMOD for the initial field and integration

@@ -4,14 +4,14 @@
 // Writes D/initial_field.rawfield, D/field.rawfield, D/report.json, D/run.flags.
 // Exit codes: 0 done; 1 bad input or flags (nothing written); 2 numerical failure (the best
 // field so far is written and report.json says so).
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
-
-#include <gflags/gflags.h>
-#include <glog/logging.h>
 
 #include "field/field_io.h"
 #include "pipeline/field_pipeline.h"
@@ -30,7 +30,8 @@ DEFINE_string(constraints_dmat, "",
               "libigl DMAT pair 'B.dmat,BC.dmat': #b x 1 face ids and #b x 6 vectors.");
 DEFINE_int32(constraints_dmat_level, 2,
              "2: a DMAT row constrains both vectors; 1: only the first (libigl tutorial 510).");
-DEFINE_string(init_field, "", "Directional .rawfield to start from instead of the computed initial field.");
+DEFINE_string(init_field, "",
+              "Directional .rawfield to start from instead of the computed initial field.");
 DEFINE_string(init_field_convention, "gradient",
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");
@@ -44,8 +45,9 @@ DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
 DEFINE_double(barrier_s, 0.5, "s, where the barrier starts to act (Eq. 22).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
-DEFINE_double(w_regularization_unconstrained, 1e-3,
-              "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-3).");
+DEFINE_double(
+    w_regularization_unconstrained, 1e-3,
+    "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-3).");
 
 // ---- Schedule ----
 DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
@@ -56,7 +58,8 @@ DEFINE_int32(max_iterations, 100, "Accepted steps in total.");
 DEFINE_string(minimizer, "dogleg", "Trust-region strategy: dogleg or levenberg_marquardt.");
 DEFINE_string(linear_solver, "sparse_normal_cholesky",
               "sparse_normal_cholesky, cgnr, dense_qr or dense_normal_cholesky (tiny meshes).");
-DEFINE_string(sparse_linear_algebra_library, "suite_sparse", "suite_sparse, eigen_sparse or cx_sparse.");
+DEFINE_string(sparse_linear_algebra_library, "suite_sparse",
+              "suite_sparse, eigen_sparse or cx_sparse.");
 DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
 DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
 DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
@@ -116,7 +119,8 @@ int main(int argc, char** argv) {
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
-  if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "' (flags are --name=value)");
+  if (argc > 1)
+    return Fail(std::string("unexpected argument '") + argv[1] + "' (flags are --name=value)");
 
   if (FLAGS_mesh.empty()) return Fail("--mesh is required");
   if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
@@ -138,7 +142,8 @@ int main(int argc, char** argv) {
   if (!FLAGS_constraints_dmat.empty()) {
     const size_t comma = FLAGS_constraints_dmat.find(',');
     if (comma == std::string::npos || comma == 0 || comma + 1 == FLAGS_constraints_dmat.size())
-      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' (got '" + FLAGS_constraints_dmat + "')");
+      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' (got '" + FLAGS_constraints_dmat +
+                  "')");
     inputs.constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
     inputs.constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
   }
@@ -152,7 +157,8 @@ int main(int argc, char** argv) {
 
   std::error_code ec;
   std::filesystem::create_directories(FLAGS_output_dir, ec);
-  if (ec) return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
+  if (ec)
+    return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string dir = FLAGS_output_dir + "/";
   if (!ipvf::WriteFileAtomically(dir + "initial_field.rawfield",
                                  ipvf::FormatRawField(state.initial_field, state.geometry), &error))
@@ -162,10 +168,11 @@ int main(int argc, char** argv) {
     if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
   };
   if (!FLAGS_quiet)
-    std::printf("ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
-                FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
-                state.initial_source.c_str(), state.initial_info.seconds,
-                state.initial_diagnostics.curl.max);
+    std::printf(
+        "ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
+        FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
+        state.initial_source.c_str(), state.initial_info.seconds,
+        state.initial_diagnostics.curl.max);
   ipvf::SolveField(options, &state, progress);
 
   const double seconds =
@@ -174,7 +181,8 @@ int main(int argc, char** argv) {
   std::string run_flags;
   for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
   const ipvf::FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
-  if (!ipvf::WriteFileAtomically(dir + "field.rawfield", ipvf::FormatRawField(result, state.geometry), &error) ||
+  if (!ipvf::WriteFileAtomically(dir + "field.rawfield",
+                                 ipvf::FormatRawField(result, state.geometry), &error) ||
       !ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) ||
       !ipvf::WriteFileAtomically(dir + "report.json",
                                  ipvf::BuildReportJson(inputs, state, flags, seconds), &error))
@@ -182,14 +190,15 @@ int main(int argc, char** argv) {
 
   const ipvf::FieldDiagnostics& d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
-  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n",
-              state.solve.ok ? "done" : "FAILED", state.solve.total_accepted_steps, seconds,
-              state.solve.termination.c_str());
+  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n", state.solve.ok ? "done" : "FAILED",
+              state.solve.total_accepted_steps, seconds, state.solve.termination.c_str());
   std::printf("ipvf: max curl %.2e -> %.2e (%.0fx lower), reversed frames %d\n",
               state.initial_diagnostics.curl.max, d.curl.max,
-              d.curl.max > 0 ? state.initial_diagnostics.curl.max / d.curl.max : 0.0, d.reversed_faces);
-  std::printf("ipvf: results in %s (field.rawfield, initial_field.rawfield, report.json, run.flags)\n",
-              std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str());
+              d.curl.max > 0 ? state.initial_diagnostics.curl.max / d.curl.max : 0.0,
+              d.reversed_faces);
+  std::printf(
+      "ipvf: results in %s (field.rawfield, initial_field.rawfield, report.json, run.flags)\n",
+      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str());
   if (!state.solve.ok) {
     std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;

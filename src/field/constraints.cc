@@ -39,7 +39,8 @@ bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* o
     for (std::string t; ls >> t;) tokens.push_back(t);
     if (tokens.empty()) continue;
     if (tokens.size() != 4 && tokens.size() != 7) {
-      *error = At(path, line_number) + ": expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
+      *error = At(path, line_number) +
+               ": expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
                std::to_string(tokens.size()) + " columns";
       return false;
     }
@@ -55,7 +56,8 @@ bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* o
       }
     }
     if (values[0] != std::floor(values[0]) || values[0] < 0 || values[0] > 2e9) {
-      *error = At(path, line_number) + ": face id '" + tokens[0] + "' is not a non-negative integer";
+      *error =
+          At(path, line_number) + ": face id '" + tokens[0] + "' is not a non-negative integer";
       return false;
     }
     RawConstraint c;
@@ -117,8 +119,8 @@ bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometr
       return false;
     }
     if (seen[c.face]) {
-      *error = where + ": face " + std::to_string(c.face) + " is constrained twice (first at line " +
-               std::to_string(seen[c.face]) + ")";
+      *error = where + ": face " + std::to_string(c.face) +
+               " is constrained twice (first at line " + std::to_string(seen[c.face]) + ")";
       return false;
     }
     seen[c.face] = c.line;
@@ -150,7 +152,8 @@ bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometr
     if (c.full) {
       double orientation = std::imag(local[1] * std::conj(local[0]));
       if (std::fabs(orientation) < 1e-6 * std::abs(local[0]) * std::abs(local[1])) {
-        *error = where + ": face " + std::to_string(c.face) + ": constraint vectors a and b are parallel";
+        *error = where + ": face " + std::to_string(c.face) +
+                 ": constraint vectors a and b are parallel";
         return false;
       }
       // Keep the geometric order of Eq. 15: {a, b, -a, -b} counter-clockwise.

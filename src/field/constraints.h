@@ -14,11 +14,10 @@
 #ifndef IPVF_FIELD_CONSTRAINTS_H_
 #define IPVF_FIELD_CONSTRAINTS_H_
 
+#include <Eigen/Core>
 #include <complex>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "mesh/mesh_geometry.h"
 

@@ -14,7 +14,8 @@ std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry&
     const InteriorEdge& edge = geometry.interior_edges[i];
     const auto p0 = mesh.point(mesh.vertex_handle(edge.v0));
     const auto p1 = mesh.point(mesh.vertex_handle(edge.v1));
-    const Eigen::Vector3d e = Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
+    const Eigen::Vector3d e =
+        Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
     const Eigen::Vector3d af = geometry.ToWorld(edge.f, field.alpha(edge.f));
     const Eigen::Vector3d bf = geometry.ToWorld(edge.f, field.beta(edge.f));
     const Eigen::Vector3d ag = geometry.ToWorld(edge.g, field.alpha(edge.g));

@@ -218,8 +218,8 @@ bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* err
     in.read(reinterpret_cast<char*>(matrix->data()),
             static_cast<std::streamsize>(sizeof(double) * rows * cols));
     if (in.gcount() != static_cast<std::streamsize>(sizeof(double) * rows * cols)) {
-      *error = path + ": binary DMAT ends early (expected " + std::to_string(rows * cols) +
-               " doubles)";
+      *error =
+          path + ": binary DMAT ends early (expected " + std::to_string(rows * cols) + " doubles)";
       return false;
     }
     if (!matrix->allFinite()) {

@@ -8,10 +8,9 @@
 #ifndef IPVF_FIELD_FIELD_IO_H_
 #define IPVF_FIELD_FIELD_IO_H_
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "field/frame_field.h"
 #include "mesh/mesh_geometry.h"
@@ -19,7 +18,7 @@
 namespace ipvf {
 
 struct RawField {
-  int n = 0;                                  // vectors per face
+  int n = 0;                                          // vectors per face
   std::vector<std::vector<Eigen::Vector3d>> vectors;  // #F by N
 };
 

@@ -1,11 +1,10 @@
 #include "field/initial_field.h"
 
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
 #include <chrono>
 #include <cmath>
 #include <complex>
-
-#include <Eigen/CholmodSupport>
-#include <Eigen/SparseCore>
 
 namespace ipvf {
 namespace {
@@ -162,10 +161,10 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
     for (const InteriorEdge& e : geometry.interior_edges) {
       if (!component_constrained[component_of_face[e.f]]) continue;
       const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
-      AddComplexTerm(maps[e.f], 0, t4, row, &triplets, &rhs);    // C0_f t^4
-      AddComplexTerm(maps[e.g], 0, -1.0, row, &triplets, &rhs);  // - C0_g
-      AddComplexTerm(maps[e.f], 2, t2, row + 2, &triplets, &rhs);   // C2_f t^2
-      AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs); // - C2_g
+      AddComplexTerm(maps[e.f], 0, t4, row, &triplets, &rhs);        // C0_f t^4
+      AddComplexTerm(maps[e.g], 0, -1.0, row, &triplets, &rhs);      // - C0_g
+      AddComplexTerm(maps[e.f], 2, t2, row + 2, &triplets, &rhs);    // C2_f t^2
+      AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs);  // - C2_g
       row += 4;
     }
     Eigen::VectorXd y = Eigen::VectorXd::Zero(num_unknowns);

@@ -31,9 +31,9 @@ namespace ipvf {
 
 struct InitialFieldInfo {
   int constrained_components = 0;
-  int cross_field_components = 0;   // solved by the Knöppel eigenvector
+  int cross_field_components = 0;  // solved by the Knöppel eigenvector
   int power_iterations = 0;
-  int nudged_faces = 0;             // degenerate roots replaced by a local cross
+  int nudged_faces = 0;  // degenerate roots replaced by a local cross
   double seconds = 0.0;
 };
 

@@ -3,11 +3,10 @@
 #ifndef IPVF_MESH_MESH_GEOMETRY_H_
 #define IPVF_MESH_MESH_GEOMETRY_H_
 
-#include <complex>
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <complex>
+#include <vector>
 
 #include "cost_functions/edge_constants.h"
 #include "mesh/tri_mesh.h"
@@ -15,7 +14,7 @@
 namespace ipvf {
 
 struct InteriorEdge {
-  int f = -1, g = -1;  // the two faces; f = face of the edge's halfedge 0
+  int f = -1, g = -1;    // the two faces; f = face of the edge's halfedge 0
   int v0 = -1, v1 = -1;  // endpoints, the edge direction v0 -> v1 (halfedge 0)
   int edge_index = -1;   // OpenMesh edge index
   EdgeConstants constants;

@@ -16,7 +16,8 @@ bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error) {
     return false;
   }
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
     *error = path + ": unknown mesh extension '" + ext + "' (expected .obj, .off, .ply or .stl)";
     return false;

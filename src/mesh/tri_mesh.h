@@ -2,10 +2,9 @@
 #ifndef IPVF_MESH_TRI_MESH_H_
 #define IPVF_MESH_TRI_MESH_H_
 
-#include <string>
-
 #include <OpenMesh/Core/IO/MeshIO.hh>  // must precede the mesh headers
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <string>
 
 namespace ipvf {
 

@@ -20,11 +20,11 @@ namespace ipvf {
 
 struct FieldInputs {
   std::string mesh_path;
-  std::string constraints_path;        // text format; empty = none
-  std::string constraints_b_path;      // DMAT pair; empty = none
+  std::string constraints_path;    // text format; empty = none
+  std::string constraints_b_path;  // DMAT pair; empty = none
   std::string constraints_bc_path;
-  int constraints_dmat_level = 2;      // 2 full frames, 1 first vector only
-  std::string init_field_path;         // .rawfield; empty = computed initial field
+  int constraints_dmat_level = 2;  // 2 full frames, 1 first vector only
+  std::string init_field_path;     // .rawfield; empty = computed initial field
   // "gradient": the file holds gradient vectors (as ipvf writes them); "isoline": it holds
   // iso-line directions like constraints, rotated by pi/2 on reading.
   std::string init_field_convention = "gradient";
@@ -46,7 +46,7 @@ struct FieldState {
   std::vector<bool> constrained;  // per face
   FrameField initial_field, field;
   InitialFieldInfo initial_info;
-  std::string initial_source;     // "constraints", "cross field", "file"
+  std::string initial_source;  // "constraints", "cross field", "file"
   FieldDiagnostics initial_diagnostics;
   std::vector<FieldDiagnostics> stage_diagnostics;
   SolveReport solve;

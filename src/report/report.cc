@@ -34,12 +34,13 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                             const std::map<std::string, std::string>& flags, double total_seconds) {
   json j;
   j["ipvf_version"] = "0.1.0";
-  j["inputs"] = {{"mesh", inputs.mesh_path},
-                 {"constraints", inputs.constraints_path},
-                 {"constraints_dmat", inputs.constraints_b_path.empty()
-                                          ? ""
-                                          : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
-                 {"init_field", inputs.init_field_path}};
+  j["inputs"] = {
+      {"mesh", inputs.mesh_path},
+      {"constraints", inputs.constraints_path},
+      {"constraints_dmat", inputs.constraints_b_path.empty()
+                               ? ""
+                               : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
+      {"init_field", inputs.init_field_path}};
   int full = 0;
   for (const FaceConstraint& c : state.constraints) full += c.full;
   j["mesh"] = {{"vertices", state.mesh.n_vertices()},
@@ -73,12 +74,13 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"jacobian_seconds", s.jacobian_seconds},
                {"residual_seconds", s.residual_seconds},
                {"linear_solver_seconds", s.linear_solver_seconds}};
-    if (i < state.stage_diagnostics.size()) js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
+    if (i < state.stage_diagnostics.size())
+      js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
     stages.push_back(js);
   }
   j["stages"] = stages;
-  const FieldDiagnostics final_d = state.stage_diagnostics.empty() ? state.initial_diagnostics
-                                                                   : state.stage_diagnostics.back();
+  const FieldDiagnostics final_d =
+      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
   double jac = 0, lin = 0, res = 0;
   for (const StageReport& s : state.solve.stages) {
     jac += s.jacobian_seconds;
@@ -86,20 +88,21 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
     res += s.residual_seconds;
   }
   const int steps = state.solve.total_accepted_steps;
-  j["result"] = {{"ok", state.solve.ok},
-                 {"error", state.solve.error},
-                 {"termination", state.solve.termination},
-                 {"iterations", steps},
-                 {"stages", state.solve.stages.size()},
-                 {"solve_seconds", state.solve.seconds},
-                 {"jacobian_seconds", jac},
-                 {"residual_seconds", res},
-                 {"linear_solver_seconds", lin},
-                 {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
-                 {"total_seconds", total_seconds},
-                 {"curl_max_reduction",
-                  final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
-                 {"diagnostics", Diagnostics(final_d)}};
+  j["result"] = {
+      {"ok", state.solve.ok},
+      {"error", state.solve.error},
+      {"termination", state.solve.termination},
+      {"iterations", steps},
+      {"stages", state.solve.stages.size()},
+      {"solve_seconds", state.solve.seconds},
+      {"jacobian_seconds", jac},
+      {"residual_seconds", res},
+      {"linear_solver_seconds", lin},
+      {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
+      {"total_seconds", total_seconds},
+      {"curl_max_reduction",
+       final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
+      {"diagnostics", Diagnostics(final_d)}};
   return j.dump(2) + "\n";
 }
 

@@ -12,12 +12,18 @@ namespace ipvf {
 
 const char* TermName(Term term) {
   switch (term) {
-    case Term::kSmoothness: return "smoothness";
-    case Term::kPolyCurl: return "polycurl";
-    case Term::kPolyQuotient: return "polyquotient";
-    case Term::kBarrier: return "barrier";
-    case Term::kConstraint: return "constraint";
-    case Term::kRegularization: return "regularization";
+    case Term::kSmoothness:
+      return "smoothness";
+    case Term::kPolyCurl:
+      return "polycurl";
+    case Term::kPolyQuotient:
+      return "polyquotient";
+    case Term::kBarrier:
+      return "barrier";
+    case Term::kConstraint:
+      return "constraint";
+    case Term::kRegularization:
+      return "regularization";
   }
   return "?";
 }
@@ -66,10 +72,11 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
 
   // Eq. 22 on every face. With w_b = 0 the barrier still rejects steps that reverse a frame.
   for (int f = 0; f < num_faces; ++f)
-    AddBlock(Term::kBarrier,
-             hand ? static_cast<ceres::CostFunction*>(new BarrierCost(options.barrier_s, barrier_scale))
-                  : BarrierFunctor::Create(options.barrier_s, barrier_scale),
-             nullptr, field->face(f));
+    AddBlock(
+        Term::kBarrier,
+        hand ? static_cast<ceres::CostFunction*>(new BarrierCost(options.barrier_s, barrier_scale))
+             : BarrierFunctor::Create(options.barrier_s, barrier_scale),
+        nullptr, field->face(f));
 
   // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only), free entries to z_prev.
   any_constraint_ = !constraints.empty();
@@ -100,8 +107,9 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
                     : ClosenessFunctor<2>::Create(target, 0, cn_scale),
                nullptr, z);
       AddBlock(Term::kRegularization,
-               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(anchor + 2, 2, r_scale))
-                    : ClosenessFunctor<2>::Create(anchor + 2, 2, r_scale),
+               hand
+                   ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(anchor + 2, 2, r_scale))
+                   : ClosenessFunctor<2>::Create(anchor + 2, 2, r_scale),
                nullptr, z);
     } else {
       AddBlock(Term::kRegularization,
@@ -112,8 +120,8 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   }
 }
 
-void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost, ceres::LossFunction* loss,
-                                      double* z0, double* z1) {
+void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost,
+                                      ceres::LossFunction* loss, double* z0, double* z1) {
   ceres::ResidualBlockId id = z1 == nullptr ? problem_->AddResidualBlock(cost, loss, z0)
                                             : problem_->AddResidualBlock(cost, loss, z0, z1);
   blocks_[static_cast<int>(term)].push_back(id);

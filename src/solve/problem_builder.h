@@ -17,7 +17,14 @@
 
 namespace ipvf {
 
-enum class Term { kSmoothness = 0, kPolyCurl, kPolyQuotient, kBarrier, kConstraint, kRegularization };
+enum class Term {
+  kSmoothness = 0,
+  kPolyCurl,
+  kPolyQuotient,
+  kBarrier,
+  kConstraint,
+  kRegularization
+};
 inline constexpr int kNumTerms = 6;
 const char* TermName(Term term);
 
@@ -37,7 +44,8 @@ struct TermEnergies {
 class IntegrableFieldProblem {
  public:
   // `field` is the variable (its 4-blocks are the parameter blocks) and must outlive this.
-  IntegrableFieldProblem(const MeshGeometry& geometry, const std::vector<FaceConstraint>& constraints,
+  IntegrableFieldProblem(const MeshGeometry& geometry,
+                         const std::vector<FaceConstraint>& constraints,
                          const SolverOptions& options, FrameField* field);
 
   ceres::Problem& problem() { return *problem_; }
@@ -58,8 +66,8 @@ class IntegrableFieldProblem {
   FrameField* field_;
   std::unique_ptr<ceres::Problem> problem_;
   std::unique_ptr<ceres::LossFunctionWrapper> smoothness_loss_;  // shared by all S blocks
-  std::vector<double> anchor_;  // z_prev, 4 per face
-  std::vector<double> target_;  // z_cn, 4 per face
+  std::vector<double> anchor_;                                   // z_prev, 4 per face
+  std::vector<double> target_;                                   // z_cn, 4 per face
   std::vector<ceres::ResidualBlockId> blocks_[kNumTerms];
   double w_s_ = 1.0;
   double w_r_ = 1.0;

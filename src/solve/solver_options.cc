@@ -56,8 +56,10 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (!ceres::StringToLinearSolverType(upper, &linear_type) ||
       (linear_type != ceres::SPARSE_NORMAL_CHOLESKY && linear_type != ceres::CGNR &&
        linear_type != ceres::DENSE_QR && linear_type != ceres::DENSE_NORMAL_CHOLESKY)) {
-    *error = "linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
-             "dense_normal_cholesky (got '" + linear_solver + "')";
+    *error =
+        "linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
+        "dense_normal_cholesky (got '" +
+        linear_solver + "')";
     return false;
   }
   ceres::SparseLinearAlgebraLibraryType sparse_type;
@@ -66,8 +68,10 @@ bool SolverOptions::IsValid(std::string* error) const {
   if (!ceres::StringToSparseLinearAlgebraLibraryType(upper, &sparse_type) ||
       (sparse_type != ceres::SUITE_SPARSE && sparse_type != ceres::EIGEN_SPARSE &&
        sparse_type != ceres::CX_SPARSE)) {
-    *error = "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse "
-             "(got '" + sparse_linear_algebra_library + "')";
+    *error =
+        "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse "
+        "(got '" +
+        sparse_linear_algebra_library + "')";
     return false;
   }
   return true;

@@ -9,13 +9,13 @@ namespace ipvf {
 
 struct SolverOptions {
   // ---- Energy weights (paper §5 "Parameters"; defaults are the paper's) ----
-  double w_smooth = 1.0;            // w_s, Eq. 18 (initial value; decays by stage)
-  double w_polycurl = 10.0;         // w_p, Eq. 19: Delta c0 weighted w_p^2, Delta c2 w_p
-  double w_polyquotient = 10.0;     // w_q, Eq. 21
-  double w_barrier = 0.001;         // w_b, Eq. 22
-  double barrier_s = 0.5;           // s, Eq. 22: where the barrier starts to act
-  double w_constraint = 10.0;       // w_cn, Eq. 23
-  double w_regularization = 1e-3;   // w_r, Eq. 23 (some face constrained)
+  double w_smooth = 1.0;           // w_s, Eq. 18 (initial value; decays by stage)
+  double w_polycurl = 10.0;        // w_p, Eq. 19: Delta c0 weighted w_p^2, Delta c2 w_p
+  double w_polyquotient = 10.0;    // w_q, Eq. 21
+  double w_barrier = 0.001;        // w_b, Eq. 22
+  double barrier_s = 0.5;          // s, Eq. 22: where the barrier starts to act
+  double w_constraint = 10.0;      // w_cn, Eq. 23
+  double w_regularization = 1e-3;  // w_r, Eq. 23 (some face constrained)
   // w_r when nothing is constrained. DEPARTURE FROM THE PAPER (§5: w_r = 1): measured on
   // fertility_tri (28k faces, no constraints, 100 iterations), w_r = 1 lowers the largest
   // order-preserving curl only 2x (0.56 -> 0.30), w_r = 1e-3 439x (0.70 -> 1.6e-3): with the
@@ -23,18 +23,18 @@ struct SolverOptions {
   double w_regularization_unconstrained = 1e-3;
 
   // ---- Schedule (paper §5 "smoothness dampening") ----
-  int iterations_per_stage = 5;     // accepted steps per Solve
-  double smoothness_decay = 0.5;    // w_s *= decay between stages (paper: halved)
-  int max_iterations = 100;         // accepted steps in total
+  int iterations_per_stage = 5;   // accepted steps per Solve
+  double smoothness_decay = 0.5;  // w_s *= decay between stages (paper: halved)
+  int max_iterations = 100;       // accepted steps in total
 
   // ---- Ceres ----
-  std::string minimizer = "dogleg";                  // dogleg | levenberg_marquardt
+  std::string minimizer = "dogleg";  // dogleg | levenberg_marquardt
   std::string linear_solver = "sparse_normal_cholesky";
   std::string sparse_linear_algebra_library = "suite_sparse";
-  double initial_trust_region_radius = 1e8;          // large: Gauss-Newton steps
-  int num_threads = 0;                               // 0 = all cores
-  bool hand_coded_jacobians = true;                  // false: autodiff (slower, same values)
-  double function_tolerance = 1e-10;                 // Ceres' relative cost-change test
+  double initial_trust_region_radius = 1e8;  // large: Gauss-Newton steps
+  int num_threads = 0;                       // 0 = all cores
+  bool hand_coded_jacobians = true;          // false: autodiff (slower, same values)
+  double function_tolerance = 1e-10;         // Ceres' relative cost-change test
 
   // Checks ranges and names; on failure writes one line naming the option and the range.
   bool IsValid(std::string* error) const;

@@ -34,15 +34,15 @@ struct StageReport {
   int stage = 0;
   double w_smooth = 0.0;
   int accepted_steps = 0;
-  int ceres_iterations = 0;        // including rejected steps
-  int total_accepted_steps = 0;    // over all stages so far
-  TermEnergies start, end;         // with this stage's weights
+  int ceres_iterations = 0;                                 // including rejected steps
+  int total_accepted_steps = 0;                             // over all stages so far
+  TermEnergies start, end;                                  // with this stage's weights
   double ceres_initial_cost = 0.0, ceres_final_cost = 0.0;  // Ceres' own 1/2 sum r^2
-  std::string ceres_termination;   // Ceres' message
+  std::string ceres_termination;                            // Ceres' message
   bool ended_by_callback = false;  // true: the stage's step budget; false: Ceres stopped
   double max_step_ratio = 0.0;     // largest accepted relative_decrease (rho) in the stage
   double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
-  double min_orientation = 0.0;    // min over faces of Im(beta conj(alpha)) at the stage's end
+  double min_orientation = 0.0;  // min over faces of Im(beta conj(alpha)) at the stage's end
 };
 
 struct SolveReport {
