@@ -73,7 +73,8 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"seconds", s.seconds},
                {"jacobian_seconds", s.jacobian_seconds},
                {"residual_seconds", s.residual_seconds},
-               {"linear_solver_seconds", s.linear_solver_seconds}};
+               {"linear_solver_seconds", s.linear_solver_seconds},
+               {"preprocessor_seconds", s.preprocessor_seconds}};
     if (i < state.stage_diagnostics.size())
       js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
     stages.push_back(js);
@@ -81,8 +82,9 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
   j["stages"] = stages;
   const FieldDiagnostics final_d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
-  double jac = 0, lin = 0, res = 0;
+  double jac = 0, lin = 0, res = 0, pre = 0;
   for (const StageReport& s : state.solve.stages) {
+    pre += s.preprocessor_seconds;
     jac += s.jacobian_seconds;
     lin += s.linear_solver_seconds;
     res += s.residual_seconds;
@@ -98,6 +100,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
       {"jacobian_seconds", jac},
       {"residual_seconds", res},
       {"linear_solver_seconds", lin},
+      {"preprocessor_seconds", pre},
       {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
       {"total_seconds", total_seconds},
       {"curl_max_reduction",

@@ -122,9 +122,12 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
 
 void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost,
                                       ceres::LossFunction* loss, double* z0, double* z1) {
-  ceres::ResidualBlockId id = z1 == nullptr ? problem_->AddResidualBlock(cost, loss, z0)
-                                            : problem_->AddResidualBlock(cost, loss, z0, z1);
-  blocks_[static_cast<int>(term)].push_back(id);
+  block_terms_.emplace_back(term, cost->num_residuals());
+  if (z1 == nullptr) {
+    problem_->AddResidualBlock(cost, loss, z0);
+  } else {
+    problem_->AddResidualBlock(cost, loss, z0, z1);
+  }
 }
 
 void IntegrableFieldProblem::SetSmoothnessWeight(double w_s) {
@@ -139,15 +142,17 @@ void IntegrableFieldProblem::ResetAnchorToCurrentField() {
 }
 
 bool IntegrableFieldProblem::EvaluateEnergies(TermEnergies* energies) {
-  for (int t = 0; t < kNumTerms; ++t) {
-    energies->energy[t] = 0.0;
-    if (blocks_[t].empty()) continue;
-    ceres::Problem::EvaluateOptions evaluate_options;
-    evaluate_options.residual_blocks = blocks_[t];
-    double cost = 0.0;
-    if (!problem_->Evaluate(evaluate_options, &cost, nullptr, nullptr, nullptr)) return false;
-    energies->energy[t] = 2.0 * cost;
-  }
+  // One evaluation of all residuals (loss functions applied, so the smoothness residuals carry
+  // sqrt(w_s)), split by term in insertion order.
+  std::vector<double> residuals;
+  double cost = 0.0;
+  if (!problem_->Evaluate(ceres::Problem::EvaluateOptions(), &cost, &residuals, nullptr, nullptr))
+    return false;
+  *energies = TermEnergies();
+  size_t k = 0;
+  for (const auto& [term, count] : block_terms_)
+    for (int i = 0; i < count; ++i, ++k)
+      energies->energy[static_cast<int>(term)] += residuals[k] * residuals[k];
   return true;
 }
 

@@ -68,7 +68,9 @@ class IntegrableFieldProblem {
   std::unique_ptr<ceres::LossFunctionWrapper> smoothness_loss_;  // shared by all S blocks
   std::vector<double> anchor_;                                   // z_prev, 4 per face
   std::vector<double> target_;                                   // z_cn, 4 per face
-  std::vector<ceres::ResidualBlockId> blocks_[kNumTerms];
+  // Term and residual count of every residual block, in insertion order (the order of
+  // Problem::Evaluate's residual vector).
+  std::vector<std::pair<Term, int>> block_terms_;
   double w_s_ = 1.0;
   double w_r_ = 1.0;
   bool any_constraint_ = false;

@@ -122,6 +122,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     s.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
     s.residual_seconds = summary.residual_evaluation_time_in_seconds;
     s.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+    s.preprocessor_seconds = summary.preprocessor_time_in_seconds;
     s.min_orientation = MinOrientation(*field);
     report.total_accepted_steps += s.accepted_steps;
     s.total_accepted_steps = report.total_accepted_steps;

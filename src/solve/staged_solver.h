@@ -42,7 +42,8 @@ struct StageReport {
   bool ended_by_callback = false;  // true: the stage's step budget; false: Ceres stopped
   double max_step_ratio = 0.0;     // largest accepted relative_decrease (rho) in the stage
   double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
-  double min_orientation = 0.0;  // min over faces of Im(beta conj(alpha)) at the stage's end
+  double preprocessor_seconds = 0.0;  // Ceres' per-Solve setup (program, symbolic analysis)
+  double min_orientation = 0.0;       // min over faces of Im(beta conj(alpha)) at the stage's end
 };
 
 struct SolveReport {
