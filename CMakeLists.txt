@@ -23,7 +23,8 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # Debian's libceres links ATLAS directly. Linking OpenBLAS first (and keeping it even though
 # nothing references it directly) makes CHOLMOD inside Ceres resolve its BLAS symbols to
-# OpenBLAS: measured 2.2x faster factorizations (issue 2). One interface target carries it.
+# OpenBLAS: 1.44x faster factorizations measured here (benchmarks/README.md). One interface
+# target carries it.
 add_library(ipvf_blas INTERFACE)
 target_link_libraries(ipvf_blas INTERFACE "-Wl,--no-as-needed" ${OPENBLAS_LIBRARY} "-Wl,--as-needed")
 

@@ -9,8 +9,8 @@ cd "$(dirname "$0")/.."
 iterations=10
 if [[ "${1:-}" =~ ^[0-9]+$ ]]; then iterations=$1; shift; fi
 out=$(mktemp -d)
-echo "| mesh | faces | iterations | s/iteration | Jacobian s/it | residual s/it | linear solve s/it | bare J^T J s | bare factorize s | bare solve s | s/iteration ÷ (J^T J + factorize + solve) |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| mesh | faces | iterations | s/iteration | Jacobian s/it | residual s/it | linear solve s/it | bare J^T J s | bare factorize s | bare solve s | s/iteration ÷ bare factorize | s/iteration ÷ (bare J^T J + factorize + solve) |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for mesh in "$@"; do
   name=$(basename "${mesh%.*}")
   ./build/ipvf --mesh="$mesh" --output_dir="$out/$name" --max_iterations="$iterations" --quiet >/dev/null
@@ -24,7 +24,7 @@ jtj, factor, solve = float(cells[5]), float(cells[7]), float(cells[8])
 per = res["solve_seconds"] / n
 print(f"| {sys.argv[3]} | {r['mesh']['faces']} | {n} | {per:.3f} | {res['jacobian_seconds']/n:.3f} | "
       f"{res['residual_seconds']/n:.3f} | {res['linear_solver_seconds']/n:.3f} | {jtj:.3f} | {factor:.3f} | "
-      f"{solve:.3f} | {per/(jtj+factor+solve):.2f} |")
+      f"{solve:.3f} | {per/factor:.2f} | {per/(jtj+factor+solve):.2f} |")
 PY
 done
 rm -rf "$out"
