@@ -56,6 +56,11 @@ add_library(ipvf_core STATIC
   src/solve/staged_solver.cc
   src/report/report.cc
   src/pipeline/field_pipeline.cc
+  src/integrate/matchings.cc
+  src/integrate/cut_graph.cc
+  src/integrate/seamless_integration.cc
+  src/integrate/param_measures.cc
+  src/integrate/param_io.cc
   src/util/atomic_file.cc
   src/util/blas_threads.cc
 )

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The core issue's acceptance runs: the bundled sample, inspired_mesh with the authors'
 # tutorial-510 DMAT constraints (both vectors, and the first only), fertility_tri without
-# constraints. Prints a markdown table from each run's report.json.
+# constraints, each for MAX_ITERATIONS with the stopping test off (this measures the field
+# solver). Prints a markdown table from each run's report.json.
 #   benchmarks/core_acceptance.sh [MAX_ITERATIONS]      (needs ./build and python3)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +11,7 @@ shared=${IPVF_SHARED_MESHES:-../shared/meshes}
 out=$(mktemp -d)
 run() {
   local name=$1; shift
-  ./build/ipvf --output_dir="$out/$name" --max_iterations="$iterations" --quiet "$@" >/dev/null || true
+  ./build/ipvf --output_dir="$out/$name" --max_iterations="$iterations" --stopping_test=false --quiet "$@" >/dev/null || true
   python3 - "$out/$name/report.json" "$name" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

@@ -17,6 +17,9 @@ add_executable(ipvf_tests
   initial_field_test.cc
   curl_measure_test.cc
   staged_solver_test.cc
+  matchings_test.cc
+  cut_graph_test.cc
+  seamless_integration_test.cc
   end_to_end_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -106,3 +106,35 @@ TEST(ConstraintsDmatTest, TutorialPairReadsAtBothLevels) {
 
 }  // namespace
 }  // namespace ipvf
+
+namespace ipvf {
+namespace {
+
+TEST(ConstraintsDmatTableTest, IdTableAndPerFaceFlags) {
+  const std::string path = testing::TempDir() + "/table.dmat";
+  // 2 rows x 7 columns, column-major: ids 3, 5; a = (1,0,0), (0,1,0); b = (0,1,0), (1,0,0).
+  std::ofstream(path) << "7 2\n3\n5\n1\n0\n0\n1\n0\n0\n0\n1\n1\n0\n0\n0\n";
+  std::vector<RawConstraint> raw;
+  std::string error;
+  ASSERT_TRUE(ReadConstraintsDmatTable(path, 100, 2, &raw, &error)) << error;
+  ASSERT_EQ(raw.size(), 2u);
+  EXPECT_EQ(raw[1].face, 5);
+  EXPECT_EQ(raw[1].a, Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(raw[1].b, Eigen::Vector3d(1, 0, 0));
+  EXPECT_TRUE(raw[0].full);
+  // The same matrix read against a 2-face mesh is not a flag table (ids are not 0/1).
+  ASSERT_TRUE(ReadConstraintsDmatTable(path, 2, 1, &raw, &error)) << error;
+  EXPECT_EQ(raw[0].face, 3);
+  EXPECT_FALSE(raw[0].full);
+}
+
+TEST(ConstraintsDmatTableTest, SharedPerFaceTable) {
+  IPVF_REQUIRE_SHARED_MESH(path, "inspired_mesh.dmat");
+  std::vector<RawConstraint> raw;
+  std::string error;
+  ASSERT_TRUE(ReadConstraintsDmatTable(path, 4288, 2, &raw, &error)) << error;
+  EXPECT_EQ(raw.size(), 84u);  // the faces flagged 1, as inspired_mesh_b.dmat lists
+}
+
+}  // namespace
+}  // namespace ipvf

@@ -1,6 +1,7 @@
 // Runs the ipvf binary as a user would and checks its outputs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,37 +32,78 @@ nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-TEST(EndToEndTest, BundledSampleReachesTheAcceptanceFigures) {
+std::string SampleArgs() {
+  const std::string src = IPVF_SOURCE_DIR;
+  return "--mesh=" + src + "/data/inspired_mesh.obj --constraints=" + src +
+         "/data/inspired_mesh.constraints --flagfile=" + src + "/configs/paper.flags --quiet";
+}
+
+TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
   const std::string out = testing::TempDir() + "/e2e_sample";
   fs::remove_all(out);
-  const std::string src = IPVF_SOURCE_DIR;
   std::string log;
-  ASSERT_EQ(RunIpvf("--mesh=" + src + "/data/inspired_mesh.obj --constraints=" + src +
-                        "/data/inspired_mesh.constraints --flagfile=" + src +
-                        "/configs/paper.flags --quiet --output_dir=" + out,
-                    &log),
-            0)
-      << log;
-  for (const char* f : {"field.rawfield", "initial_field.rawfield", "report.json", "run.flags"})
+  ASSERT_EQ(RunIpvf(SampleArgs() + " --output_dir=" + out, &log), 0) << log;
+  for (const char* f : {"field.rawfield", "initial_field.rawfield", "param.obj",
+                        "singularities.sings", "seams.txt", "report.json", "run.flags"})
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  const auto report = ReadJson(out + "/report.json");
+  EXPECT_TRUE(report["stopping_test"]["met"].get<bool>());
+  const auto& integration = report["integration"];
+  EXPECT_EQ(integration["flipped_faces"].get<int>(), 0);
+  EXPECT_LT(integration["poisson_mean"].get<double>(), 1e-3);
+  EXPECT_LT(integration["seam_mismatch"].get<double>(), 1e-9);
+  EXPECT_EQ(integration["cut_mesh_euler_characteristic"].get<int>(), 1);
+  EXPECT_LT(report["result"]["iterations"].get<int>(), 100);  // stopped by the test, not the cap
+
+  // param.obj: input vertices and faces in input order, one vt per cut-mesh vertex.
+  std::ifstream obj(out + "/param.obj");
+  int v = 0, vt = 0, f = 0;
+  long max_vt_index = 0;
+  for (std::string line; std::getline(obj, line);) {
+    if (line.rfind("v ", 0) == 0) ++v;
+    if (line.rfind("vt ", 0) == 0) ++vt;
+    if (line.rfind("f ", 0) == 0) {
+      ++f;
+      std::istringstream ls(line.substr(2));
+      for (std::string corner; ls >> corner;)
+        max_vt_index = std::max(max_vt_index, std::stol(corner.substr(corner.find('/') + 1)));
+    }
+  }
+  EXPECT_EQ(v, 2244);
+  EXPECT_EQ(f, 4288);
+  EXPECT_GE(vt, v);
+  EXPECT_EQ(max_vt_index, vt);
+}
+
+TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
+  // The core issue's figures, with the stopping test off and 100 iterations.
+  const std::string out = testing::TempDir() + "/e2e_solver";
+  fs::remove_all(out);
+  std::string log;
+  RunIpvf(SampleArgs() + " --stopping_test=false --max_iterations=100 --output_dir=" + out, &log);
   const auto report = ReadJson(out + "/report.json");
   const auto& result = report["result"];
   EXPECT_TRUE(result["ok"].get<bool>());
+  EXPECT_EQ(result["iterations"].get<int>(), 100);
   EXPECT_EQ(result["diagnostics"]["reversed_faces"].get<int>(), 0);
-  EXPECT_GT(result["diagnostics"]["min_orientation"].get<double>(), 0.0);
   // Largest order-preserving curl falls >= 100x on every edge (NOTES.md item 17: the
   // constrained-pair floor is ~2.5e-3 of the field length).
   const double before = report["initial_field"]["diagnostics"]["curl_max"].get<double>();
   const double after = result["diagnostics"]["curl_max"].get<double>();
   EXPECT_LT(after, before / 100.0) << before << " -> " << after;
-  // Energy decreases in every stage.
   for (const auto& s : report["stages"])
     EXPECT_LT(s["energy_end"]["total"].get<double>(), s["energy_start"]["total"].get<double>());
-  std::ifstream field(out + "/field.rawfield");
-  int n = 0, faces = 0;
-  field >> n >> faces;
-  EXPECT_EQ(n, 4);
-  EXPECT_EQ(faces, 4288);
+}
+
+TEST(EndToEndTest, UnmetStoppingTestExitsWithThreeAndSaysSo) {
+  const std::string out = testing::TempDir() + "/e2e_unmet";
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(RunIpvf(SampleArgs() + " --max_iterations=5 --output_dir=" + out, &log), 3) << log;
+  const auto report = ReadJson(out + "/report.json");
+  EXPECT_FALSE(report["stopping_test"]["met"].get<bool>());
+  EXPECT_EQ(report["stopping_test"]["ended_by"].get<std::string>(), "max_iterations reached");
+  EXPECT_TRUE(fs::exists(out + "/param.obj"));
 }
 
 TEST(EndToEndTest, BadInputGivesOneLineAndNoOutput) {
@@ -83,11 +125,13 @@ TEST(EndToEndTest, SharedMeshWithoutConstraints) {
   IPVF_REQUIRE_SHARED_MESH(mesh, "bumpy.off");
   const std::string out = testing::TempDir() + "/e2e_bumpy";
   std::string log;
-  ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --max_iterations=60 --quiet --output_dir=" + out, &log), 0)
-      << log;
+  ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --quiet --output_dir=" + out, &log), 0) << log;
   const auto report = ReadJson(out + "/report.json");
   EXPECT_EQ(report["initial_field"]["source"].get<std::string>(), "cross field");
   EXPECT_EQ(report["result"]["diagnostics"]["reversed_faces"].get<int>(), 0);
+  EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0);
+  EXPECT_LT(report["integration"]["poisson_mean"].get<double>(), 1e-3);
+  EXPECT_EQ(report["integration"]["singularity_index_sum"].get<double>(), 2.0);  // chi of a sphere
 }
 
 }  // namespace

@@ -1,19 +1,24 @@
 // ipvf: integrable frame field on a triangle mesh (Diamanti et al. 2015).
 //   ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC]
 //        [--init_field=F.rawfield] [--flagfile=configs/paper.flags]
-// Writes D/initial_field.rawfield, D/field.rawfield, D/report.json, D/run.flags.
-// Exit codes: 0 done; 1 bad input or flags (nothing written); 2 numerical failure (the best
-// field so far is written and report.json says so).
+// Writes D/initial_field.rawfield, D/field.rawfield, D/param.obj, D/singularities.sings,
+// D/seams.txt, D/report.json, D/run.flags.
+// Exit codes: 0 the stopping test was met (no flipped face, mean Poisson error below
+// --stop_poisson_error); 1 bad input or flags (nothing written); 2 numerical failure (the best
+// field so far is written and report.json says so); 3 the run ended (--max_iterations or
+// convergence) without meeting the stopping test (outputs written, report.json says so).
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
 
 #include "field/field_io.h"
+#include "integrate/param_io.h"
 #include "pipeline/field_pipeline.h"
 #include "report/report.h"
 #include "solve/solver_options.h"
@@ -27,7 +32,8 @@ DEFINE_string(constraints, "",
               "Constraint file: per line 'face_id ax ay az [bx by bz]', world coordinates, the "
               "directions iso-lines should follow; '#' comments; 0-based face ids.");
 DEFINE_string(constraints_dmat, "",
-              "libigl DMAT pair 'B.dmat,BC.dmat': #b x 1 face ids and #b x 6 vectors.");
+              "libigl DMAT pair 'B.dmat,BC.dmat' (#b x 1 face ids, #b x 6 vectors), or one "
+              "#b x 7 DMAT [face id, a, b] (or #F x 7 [constrained 0/1, a, b]).");
 DEFINE_int32(constraints_dmat_level, 2,
              "2: a DMAT row constrains both vectors; 1: only the first (libigl tutorial 510).");
 DEFINE_string(init_field, "",
@@ -53,6 +59,12 @@ DEFINE_double(
 DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
 DEFINE_double(smoothness_decay, 0.5, "w_s is multiplied by this between stages (paper: 0.5).");
 DEFINE_int32(max_iterations, 100, "Accepted steps in total.");
+DEFINE_bool(stopping_test, true,
+            "Integrate after every stage and stop when no face is flipped and the mean Poisson "
+            "error is below --stop_poisson_error (paper §5).");
+DEFINE_double(stop_poisson_error, 1e-3,
+              "Mean Poisson error threshold of the stopping test (paper: 1e-3; 5e-3 = no visible "
+              "misalignment).");
 
 // ---- Ceres ----
 DEFINE_string(minimizer, "dogleg", "Trust-region strategy: dogleg or levenberg_marquardt.");
@@ -127,6 +139,9 @@ int main(int argc, char** argv) {
   if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
     return Fail("--constraints_dmat_level must be 1 or 2 (got " +
                 std::to_string(FLAGS_constraints_dmat_level) + ")");
+  if (!(FLAGS_stop_poisson_error > 0.0) || !std::isfinite(FLAGS_stop_poisson_error))
+    return Fail("--stop_poisson_error must be > 0 (got " +
+                std::to_string(FLAGS_stop_poisson_error) + ")");
   if (FLAGS_blas_threads < 0)
     return Fail("--blas_threads must be >= 0 (got " + std::to_string(FLAGS_blas_threads) + ")");
   if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
@@ -141,11 +156,15 @@ int main(int argc, char** argv) {
   inputs.constraints_path = FLAGS_constraints;
   if (!FLAGS_constraints_dmat.empty()) {
     const size_t comma = FLAGS_constraints_dmat.find(',');
-    if (comma == std::string::npos || comma == 0 || comma + 1 == FLAGS_constraints_dmat.size())
-      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' (got '" + FLAGS_constraints_dmat +
-                  "')");
-    inputs.constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
-    inputs.constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
+    if (comma == std::string::npos) {
+      inputs.constraints_b_path = FLAGS_constraints_dmat;  // one #b x 7 table
+    } else if (comma == 0 || comma + 1 == FLAGS_constraints_dmat.size()) {
+      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' or one 'C.dmat' (got '" +
+                  FLAGS_constraints_dmat + "')");
+    } else {
+      inputs.constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
+      inputs.constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
+    }
   }
   inputs.constraints_dmat_level = FLAGS_constraints_dmat_level;
   inputs.init_field_path = FLAGS_init_field;
@@ -173,7 +192,10 @@ int main(int argc, char** argv) {
         FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
         state.initial_source.c_str(), state.initial_info.seconds,
         state.initial_diagnostics.curl.max);
-  ipvf::SolveField(options, &state, progress);
+  ipvf::StoppingTest stopping;
+  stopping.enabled = FLAGS_stopping_test;
+  stopping.poisson_error = FLAGS_stop_poisson_error;
+  ipvf::SolveField(options, stopping, &state, progress);
 
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -181,27 +203,47 @@ int main(int argc, char** argv) {
   std::string run_flags;
   for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
   const ipvf::FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
-  if (!ipvf::WriteFileAtomically(dir + "field.rawfield",
-                                 ipvf::FormatRawField(result, state.geometry), &error) ||
-      !ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) ||
-      !ipvf::WriteFileAtomically(dir + "report.json",
-                                 ipvf::BuildReportJson(inputs, state, flags, seconds), &error))
-    return Fail(error);
+  const ipvf::IntegrationResult& integration = state.integration;
+  bool written = ipvf::WriteFileAtomically(dir + "field.rawfield",
+                                           ipvf::FormatRawField(result, state.geometry), &error);
+  if (written && integration.ok)
+    written = ipvf::WriteFileAtomically(
+                  dir + "param.obj", ipvf::FormatParamObj(state.mesh, integration.param), &error) &&
+              ipvf::WriteFileAtomically(dir + "singularities.sings",
+                                        ipvf::FormatSings(integration.singularities), &error) &&
+              ipvf::WriteFileAtomically(dir + "seams.txt",
+                                        ipvf::FormatSeams(state.mesh, integration.cut), &error);
+  written = written && ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) &&
+            ipvf::WriteFileAtomically(dir + "report.json",
+                                      ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
+  if (!written) return Fail(error);
 
   const ipvf::FieldDiagnostics& d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
-  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n", state.solve.ok ? "done" : "FAILED",
+  const ipvf::ParamMeasures& m = state.measures;
+  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n",
+              !state.solve.ok           ? "FAILED"
+              : state.stopping_test_met ? "done"
+                                        : "NOT CONVERGED",
               state.solve.total_accepted_steps, seconds, state.solve.termination.c_str());
-  std::printf("ipvf: max curl %.2e -> %.2e (%.0fx lower), reversed frames %d\n",
-              state.initial_diagnostics.curl.max, d.curl.max,
-              d.curl.max > 0 ? state.initial_diagnostics.curl.max / d.curl.max : 0.0,
-              d.reversed_faces);
+  std::printf("ipvf: max curl %.2e -> %.2e, reversed frames %d\n",
+              state.initial_diagnostics.curl.max, d.curl.max, d.reversed_faces);
+  if (integration.ok)
+    std::printf(
+        "ipvf: parameterization: %d flipped faces, Poisson error mean %.2e max %.2e, "
+        "seam mismatch %.1e, %zu singularities, cut length %.3g\n",
+        m.flipped_faces, m.poisson_mean, m.poisson_max, m.seam_mismatch,
+        integration.singularities.vertex.size(), integration.cut.length);
+  else
+    std::fprintf(stderr, "ipvf: %s\n", integration.error.c_str());
   std::printf(
-      "ipvf: results in %s (field.rawfield, initial_field.rawfield, report.json, run.flags)\n",
+      "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
+      "report.json, run.flags)\n",
       std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str());
-  if (!state.solve.ok) {
-    std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
+  if (!state.solve.ok || !integration.ok) {
+    if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;
   }
+  if (!state.stopping_test_met) return 3;
   return 0;
 }

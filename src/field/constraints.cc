@@ -103,6 +103,36 @@ bool ReadConstraintsDmat(const std::string& b_path, const std::string& bc_path, 
   return true;
 }
 
+bool ReadConstraintsDmatTable(const std::string& path, int num_faces, int level,
+                              std::vector<RawConstraint>* out, std::string* error) {
+  Eigen::MatrixXd m;
+  if (!ReadDmat(path, &m, error)) return false;
+  if (m.cols() != 7) {
+    *error = path + ": expected #b by 7 rows [face id, a, b], got " + std::to_string(m.rows()) +
+             " by " + std::to_string(m.cols());
+    return false;
+  }
+  bool flags = m.rows() == num_faces;
+  for (int i = 0; flags && i < m.rows(); ++i) flags = m(i, 0) == 0.0 || m(i, 0) == 1.0;
+  out->clear();
+  for (int i = 0; i < m.rows(); ++i) {
+    if (flags && m(i, 0) == 0.0) continue;
+    const double id = flags ? i : m(i, 0);
+    if (id != std::floor(id) || id < 0 || id > 2e9) {
+      *error = path + ": row " + std::to_string(i + 1) + " has no non-negative integer face id";
+      return false;
+    }
+    RawConstraint c;
+    c.face = static_cast<int>(id);
+    c.a = m.row(i).segment<3>(1).transpose();
+    c.b = m.row(i).segment<3>(4).transpose();
+    c.full = level >= 2;
+    c.line = i + 1;
+    out->push_back(c);
+  }
+  return true;
+}
+
 bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometry& geometry,
                         const std::string& source, std::vector<FaceConstraint>* out,
                         std::string* error) {

@@ -10,7 +10,8 @@
 //  - text (--constraints): one line per constrained face, `face_id ax ay az` (partial) or
 //    `face_id ax ay az bx by bz` (full); world coordinates; `#` starts a comment; 0-based
 //    face ids in input order.
-//  - libigl DMAT pair (--constraints_dmat=B.dmat,BC.dmat): B #b by 1 face ids, BC #b by 6.
+//  - libigl DMAT pair (--constraints_dmat=B.dmat,BC.dmat): B #b by 1 face ids, BC #b by 6;
+//    or one #b by 7 DMAT (--constraints_dmat=C.dmat), see ReadConstraintsDmatTable.
 #ifndef IPVF_FIELD_CONSTRAINTS_H_
 #define IPVF_FIELD_CONSTRAINTS_H_
 
@@ -46,6 +47,12 @@ bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* o
 // tutorial 510 "constraint level 1".
 bool ReadConstraintsDmat(const std::string& b_path, const std::string& bc_path, int level,
                          std::vector<RawConstraint>* out, std::string* error);
+
+// One DMAT of #b by 7 rows [face id, a (3), b (3)] (libigl tutorial 506's frame constraints,
+// e.g. bumpy-cube.dmat), or #F by 7 rows [is constrained (0/1), a, b] when it has one row per
+// face and a 0/1 first column (inspired_mesh.dmat). Level as above.
+bool ReadConstraintsDmatTable(const std::string& path, int num_faces, int level,
+                              std::vector<RawConstraint>* out, std::string* error);
 
 // Validates ids and vectors against the mesh and converts them (projection, pi/2 rotation,
 // ordering). Constraint vectors are scaled by one global factor to unit mean length, which

@@ -5,6 +5,30 @@
 
 namespace ipvf {
 
+int BestOrderPreservingShift(const Eigen::Vector3d& e, const Eigen::Vector3d& alpha_f,
+                             const Eigen::Vector3d& beta_f, const Eigen::Vector3d& alpha_g,
+                             const Eigen::Vector3d& beta_g, double* curl) {
+  const double xf[2] = {alpha_f.dot(e), beta_f.dot(e)};
+  const double xg[4] = {alpha_g.dot(e), beta_g.dot(e), -alpha_g.dot(e), -beta_g.dot(e)};
+  int best_k = 0;
+  double best = INFINITY;
+  for (int k = 0; k < 4; ++k) {
+    const double c = std::max(std::fabs(xf[0] - xg[k]), std::fabs(xf[1] - xg[(k + 1) % 4]));
+    if (c < best) {
+      best = c;
+      best_k = k;
+    }
+  }
+  *curl = best;
+  return best_k;
+}
+
+Eigen::Vector3d EdgeDirection(const TriMesh& mesh, const InteriorEdge& edge) {
+  const auto p0 = mesh.point(mesh.vertex_handle(edge.v0));
+  const auto p1 = mesh.point(mesh.vertex_handle(edge.v1));
+  return Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
+}
+
 std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
                                         const FrameField& field) {
   const double mean_length = field.MeanLength();
@@ -12,22 +36,12 @@ std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry&
   std::vector<double> curl(geometry.interior_edges.size(), 0.0);
   for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
     const InteriorEdge& edge = geometry.interior_edges[i];
-    const auto p0 = mesh.point(mesh.vertex_handle(edge.v0));
-    const auto p1 = mesh.point(mesh.vertex_handle(edge.v1));
-    const Eigen::Vector3d e =
-        Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
-    const Eigen::Vector3d af = geometry.ToWorld(edge.f, field.alpha(edge.f));
-    const Eigen::Vector3d bf = geometry.ToWorld(edge.f, field.beta(edge.f));
-    const Eigen::Vector3d ag = geometry.ToWorld(edge.g, field.alpha(edge.g));
-    const Eigen::Vector3d bg = geometry.ToWorld(edge.g, field.beta(edge.g));
-    const double xf[2] = {af.dot(e), bf.dot(e)};
-    const double xg[4] = {ag.dot(e), bg.dot(e), -ag.dot(e), -bg.dot(e)};
-    double best = INFINITY;
-    for (int k = 0; k < 4; ++k) {
-      const double c = std::max(std::fabs(xf[0] - xg[k]), std::fabs(xf[1] - xg[(k + 1) % 4]));
-      best = std::min(best, c);
-    }
-    curl[i] = best * inv;
+    double c = 0.0;
+    BestOrderPreservingShift(
+        EdgeDirection(mesh, edge), geometry.ToWorld(edge.f, field.alpha(edge.f)),
+        geometry.ToWorld(edge.f, field.beta(edge.f)), geometry.ToWorld(edge.g, field.alpha(edge.g)),
+        geometry.ToWorld(edge.g, field.beta(edge.g)), &c);
+    curl[i] = c * inv;
   }
   return curl;
 }

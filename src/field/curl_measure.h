@@ -26,6 +26,17 @@ struct CurlStats {
   int num_edges = 0;
 };
 
+// The order-preserving matching of one edge: the shift k in 0..3 such that alpha_f matches
+// v_g[k] and beta_f matches v_g[k+1], v_g = (alpha_g, beta_g, -alpha_g, -beta_g), with the
+// smallest curl max(|<alpha_f - v_g[k], e>|, |<beta_f - v_g[k+1], e>|) (written to *curl,
+// not normalized). All vectors in world coordinates, e the unit edge vector.
+int BestOrderPreservingShift(const Eigen::Vector3d& e, const Eigen::Vector3d& alpha_f,
+                             const Eigen::Vector3d& beta_f, const Eigen::Vector3d& alpha_g,
+                             const Eigen::Vector3d& beta_g, double* curl);
+
+// The unit 3-D vector of an interior edge, v0 -> v1, from the mesh points.
+Eigen::Vector3d EdgeDirection(const TriMesh& mesh, const InteriorEdge& edge);
+
 // Per interior edge (in the order of MeshGeometry::interior_edges), the relative curl.
 std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
                                         const FrameField& field);

@@ -17,7 +17,9 @@ bool ComputeMeshGeometry(const TriMesh& mesh, MeshGeometry* geometry, std::strin
   geometry->face_n.resize(num_faces);
   geometry->face_area.resize(num_faces);
   for (const auto& fh : mesh.faces()) {
-    const auto heh = fh.halfedge();
+    // OpenMesh stores a face's halfedge as the one from its last vertex to its first, so the
+    // next one runs from vertex 0 to vertex 1 (the face's vertices in file order).
+    const auto heh = fh.halfedge().next();
     const Eigen::Vector3d p0 = ToEigen(mesh.point(heh.from()));
     const Eigen::Vector3d p1 = ToEigen(mesh.point(heh.to()));
     const Eigen::Vector3d p2 = ToEigen(mesh.point(heh.next().to()));

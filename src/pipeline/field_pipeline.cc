@@ -26,11 +26,16 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
   if (!inputs.constraints_path.empty()) {
     if (!ParseConstraintsText(inputs.constraints_path, &raw, error)) return false;
     source = inputs.constraints_path;
-  } else if (!inputs.constraints_b_path.empty()) {
+  } else if (!inputs.constraints_b_path.empty() && !inputs.constraints_bc_path.empty()) {
     if (!ReadConstraintsDmat(inputs.constraints_b_path, inputs.constraints_bc_path,
                              inputs.constraints_dmat_level, &raw, error))
       return false;
     source = inputs.constraints_bc_path;
+  } else if (!inputs.constraints_b_path.empty()) {
+    if (!ReadConstraintsDmatTable(inputs.constraints_b_path, state->geometry.num_faces(),
+                                  inputs.constraints_dmat_level, &raw, error))
+      return false;
+    source = inputs.constraints_b_path;
   }
   if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
   state->constrained.assign(state->geometry.num_faces(), false);
@@ -76,26 +81,62 @@ FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
   return d;
 }
 
-void SolveField(const SolverOptions& options, FieldState* state,
+IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField& field,
+                                       IntegrationResult* result, ParamMeasures* measures) {
+  IntegrationSummary summary;
+  *result = IntegrateField(state.mesh, state.geometry, field);
+  summary.ok = result->ok;
+  summary.seconds = result->seconds;
+  summary.singularities = static_cast<int>(result->singularities.vertex.size());
+  summary.index_sum = result->singularities.index_sum;
+  if (result->ok) {
+    *measures = MeasureParameterization(state.mesh, state.geometry, result->param);
+    summary.measures = *measures;
+  }
+  return summary;
+}
+
+void SolveField(const SolverOptions& options, const StoppingTest& stopping, FieldState* state,
                 const std::function<void(const std::string&)>& progress) {
   state->field = state->initial_field;
   state->stage_diagnostics.clear();
+  state->stopping_test_met = false;
   StagedSolver solver(options);
   auto observer = [&](const StageReport& s, const FrameField& field) {
     state->stage_diagnostics.push_back(Diagnose(*state, field));
-    const FieldDiagnostics& d = state->stage_diagnostics.back();
+    FieldDiagnostics& d = state->stage_diagnostics.back();
+    bool met = false;
+    if (stopping.enabled) {
+      d.integration = IntegrateAndMeasure(*state, field, &state->integration, &state->measures);
+      met = d.integration.ok && d.integration.measures.flipped_faces == 0 &&
+            d.integration.measures.poisson_mean < stopping.poisson_error;
+    }
     if (progress) {
       char line[512];
-      std::snprintf(line, sizeof(line),
-                    "stage %2d  w_s %.3g  steps %d (total %d)  energy %.4e -> %.4e  "
-                    "max curl %.2e  mean curl %.2e  %.2fs",
-                    s.stage, s.w_smooth, s.accepted_steps, s.total_accepted_steps, s.start.Total(),
-                    s.end.Total(), d.curl.max, d.curl.mean, s.seconds);
+      int n = std::snprintf(line, sizeof(line),
+                            "stage %2d  w_s %.3g  steps %d (total %d)  energy %.4e -> %.4e  "
+                            "max curl %.2e  %.2fs",
+                            s.stage, s.w_smooth, s.accepted_steps, s.total_accepted_steps,
+                            s.start.Total(), s.end.Total(), d.curl.max, s.seconds);
+      if (stopping.enabled && n > 0 && n < static_cast<int>(sizeof(line)))
+        std::snprintf(line + n, sizeof(line) - n, "  | flips %d  Poisson %.2e  sings %d",
+                      d.integration.measures.flipped_faces, d.integration.measures.poisson_mean,
+                      d.integration.singularities);
       progress(line);
     }
-    return true;
+    state->stopping_test_met = met;
+    return !met;
   };
   state->solve = solver.Solve(state->geometry, state->constraints, &state->field, observer);
+  // The field returned must be the one integrated: integrate again only if the last stage was
+  // not (stopping test off, or no stage ran).
+  if (!stopping.enabled || state->stage_diagnostics.size() != state->solve.stages.size() ||
+      state->solve.stages.empty()) {
+    const FrameField& result = state->solve.stages.empty() ? state->initial_field : state->field;
+    IntegrateAndMeasure(*state, result, &state->integration, &state->measures);
+    state->stopping_test_met = state->integration.ok && state->measures.flipped_faces == 0 &&
+                               state->measures.poisson_mean < stopping.poisson_error;
+  }
 }
 
 }  // namespace ipvf

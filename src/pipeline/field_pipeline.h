@@ -11,6 +11,8 @@
 #include "field/curl_measure.h"
 #include "field/frame_field.h"
 #include "field/initial_field.h"
+#include "integrate/param_measures.h"
+#include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "solve/problem_builder.h"
@@ -30,11 +32,26 @@ struct FieldInputs {
   std::string init_field_convention = "gradient";
 };
 
+// The paper's stopping test (§5 "Implementation details"): integrate the field and stop when the
+// parameterization has no flipped face and its mean Poisson error is below the threshold.
+struct StoppingTest {
+  bool enabled = true;
+  double poisson_error = 1e-3;  // the paper's; it also reports 5e-3 as "no visible misalignment"
+};
+
+struct IntegrationSummary {
+  bool ok = false;
+  int singularities = 0, index_sum = 0;
+  ParamMeasures measures;
+  double seconds = 0.0;
+};
+
 struct FieldDiagnostics {
   CurlStats curl;
   TermMeasures terms;
   double min_orientation = 0.0;
-  int reversed_faces = 0;  // Im(beta conj(alpha)) <= 0
+  int reversed_faces = 0;          // Im(beta conj(alpha)) <= 0
+  IntegrationSummary integration;  // when the stage was integrated
 };
 
 struct FieldState {
@@ -50,6 +67,10 @@ struct FieldState {
   FieldDiagnostics initial_diagnostics;
   std::vector<FieldDiagnostics> stage_diagnostics;
   SolveReport solve;
+  // The integration of the returned field (the last stage's, or the initial field's).
+  IntegrationResult integration;
+  ParamMeasures measures;
+  bool stopping_test_met = false;
 };
 
 // Reads and validates every input and computes the initial field. On failure: false and one
@@ -58,9 +79,15 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
 
 FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
 
-// Runs the staged solver from state->initial_field; `progress` gets one line per stage.
-void SolveField(const SolverOptions& options, FieldState* state,
+// Runs the staged solver from state->initial_field, integrating after every stage for the
+// stopping test; `progress` gets one line per stage. Leaves the integration of the returned
+// field in state->integration.
+void SolveField(const SolverOptions& options, const StoppingTest& stopping, FieldState* state,
                 const std::function<void(const std::string&)>& progress);
+
+// Integrates `field` and measures the result.
+IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField& field,
+                                       IntegrationResult* result, ParamMeasures* measures);
 
 }  // namespace ipvf
 

@@ -14,6 +14,16 @@ json Energies(const TermEnergies& e) {
   return j;
 }
 
+json Integration(const IntegrationSummary& i) {
+  return json{{"ok", i.ok},
+              {"flipped_faces", i.measures.flipped_faces},
+              {"poisson_mean", i.measures.poisson_mean},
+              {"poisson_max", i.measures.poisson_max},
+              {"seam_mismatch", i.measures.seam_mismatch},
+              {"singularities", i.singularities},
+              {"seconds", i.seconds}};
+}
+
 json Diagnostics(const FieldDiagnostics& d) {
   return json{{"curl_max", d.curl.max},
               {"curl_mean", d.curl.mean},
@@ -106,6 +116,28 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
       {"curl_max_reduction",
        final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
       {"diagnostics", Diagnostics(final_d)}};
+  const IntegrationResult& ir = state.integration;
+  const ParamMeasures& m = state.measures;
+  j["integration"] = {{"ok", ir.ok},
+                      {"error", ir.error},
+                      {"flipped_faces", m.flipped_faces},
+                      {"first_flipped_face", m.first_flipped_face},
+                      {"poisson_mean", m.poisson_mean},
+                      {"poisson_max", m.poisson_max},
+                      {"seam_mismatch", m.seam_mismatch},
+                      {"seam_mismatch_relative", m.seam_mismatch_relative},
+                      {"singularities", ir.singularities.vertex.size()},
+                      {"singularity_index_sum_quarter_turns", ir.singularities.index_sum},
+                      {"singularity_index_sum", ir.singularities.index_sum / 4.0},
+                      {"inconsistent_vertices", ir.singularities.inconsistent},
+                      {"seam_edges", ir.cut.num_seam_edges},
+                      {"cut_length", ir.cut.length},
+                      {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
+                      {"seconds", ir.seconds}};
+  j["stopping_test"] = {
+      {"met", state.stopping_test_met},
+      {"ended_by", state.stopping_test_met ? "stopping test (no flips, Poisson error)"
+                                           : state.solve.termination}};
   return j.dump(2) + "\n";
 }
 

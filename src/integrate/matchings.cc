@@ -1,0 +1,71 @@
+#include "integrate/matchings.h"
+
+#include <cmath>
+
+#include "field/curl_measure.h"
+
+namespace ipvf {
+
+Matchings ComputeMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
+                           const FrameField& field) {
+  Matchings m;
+  const size_t n = geometry.interior_edges.size();
+  m.shift.resize(n);
+  m.curl.resize(n);
+  m.interior_index.assign(mesh.n_edges(), -1);
+  for (size_t i = 0; i < n; ++i) {
+    const InteriorEdge& e = geometry.interior_edges[i];
+    m.interior_index[e.edge_index] = static_cast<int>(i);
+    m.shift[i] = BestOrderPreservingShift(
+        EdgeDirection(mesh, e), geometry.ToWorld(e.f, field.alpha(e.f)),
+        geometry.ToWorld(e.f, field.beta(e.f)), geometry.ToWorld(e.g, field.alpha(e.g)),
+        geometry.ToWorld(e.g, field.beta(e.g)), &m.curl[i]);
+  }
+  return m;
+}
+
+Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                   const FrameField& field, const Matchings& matchings) {
+  Singularities s;
+  for (const auto& vh : mesh.vertices()) {
+    if (vh.is_boundary() || !vh.halfedge().is_valid()) continue;
+    // Walk the one-ring counter-clockwise: the face after face(h) around v is face(opp(prev(h))).
+    const auto start = vh.halfedge();
+    auto h = start;
+    int composed = 0;
+    double rotation = 0.0;  // over all four vectors, radians
+    double angle_sum = 0.0;
+    int guard = 0;
+    do {
+      const auto next = h.prev().opp();
+      const int fi = h.face().idx();
+      // Corner angle of face(h) at v: between h (v -> w) and opp(prev(h)) (v -> x).
+      const auto p = mesh.point(vh), a = mesh.point(h.to()), b = mesh.point(next.to());
+      const TriMesh::Point da = a - p, db = b - p;
+      angle_sum += std::atan2(OpenMesh::cross(da, db).norm(), OpenMesh::dot(da, db));
+      // Transition face(h) -> face(next) across edge(prev(h)).
+      const int ei = matchings.interior_index[h.prev().edge().idx()];
+      const InteriorEdge& e = geometry.interior_edges[ei];
+      const bool forward = e.f == fi;
+      const int from = forward ? e.f : e.g, to = forward ? e.g : e.f;
+      const int k = forward ? matchings.shift[ei] : (4 - matchings.shift[ei]) % 4;
+      const std::complex<double> t = forward ? e.constants.t_fg : std::conj(e.constants.t_fg);
+      for (int j = 0; j < 2; ++j)  // vectors j + 2 rotate like j
+        rotation += 2.0 * std::arg(FrameVector(field, to, (j + k) % 4) *
+                                   std::conj(FrameVector(field, from, j) * t));
+      composed = (composed + k) % 4;
+      h = next;
+    } while (h != start && ++guard < 1 << 20);
+    const double defect = 2.0 * M_PI - angle_sum;
+    const int index = static_cast<int>(std::lround((rotation + 4.0 * defect) / (2.0 * M_PI)));
+    if (((index % 4) + 4) % 4 != composed) ++s.inconsistent;
+    if (index != 0) {
+      s.vertex.push_back(vh.idx());
+      s.index.push_back(index);
+      s.index_sum += index;
+    }
+  }
+  return s;
+}
+
+}  // namespace ipvf

@@ -1,0 +1,49 @@
+// Matchings and singularities of a frame field (paper §3.2 "Matchings and curl-free sets",
+// "Inconsistencies and singularities"; Fig. 6).
+//
+// A frame's vectors in order are V_f = (alpha_f, beta_f, -alpha_f, -beta_f). Across an interior
+// edge f -> g the order-preserving matching with shift k pairs V_f[j] with V_g[j + k mod 4];
+// ipvf picks, per edge, the k with the smallest curl (field/curl_measure.h).
+#ifndef IPVF_INTEGRATE_MATCHINGS_H_
+#define IPVF_INTEGRATE_MATCHINGS_H_
+
+#include <vector>
+
+#include "field/frame_field.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf {
+
+struct Matchings {
+  std::vector<int> shift;           // per interior edge (MeshGeometry order), f -> g
+  std::vector<double> curl;         // per interior edge, not normalized
+  std::vector<int> interior_index;  // per OpenMesh edge: index into interior_edges, or -1
+};
+
+Matchings ComputeMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
+                           const FrameField& field);
+
+struct Singularities {
+  std::vector<int> vertex;  // singular vertices, increasing
+  std::vector<int> index;   // their indices in quarter turns (+1 = +1/4)
+  int index_sum = 0;        // in quarter turns; 4 * chi on a closed mesh (Poincare-Hopf)
+  int inconsistent = 0;     // vertices where the composed matching disagrees with the index
+};
+
+// For every interior vertex: the composition of the matchings around its one-ring (ccw) and
+// the index = (sum over the ring of the field's rotation against the Levi-Civita transport,
+// over all four vectors, + 4 * angle defect) / 2 pi. Non-zero index means singular. Boundary
+// vertices have an open ring and are never singular (the cut always reaches the boundary).
+Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                   const FrameField& field, const Matchings& matchings);
+
+// V_f[j] as a local complex number.
+inline std::complex<double> FrameVector(const FrameField& field, int f, int j) {
+  const std::complex<double> v = (j & 1) ? field.beta(f) : field.alpha(f);
+  return (j & 2) ? -v : v;
+}
+
+}  // namespace ipvf
+
+#endif  // IPVF_INTEGRATE_MATCHINGS_H_

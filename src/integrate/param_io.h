@@ -1,0 +1,23 @@
+// Output formats of the integration stage.
+//  - param.obj: the input vertices in input order (`v`), one `vt` per cut-mesh vertex, the input
+//    faces in input order as `f v/vt v/vt v/vt` (1-based): opens in Blender and MeshLab with the
+//    parameterization as texture coordinates.
+//  - singularities.sings (Directional): first line `4 #S`, then `vertex index` per line, the
+//    index in quarter turns.
+//  - seams.txt: one seam edge `v0 v1` per line (0-based vertex ids).
+#ifndef IPVF_INTEGRATE_PARAM_IO_H_
+#define IPVF_INTEGRATE_PARAM_IO_H_
+
+#include <string>
+
+#include "integrate/seamless_integration.h"
+
+namespace ipvf {
+
+std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param);
+std::string FormatSings(const Singularities& singularities);
+std::string FormatSeams(const TriMesh& mesh, const CutGraph& cut);
+
+}  // namespace ipvf
+
+#endif  // IPVF_INTEGRATE_PARAM_IO_H_

@@ -1,0 +1,31 @@
+// Measures of a parameterization, computed from the UVs as written and the mesh points in world
+// coordinates (not from the integration's own matrices):
+//  - flipped faces: UV signed area <= 0 (corners in the face's file order, which is
+//    counter-clockwise about its normal);
+//  - Poisson error per face, e_f = (|grad u - alpha~_f| + |grad v - beta~_f|) / (|alpha~_f| +
+//  |beta~_f|)
+//    (paper §5 "Implementation details": normalized by the field's length), mean and max;
+//  - seam mismatch: over seam edges f -> g with endpoints p, q, the largest
+//    |(psi_g(q) - psi_g(p)) - i^k' (psi_f(q) - psi_f(p))| (zero when seamless up to translation),
+//    absolute and relative to the mean UV edge length.
+#ifndef IPVF_INTEGRATE_PARAM_MEASURES_H_
+#define IPVF_INTEGRATE_PARAM_MEASURES_H_
+
+#include "integrate/seamless_integration.h"
+
+namespace ipvf {
+
+struct ParamMeasures {
+  int flipped_faces = 0;
+  int first_flipped_face = -1;
+  double poisson_mean = 0.0, poisson_max = 0.0;
+  double seam_mismatch = 0.0;           // absolute, in UV units
+  double seam_mismatch_relative = 0.0;  // divided by the mean UV edge length
+};
+
+ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& geometry,
+                                      const Parameterization& param);
+
+}  // namespace ipvf
+
+#endif  // IPVF_INTEGRATE_PARAM_MEASURES_H_

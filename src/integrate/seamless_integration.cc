@@ -1,0 +1,312 @@
+#include "integrate/seamless_integration.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+#include <chrono>
+#include <cmath>
+#include <deque>
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+using LinearTerm = std::pair<int, Complex>;  // variable, coefficient
+
+// Exact elimination of complex-linear equalities sum_j c_j x_j = 0: every eliminated variable
+// is kept as a combination of the variables still free (eagerly updated, so expressions only
+// ever refer to free variables).
+class Eliminator {
+ public:
+  explicit Eliminator(int num_variables, int first_translation)
+      : expr_(num_variables),
+        eliminated_(num_variables, false),
+        users_(num_variables),
+        first_translation_(first_translation) {}
+
+  void AddConstraint(const std::vector<LinearTerm>& row) {
+    std::vector<LinearTerm> acc;
+    for (const auto& [var, c] : row) {
+      if (!eliminated_[var]) {
+        Accumulate(&acc, var, c);
+      } else {
+        for (const auto& [w, d] : expr_[var]) Accumulate(&acc, w, c * d);
+      }
+    }
+    double largest = 0.0;
+    for (const auto& t : acc) largest = std::max(largest, std::abs(t.second));
+    std::vector<LinearTerm> kept;
+    for (const auto& t : acc)
+      if (std::abs(t.second) > 1e-12 * std::max(1.0, largest)) kept.push_back(t);
+    if (kept.empty()) return;  // implied by earlier constraints
+    // Pivot: a translation if the row has one (they exist only to be eliminated), else the
+    // copy with the largest coefficient.
+    int pivot = -1;
+    double best = -1.0;
+    for (const auto& [w, c] : kept) {
+      const double score = std::abs(c) + (w >= first_translation_ ? 1e6 : 0.0);
+      if (score > best) {
+        best = score;
+        pivot = w;
+      }
+    }
+    Complex pivot_coefficient;
+    for (const auto& [w, c] : kept)
+      if (w == pivot) pivot_coefficient = c;
+    std::vector<LinearTerm> e;
+    for (const auto& [w, c] : kept)
+      if (w != pivot) e.emplace_back(w, -c / pivot_coefficient);
+    eliminated_[pivot] = true;
+    expr_[pivot] = e;
+    for (int x : users_[pivot]) Substitute(x, pivot);
+    users_[pivot].clear();
+    for (const auto& [w, c] : e) users_[w].push_back(pivot);
+  }
+
+  bool eliminated(int var) const { return eliminated_[var]; }
+  const std::vector<LinearTerm>& expression(int var) const { return expr_[var]; }
+
+ private:
+  static void Accumulate(std::vector<LinearTerm>* acc, int var, Complex c) {
+    for (auto& t : *acc)
+      if (t.first == var) {
+        t.second += c;
+        return;
+      }
+    acc->emplace_back(var, c);
+  }
+  // Replaces the (now eliminated) variable p in x's expression by p's expression.
+  void Substitute(int x, int p) {
+    std::vector<LinearTerm>& ex = expr_[x];
+    Complex c(0.0, 0.0);
+    bool found = false;
+    for (size_t i = 0; i < ex.size(); ++i)
+      if (ex[i].first == p) {
+        c = ex[i].second;
+        ex.erase(ex.begin() + static_cast<long>(i));
+        found = true;
+        break;
+      }
+    if (!found) return;
+    for (const auto& [w, d] : expr_[p]) {
+      Accumulate(&ex, w, c * d);
+      users_[w].push_back(x);
+    }
+  }
+
+  std::vector<std::vector<LinearTerm>> expr_;
+  std::vector<bool> eliminated_;
+  std::vector<std::vector<int>> users_;
+  int first_translation_;
+};
+
+Complex PowI(int k) {
+  static const Complex powers[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  return powers[((k % 4) + 4) % 4];
+}
+
+}  // namespace
+
+IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
+                                 const FrameField& field) {
+  const auto start = std::chrono::steady_clock::now();
+  IntegrationResult result;
+  result.matchings = ComputeMatchings(mesh, geometry, field);
+  result.singularities = ComputeSingularities(mesh, geometry, field, result.matchings);
+  result.cut = ComputeCutGraph(mesh, result.singularities.vertex);
+  const Matchings& matchings = result.matchings;
+  const CutGraph& cut = result.cut;
+  Parameterization& param = result.param;
+  const int num_faces = static_cast<int>(mesh.n_faces());
+
+  // ---- Cut-mesh vertices: one per wedge between separating edges around each vertex. ----
+  param.corner.assign(num_faces, {-1, -1, -1});
+  std::vector<std::array<int, 3>> face_vertices(num_faces);
+  for (const auto& fh : mesh.faces()) {
+    int j = 0;
+    for (const auto& vh : fh.vertices()) face_vertices[fh.idx()][j++] = vh.idx();
+  }
+  auto separating = [&](const OpenMesh::SmartHalfedgeHandle& h) {
+    return h.edge().is_boundary() || cut.seam[h.edge().idx()];
+  };
+  auto set_corner = [&](int f, int v, int copy) {
+    for (int j = 0; j < 3; ++j)
+      if (face_vertices[f][j] == v) param.corner[f][j] = copy;
+  };
+  for (const auto& vh : mesh.vertices()) {
+    if (!vh.halfedge().is_valid()) continue;  // isolated vertex
+    std::vector<OpenMesh::SmartHalfedgeHandle> ring;
+    auto h = vh.halfedge();
+    do {
+      ring.push_back(h);
+      h = h.prev().opp();  // counter-clockwise
+    } while (h != vh.halfedge() && ring.size() < (1u << 20));
+    // Separating edge between the faces of ring[i-1] and ring[i] is edge(ring[i]).
+    int first = -1;
+    for (size_t i = 0; i < ring.size(); ++i)
+      if (separating(ring[i])) {
+        first = static_cast<int>(i);
+        break;
+      }
+    int copy = -1;
+    for (size_t n = 0; n < ring.size(); ++n) {
+      const auto& hh = ring[(std::max(first, 0) + n) % ring.size()];
+      if (!hh.face().is_valid()) continue;
+      if (copy < 0 || separating(hh)) {
+        copy = static_cast<int>(param.vertex_of.size());
+        param.vertex_of.push_back(vh.idx());
+      }
+      set_corner(hh.face().idx(), vh.idx(), copy);
+    }
+  }
+  const int num_copies = static_cast<int>(param.vertex_of.size());
+  param.cut_mesh_euler =
+      num_copies - static_cast<int>(mesh.n_edges()) - cut.num_seam_edges + num_faces;
+
+  // ---- Combing across non-seam edges (BFS), face components on the way. ----
+  param.rotation.assign(num_faces, -1);
+  std::vector<int> component(num_faces, -1);
+  std::vector<int> component_seed;
+  for (const auto& seed : mesh.faces()) {
+    if (param.rotation[seed.idx()] >= 0) continue;
+    const int c = static_cast<int>(component_seed.size());
+    component_seed.push_back(seed.idx());
+    param.rotation[seed.idx()] = 0;
+    component[seed.idx()] = c;
+    std::deque<int> queue = {seed.idx()};
+    while (!queue.empty()) {
+      const auto fh = OpenMesh::make_smart(mesh.face_handle(queue.front()), mesh);
+      queue.pop_front();
+      for (const auto& heh : fh.halfedges()) {
+        const auto gh = heh.opp().face();
+        if (!gh.is_valid() || param.rotation[gh.idx()] >= 0 || cut.seam[heh.edge().idx()]) continue;
+        const int i = matchings.interior_index[heh.edge().idx()];
+        const InteriorEdge& e = geometry.interior_edges[i];
+        const int k = e.f == fh.idx() ? matchings.shift[i] : 4 - matchings.shift[i];
+        param.rotation[gh.idx()] = (param.rotation[fh.idx()] + k) % 4;
+        component[gh.idx()] = c;
+        queue.push_back(gh.idx());
+      }
+    }
+  }
+  param.combed = FrameField(num_faces);
+  for (int f = 0; f < num_faces; ++f)
+    param.combed.set(f, FrameVector(field, f, param.rotation[f]),
+                     FrameVector(field, f, (param.rotation[f] + 1) % 4));
+
+  // ---- Seam constraints, eliminated exactly. ----
+  for (const auto& eh : mesh.edges()) {
+    if (!cut.seam[eh.idx()]) continue;
+    SeamEdge s;
+    s.interior_edge = matchings.interior_index[eh.idx()];
+    const InteriorEdge& e = geometry.interior_edges[s.interior_edge];
+    s.shift =
+        ((param.rotation[e.f] + matchings.shift[s.interior_edge] - param.rotation[e.g]) % 4 + 4) %
+        4;
+    for (int j = 0; j < 3; ++j) {
+      const int v = face_vertices[e.f][j];
+      if (v == e.v0) s.f_side[0] = param.corner[e.f][j];
+      if (v == e.v1) s.f_side[1] = param.corner[e.f][j];
+      const int w = face_vertices[e.g][j];
+      if (w == e.v0) s.g_side[0] = param.corner[e.g][j];
+      if (w == e.v1) s.g_side[1] = param.corner[e.g][j];
+    }
+    param.seams.push_back(s);
+  }
+  const int num_translations = static_cast<int>(param.seams.size());
+  Eliminator eliminator(num_copies + num_translations, num_copies);
+  for (int i = 0; i < num_translations; ++i) {
+    const SeamEdge& s = param.seams[i];
+    const Complex R = PowI(s.shift);
+    for (int j = 0; j < 2; ++j)  // psi_g - R psi_f - t = 0
+      eliminator.AddConstraint({{s.g_side[j], 1.0}, {s.f_side[j], -R}, {num_copies + i, -1.0}});
+  }
+
+  // ---- Unknowns: free copies, less one fixed copy per component (the translation gauge). ----
+  std::vector<bool> fixed(num_copies, false);
+  std::vector<bool> component_fixed(component_seed.size(), false);
+  for (int f = 0; f < num_faces; ++f) {
+    if (component_fixed[component[f]]) continue;
+    for (int j = 0; j < 3 && !component_fixed[component[f]]; ++j) {
+      const int c = param.corner[f][j];
+      if (!eliminator.eliminated(c)) {
+        fixed[c] = component_fixed[component[f]] = true;
+      }
+    }
+  }
+  std::vector<int> column(num_copies, -1);
+  int num_unknowns = 0;
+  for (int c = 0; c < num_copies; ++c)
+    if (!eliminator.eliminated(c) && !fixed[c]) column[c] = num_unknowns++;
+  auto expression = [&](int c) {
+    std::vector<LinearTerm> e;
+    if (!eliminator.eliminated(c)) {
+      if (column[c] >= 0) e.emplace_back(c, 1.0);
+    } else {
+      for (const auto& t : eliminator.expression(c))
+        if (t.first < num_copies && column[t.first] >= 0) e.push_back(t);
+    }
+    return e;
+  };
+
+  // ---- Least squares: 4 rows per face, sqrt(A_f) (grad u - alpha~, grad v - beta~). ----
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd b(4 * num_faces);
+  for (int f = 0; f < num_faces; ++f) {
+    Complex p[3];
+    const auto q0 = mesh.point(mesh.vertex_handle(face_vertices[f][0]));
+    for (int j = 0; j < 3; ++j) {
+      const auto q = mesh.point(mesh.vertex_handle(face_vertices[f][j])) - q0;
+      p[j] = geometry.ToLocal(f, Eigen::Vector3d(q[0], q[1], q[2]));
+    }
+    const double area = geometry.face_area[f];
+    const double w = std::sqrt(area);
+    const int row = 4 * f;
+    for (int j = 0; j < 3; ++j) {
+      // Hat-function gradient: i (p_{j+2} - p_{j+1}) / (2A), the opposite edge turned by +pi/2.
+      const Complex G = Complex(0.0, 1.0) * (p[(j + 2) % 3] - p[(j + 1) % 3]) / (2.0 * area);
+      for (const auto& [m, a] : expression(param.corner[f][j])) {
+        const int cu = 2 * column[m], cv = cu + 1;
+        const double gr = w * G.real(), gi = w * G.imag();
+        triplets.emplace_back(row, cu, gr * a.real());
+        triplets.emplace_back(row, cv, -gr * a.imag());
+        triplets.emplace_back(row + 1, cu, gi * a.real());
+        triplets.emplace_back(row + 1, cv, -gi * a.imag());
+        triplets.emplace_back(row + 2, cu, gr * a.imag());
+        triplets.emplace_back(row + 2, cv, gr * a.real());
+        triplets.emplace_back(row + 3, cu, gi * a.imag());
+        triplets.emplace_back(row + 3, cv, gi * a.real());
+      }
+    }
+    const Complex alpha = param.combed.alpha(f), beta = param.combed.beta(f);
+    b[row] = w * alpha.real();
+    b[row + 1] = w * alpha.imag();
+    b[row + 2] = w * beta.real();
+    b[row + 3] = w * beta.imag();
+  }
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * num_unknowns);
+  if (num_unknowns > 0) {
+    Eigen::SparseMatrix<double> A(4 * num_faces, 2 * num_unknowns);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    const Eigen::SparseMatrix<double> N = A.transpose() * A;
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+    if (cholesky.info() != Eigen::Success) {
+      result.error =
+          "integration: the Poisson system is not positive definite (cut mesh not a disk?)";
+      return result;
+    }
+    y = cholesky.solve(A.transpose() * b);
+    if (cholesky.info() != Eigen::Success || !y.allFinite()) {
+      result.error = "integration: the Poisson solve failed";
+      return result;
+    }
+  }
+  param.uv.assign(num_copies, Complex(0.0, 0.0));
+  for (int c = 0; c < num_copies; ++c)
+    for (const auto& [m, a] : expression(c))
+      param.uv[c] += a * Complex(y[2 * column[m]], y[2 * column[m] + 1]);
+  result.ok = true;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace ipvf

@@ -1,0 +1,63 @@
+// Combing and seamless Poisson integration (paper §3.2 steps 1-2, §5 "Implementation details").
+//
+// The mesh is cut along the cut graph into a disk per component. Every mesh vertex splits into
+// one cut-mesh vertex per wedge of faces between seam (or boundary) edges around it. The field is
+// combed across the non-seam edges (each face's vectors cyclically relabelled so the matching
+// there is the identity); across a seam edge f -> g the combed frames differ by a rotation
+// shift k', and the parameterization psi = u + i v must satisfy, at both endpoints,
+//   psi_g = i^k' psi_f + t_arc                                   (seamless up to translation)
+// with one translation per cut arc. These are complex-linear equalities; they are eliminated
+// exactly (sparse Gaussian elimination over the cut-mesh vertices and translations) before the
+// least-squares solve of
+//   min sum_f A_f ( |grad u - alpha~_f|^2 + |grad v - beta~_f|^2 ),
+// with one cut-mesh vertex fixed per component, by sparse Cholesky (CHOLMOD).
+// Integer translations and rotations of the seams are the quad issue's business.
+#ifndef IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
+#define IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
+
+#include <array>
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "field/frame_field.h"
+#include "integrate/cut_graph.h"
+#include "integrate/matchings.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf {
+
+struct SeamEdge {
+  int interior_edge = -1;     // index into MeshGeometry::interior_edges
+  int shift = 0;              // k' of the combed frames, f -> g
+  std::array<int, 2> f_side;  // cut-mesh vertices of the endpoints (v0, v1) in face f
+  std::array<int, 2> g_side;  // and in face g
+};
+
+struct Parameterization {
+  std::vector<std::array<int, 3>> corner;  // per face: cut-mesh vertex of each corner (file order)
+  std::vector<int> vertex_of;              // per cut-mesh vertex: its mesh vertex
+  std::vector<std::complex<double>> uv;    // per cut-mesh vertex: u + i v
+  std::vector<int> rotation;               // per face: combing shift r_f
+  FrameField combed;                       // alpha~, beta~ (local frames)
+  std::vector<SeamEdge> seams;
+  int cut_mesh_euler = 0;  // V - E + F of the cut mesh: 1 per disk
+};
+
+struct IntegrationResult {
+  bool ok = false;
+  std::string error;
+  Matchings matchings;
+  Singularities singularities;
+  CutGraph cut;
+  Parameterization param;
+  double seconds = 0.0;
+};
+
+IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
+                                 const FrameField& field);
+
+}  // namespace ipvf
+
+#endif  // IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
