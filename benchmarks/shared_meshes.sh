@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 shared=${IPVF_SHARED_MESHES:-../shared/meshes}
 out=${IPVF_OUT:-$(mktemp -d)}
+mkdir -p "$out"
 declare -A extra=(
   [bumpy.off]="--init_field=$shared/bumpy.rawfield"
   [torus.obj]="--init_field=$shared/torus.rawfield"

@@ -18,89 +18,21 @@
 #include <vector>
 
 #include "ceres/gradient_checker.h"
+#include "cost_function_test_util.h"
 
 namespace ipvf {
 namespace {
 
-using Face = std::array<double, kFaceBlockSize>;
+using test::Face;
+using namespace test;  // NOLINT: the shared term-test helpers
 
 constexpr double kScale = 10.0;       // sqrt(w_cn) for the code's w_cn = 100 (NOTES.md item 10)
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
-// ---- Shared comparison helpers (duplicated in each *_term_test.cc) -------------------
-
-// |a - b| relative to the larger magnitude; the floor lets two tiny values agree.
-double RelativeError(double a, double b, double floor = 1e-12) {
-  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
-}
-
-// One Evaluate call. Block i of the Jacobian is requested iff requested[i]; an empty
-// `requested` passes jacobians == nullptr. Outputs start as NaN, so an entry the cost
-// function forgot to write fails every comparison.
-struct Evaluation {
-  bool ok = false;
-  std::vector<bool> requested;
-  std::vector<double> residuals;
-  std::vector<std::vector<double>> jacobians;  // row-major, num_residuals x block size
-};
-
-Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const double*>& params,
-                        const std::vector<bool>& requested) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<int32_t>& sizes = cost.parameter_block_sizes();
-  Evaluation eval;
-  eval.requested = requested;
-  eval.requested.resize(sizes.size(), false);
-  eval.residuals.assign(cost.num_residuals(), nan);
-  eval.jacobians.resize(sizes.size());
-  std::vector<double*> blocks(sizes.size(), nullptr);
-  for (size_t i = 0; i < sizes.size(); ++i) {
-    eval.jacobians[i].assign(cost.num_residuals() * sizes[i], nan);
-    if (eval.requested[i]) blocks[i] = eval.jacobians[i].data();
-  }
-  eval.ok = cost.Evaluate(params.data(), eval.residuals.data(),
-                          requested.empty() ? nullptr : blocks.data());
-  return eval;
-}
-
-// Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
-// (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
-                            double jacobian_floor = 1e-12) {
-  ASSERT_EQ(expected.ok, actual.ok);
-  if (!expected.ok) return;  // nothing is defined where Evaluate fails
-  ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
-  for (size_t k = 0; k < expected.residuals.size(); ++k) {
-    EXPECT_LE(RelativeError(expected.residuals[k], actual.residuals[k]), tolerance)
-        << "residual " << k << ": " << expected.residuals[k] << " vs " << actual.residuals[k];
-  }
-  for (size_t b = 0; b < expected.jacobians.size(); ++b) {
-    if (!expected.requested[b] || !actual.requested[b]) continue;
-    const size_t cols = expected.jacobians[b].size() / expected.residuals.size();
-    for (size_t k = 0; k < expected.jacobians[b].size(); ++k) {
-      EXPECT_LE(RelativeError(expected.jacobians[b][k], actual.jacobians[b][k], jacobian_floor),
-                tolerance)
-          << "jacobian block " << b << " (" << k / cols << ", " << k % cols
-          << "): " << expected.jacobians[b][k] << " vs " << actual.jacobians[b][k];
-    }
-  }
-}
-
-// ceres::GradientChecker (Ridders' finite differences) on `cost`; the log on failure.
-void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
-                                 const std::vector<const double*>& params,
-                                 const ceres::NumericDiffOptions& options = {}) {
-  // The typed null pointer picks the Manifold constructor (Ceres 2.1 has two).
-  const ceres::GradientChecker checker(
-      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
-  ceres::GradientChecker::ProbeResults results;
-  EXPECT_TRUE(checker.Probe(params.data(), 1e-6, &results)) << results.error_log;
-}
-
 // ---- Points -------------------------------------------------------------------------
 
-Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
+Face RandomEntries(std::mt19937* rng, double magnitude = 1.0) {
   std::uniform_real_distribution<double> u(-2.0 * magnitude, 2.0 * magnitude);
   Face z;
   for (double& v : z) v = u(*rng);
@@ -136,7 +68,7 @@ TEST(ClosenessTermTest, HandCodedMatchesAutodiffAtRandomPoints) {
     constexpr int kCount = decltype(count)::value;
     for (int k = 0; k < kNumRandomPoints; ++k) {
       SCOPED_TRACE(name + ", random point " + std::to_string(k));
-      const Face target = RandomFace(&rng), z = RandomFace(&rng);
+      const Face target = RandomEntries(&rng), z = RandomEntries(&rng);
       ExpectHandCodedMatchesAutodiff<kCount>(target.data(), offset, z);
     }
   });
@@ -146,14 +78,14 @@ TEST(ClosenessTermTest, HandCodedMatchesAutodiffAtTargetedPoints) {
   std::mt19937 rng(7);
   ForEachShape([&](auto count, int offset, const std::string& name) {
     constexpr int kCount = decltype(count)::value;
-    const Face target = RandomFace(&rng);
+    const Face target = RandomEntries(&rng);
     std::vector<std::pair<std::string, Face>> points = {
         {"zero field", Face{0.0, 0.0, 0.0, 0.0}},
-        {"small magnitudes (1e-3)", RandomFace(&rng, 1e-3)},
-        {"large magnitudes (1e3)", RandomFace(&rng, 1e3)},
+        {"small magnitudes (1e-3)", RandomEntries(&rng, 1e-3)},
+        {"large magnitudes (1e3)", RandomEntries(&rng, 1e3)},
     };
     // z equal to the target on the constrained entries: zero residual.
-    Face on_target = RandomFace(&rng);
+    Face on_target = RandomEntries(&rng);
     for (int i = 0; i < kCount; ++i) on_target[offset + i] = target[i];
     points.push_back({"on target", on_target});
     for (const auto& [point_name, z] : points) {
@@ -167,7 +99,7 @@ TEST(ClosenessTermTest, PartialJacobianRequestsGiveSameResidualsAndJacobian) {
   std::mt19937 rng(21);
   ForEachShape([&](auto count, int offset, const std::string& name) {
     constexpr int kCount = decltype(count)::value;
-    const Face target = RandomFace(&rng), z = RandomFace(&rng);
+    const Face target = RandomEntries(&rng), z = RandomEntries(&rng);
     const ClosenessCost<kCount> cost(target.data(), offset, kScale);
     const Evaluation full = EvaluateCost(cost, {z.data()}, {true});
     ASSERT_TRUE(full.ok);
@@ -186,7 +118,7 @@ TEST(ClosenessTermTest, GradientCheckerAcceptsHandCodedJacobian) {
     constexpr int kCount = decltype(count)::value;
     for (int k = 0; k < 5; ++k) {
       SCOPED_TRACE(name + ", point " + std::to_string(k));
-      const Face target = RandomFace(&rng), z = RandomFace(&rng);
+      const Face target = RandomEntries(&rng), z = RandomEntries(&rng);
       const ClosenessCost<kCount> cost(target.data(), offset, kScale);
       ExpectGradientCheckerPasses(cost, {z.data()});
     }

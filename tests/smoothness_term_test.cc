@@ -17,127 +17,22 @@
 #include <vector>
 
 #include "ceres/gradient_checker.h"
+#include "cost_function_test_util.h"
 #include "mesh/mesh_geometry.h"
 #include "test_meshes.h"
 
 namespace ipvf {
 namespace {
 
-using Complex = std::complex<double>;
-using Face = std::array<double, kFaceBlockSize>;
+using test::Complex;
+using test::Face;
+using namespace test;  // NOLINT: the shared term-test helpers
 
 constexpr double kScale = 1.7;        // sqrt(w_s) for some w_s; != 1 so that a lost scale shows
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 
-// ---- Shared comparison helpers (duplicated in each *_term_test.cc) -------------------
-
-// |a - b| relative to the larger magnitude; the floor lets two tiny values agree.
-double RelativeError(double a, double b, double floor = 1e-12) {
-  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), floor});
-}
-
-// One Evaluate call. Block i of the Jacobian is requested iff requested[i]; an empty
-// `requested` passes jacobians == nullptr. Outputs start as NaN, so an entry the cost
-// function forgot to write fails every comparison.
-struct Evaluation {
-  bool ok = false;
-  std::vector<bool> requested;
-  std::vector<double> residuals;
-  std::vector<std::vector<double>> jacobians;  // row-major, num_residuals x block size
-};
-
-Evaluation EvaluateCost(const ceres::CostFunction& cost, const std::vector<const double*>& params,
-                        const std::vector<bool>& requested) {
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const std::vector<int32_t>& sizes = cost.parameter_block_sizes();
-  Evaluation eval;
-  eval.requested = requested;
-  eval.requested.resize(sizes.size(), false);
-  eval.residuals.assign(cost.num_residuals(), nan);
-  eval.jacobians.resize(sizes.size());
-  std::vector<double*> blocks(sizes.size(), nullptr);
-  for (size_t i = 0; i < sizes.size(); ++i) {
-    eval.jacobians[i].assign(cost.num_residuals() * sizes[i], nan);
-    if (eval.requested[i]) blocks[i] = eval.jacobians[i].data();
-  }
-  eval.ok = cost.Evaluate(params.data(), eval.residuals.data(),
-                          requested.empty() ? nullptr : blocks.data());
-  return eval;
-}
-
-// Residuals and every Jacobian block requested in both evaluations agree to `tolerance`
-// (Jacobian entries relative to max(|a|, |b|, jacobian_floor)).
-void ExpectEvaluationsAgree(const Evaluation& expected, const Evaluation& actual, double tolerance,
-                            double jacobian_floor = 1e-12) {
-  ASSERT_EQ(expected.ok, actual.ok);
-  if (!expected.ok) return;  // nothing is defined where Evaluate fails
-  ASSERT_EQ(expected.residuals.size(), actual.residuals.size());
-  for (size_t k = 0; k < expected.residuals.size(); ++k) {
-    EXPECT_LE(RelativeError(expected.residuals[k], actual.residuals[k]), tolerance)
-        << "residual " << k << ": " << expected.residuals[k] << " vs " << actual.residuals[k];
-  }
-  for (size_t b = 0; b < expected.jacobians.size(); ++b) {
-    if (!expected.requested[b] || !actual.requested[b]) continue;
-    const size_t cols = expected.jacobians[b].size() / expected.residuals.size();
-    for (size_t k = 0; k < expected.jacobians[b].size(); ++k) {
-      EXPECT_LE(RelativeError(expected.jacobians[b][k], actual.jacobians[b][k], jacobian_floor),
-                tolerance)
-          << "jacobian block " << b << " (" << k / cols << ", " << k % cols
-          << "): " << expected.jacobians[b][k] << " vs " << actual.jacobians[b][k];
-    }
-  }
-}
-
-// ceres::GradientChecker (Ridders' finite differences) on `cost`; the log on failure.
-void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
-                                 const std::vector<const double*>& params,
-                                 const ceres::NumericDiffOptions& options = {}) {
-  // The typed null pointer picks the Manifold constructor (Ceres 2.1 has two).
-  const ceres::GradientChecker checker(
-      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
-  ceres::GradientChecker::ProbeResults results;
-  EXPECT_TRUE(checker.Probe(params.data(), 1e-6, &results)) << results.error_log;
-}
-
 // ---- Points -------------------------------------------------------------------------
-
-Complex RandomUnit(std::mt19937* rng) {
-  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
-  return std::polar(1.0, angle(*rng));
-}
-
-// e_f, e_g random unit complex numbers, t_fg = conj(e_f) e_g as in mesh_geometry.cc.
-EdgeConstants MakeEdge(Complex e_f, Complex e_g) {
-  EdgeConstants edge;
-  edge.e_f = e_f;
-  edge.e_g = e_g;
-  edge.t_fg = std::conj(e_f) * e_g;
-  return edge;
-}
-
-EdgeConstants RandomEdge(std::mt19937* rng) {
-  const Complex e_f = RandomUnit(rng);
-  return MakeEdge(e_f, RandomUnit(rng));
-}
-
-Face MakeFace(Complex alpha, Complex beta) {
-  return {alpha.real(), alpha.imag(), beta.real(), beta.imag()};
-}
-
-Complex RandomComplex(std::mt19937* rng, double magnitude = 1.0) {
-  std::uniform_real_distribution<double> u(-2.0 * magnitude, 2.0 * magnitude);
-  const double re = u(*rng);
-  return {re, u(*rng)};
-}
-
-Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
-  const Complex alpha = RandomComplex(rng, magnitude);
-  return MakeFace(alpha, RandomComplex(rng, magnitude));
-}
-
-Complex Alpha(const Face& z) { return {z[0], z[1]}; }
-Complex Beta(const Face& z) { return {z[2], z[3]}; }
 
 // Transports a frame from f to g, Eq. 6/18: v_g = v_f t_fg.
 Face Transport(const Face& z_f, Complex t_fg) {
