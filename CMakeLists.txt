@@ -55,6 +55,7 @@ add_library(ipvf_core STATIC
   src/solve/problem_builder.cc
   src/solve/staged_solver.cc
   src/report/report.cc
+  src/report/batch_summary.cc
   src/pipeline/field_pipeline.cc
   src/integrate/matchings.cc
   src/integrate/cut_graph.cc
@@ -75,6 +76,11 @@ ipvf_warnings(ipvf_core)
 add_executable(ipvf tools/ipvf.cc)
 target_link_libraries(ipvf PRIVATE ipvf_core gflags)
 ipvf_warnings(ipvf)
+
+add_executable(ipvf_batch tools/ipvf_batch.cc)
+target_link_libraries(ipvf_batch PRIVATE ipvf_core gflags)
+add_dependencies(ipvf_batch ipvf)
+ipvf_warnings(ipvf_batch)
 
 if(IPVF_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -23,7 +23,7 @@ for path in "$shared"/*.obj "$shared"/*.off; do
   name=$(basename "$path")
   args=${extra[$name]:-}
   set +e
-  ./build/ipvf --mesh="$path" --output_dir="$out/${name%.*}" --quiet $args "$@" > "$out/${name%.*}.log" 2>&1
+  "${IPVF_BIN:-./build/ipvf}" --mesh="$path" --output_dir="$out/${name%.*}" --quiet $args "$@" > "$out/${name%.*}.log" 2>&1
   code=$?
   set -e
   python3 - "$out/${name%.*}/report.json" "$name" "$code" "${args:+$(basename "${args#*=}")}" <<'PY'

@@ -21,13 +21,15 @@ add_executable(ipvf_tests
   cut_graph_test.cc
   seamless_integration_test.cc
   end_to_end_test.cc
+  batch_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE
   IPVF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IPVF_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
-  IPVF_BINARY="$<TARGET_FILE:ipvf>")
-add_dependencies(ipvf_tests ipvf)
+  IPVF_BINARY="$<TARGET_FILE:ipvf>"
+  IPVF_BATCH_BINARY="$<TARGET_FILE:ipvf_batch>")
+add_dependencies(ipvf_tests ipvf ipvf_batch)
 ipvf_warnings(ipvf_tests)
 gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

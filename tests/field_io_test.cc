@@ -92,6 +92,24 @@ TEST_F(FieldIoTest, RawFieldErrorsNameFileAndLine) {
   EXPECT_NE(error.find("has 1 faces, the mesh has"), std::string::npos) << error;
 }
 
+TEST(FfieldTest, ReadsTheBenchmarkFormat) {
+  RawField raw;
+  std::string error;
+  const std::string path =
+      WriteTemp("m.ffield",
+                "# frame field\ntarget_frame\n2\nk1 k2 k1v_x k1v_y k1v_z k2v_x "
+                "k2v_y k2v_z\n0.1 0.2 1 0 0 0 1 0\n0.3 0.4 0 1 0 -1 0 0\n");
+  ASSERT_TRUE(ReadFfield(path, &raw, &error)) << error;
+  EXPECT_EQ(raw.n, 2);
+  ASSERT_EQ(raw.vectors.size(), 2u);
+  EXPECT_EQ(raw.vectors[1][1], Eigen::Vector3d(-1, 0, 0));
+  EXPECT_FALSE(
+      ReadFfield(WriteTemp("t.ffield", "# x\n2\nheader\n0.1 0.2 1 0 0 0 1 0\n"), &raw, &error));
+  EXPECT_NE(error.find("ends early"), std::string::npos) << error;
+  EXPECT_FALSE(ReadFfield(WriteTemp("u.ffield", "# x\nzz\n"), &raw, &error));
+  EXPECT_NE(error.find("u.ffield:2: expected the face count"), std::string::npos) << error;
+}
+
 TEST(DmatTest, AsciiIsColumnMajor) {
   Eigen::MatrixXd m;
   std::string error;

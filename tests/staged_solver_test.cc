@@ -109,6 +109,27 @@ TEST(StagedSolverTest, ObserverCanStopTheRun) {
   EXPECT_EQ(report.termination, "stopping test met");
 }
 
+TEST(StagedSolverTest, StopsWhenNothingIsLeftToGain) {
+  // Start from an integrable field (gradients of u = x + 0.3 x^2, v = y on a curved patch):
+  // the run must end by the convergence rule long before the iteration cap.
+  const TriMesh mesh = test::MakeGridMesh(
+      8, 8, [](double x, double y) { return 0.2 * std::sin(2 * x) * std::cos(y); });
+  MeshGeometry geometry;
+  std::string error;
+  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
+  FrameField field = test::GradientField(
+      mesh, geometry, [](const Eigen::Vector3d& q) { return q.x() + 0.3 * q.x() * q.x(); },
+      [](const Eigen::Vector3d& q) { return q.y(); });
+  SolverOptions options;
+  options.max_iterations = 2000;
+  const SolveReport report = StagedSolver(options).Solve(geometry, {}, &field);
+  ASSERT_TRUE(report.ok) << report.error;
+  EXPECT_LT(report.total_accepted_steps, 2000);
+  EXPECT_EQ(report.termination.rfind("converged", 0), 0u) << report.termination;
+  const StageReport& last = report.stages.back();
+  EXPECT_LE(last.start.Total() - last.end.Total(), 1e-9 * last.start.Total());
+}
+
 TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   SolverOptions o;
   std::string error;

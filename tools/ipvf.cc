@@ -37,7 +37,8 @@ DEFINE_string(constraints_dmat, "",
 DEFINE_int32(constraints_dmat_level, 2,
              "2: a DMAT row constrains both vectors; 1: only the first (libigl tutorial 510).");
 DEFINE_string(init_field, "",
-              "Directional .rawfield to start from instead of the computed initial field.");
+              "Field to start from instead of the computed initial field: a Directional .rawfield, "
+              "or a Myles et al. 2014 benchmark .ffield.");
 DEFINE_string(init_field_convention, "gradient",
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");

@@ -108,6 +108,59 @@ bool ReadRawField(const std::string& path, RawField* field, std::string* error) 
   return true;
 }
 
+bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot open file";
+    return false;
+  }
+  std::string line;
+  int line_number = 0;
+  long num_faces = -1;
+  // Header: comments and an optional target_frame line, then the face count, then one line
+  // of column names.
+  while (std::getline(in, line)) {
+    ++line_number;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#' ||
+        line.compare(first, 12, "target_frame") == 0)
+      continue;
+    char* end = nullptr;
+    num_faces = std::strtol(line.c_str() + first, &end, 10);
+    if (end == line.c_str() + first || num_faces < 1) {
+      *error = path + ":" + std::to_string(line_number) + ": expected the face count, got '" +
+               line + "'";
+      return false;
+    }
+    break;
+  }
+  if (num_faces < 1) {
+    *error = path + ": no face count (not a .ffield file)";
+    return false;
+  }
+  if (!std::getline(in, line)) {
+    *error = path + ":" + std::to_string(line_number + 1) + ": file ends after the face count";
+    return false;
+  }
+  ++line_number;
+  NumberReader reader(in, path, line_number);
+  field->n = 2;
+  field->vectors.assign(num_faces, std::vector<Eigen::Vector3d>(2));
+  for (long f = 0; f < num_faces; ++f) {
+    double k[2];
+    if (!reader.Next(&k[0], error, "k1") || !reader.Next(&k[1], error, "k2")) return false;
+    for (int v = 0; v < 2; ++v)
+      for (int c = 0; c < 3; ++c)
+        if (!reader.Next(&field->vectors[f][v][c], error, "a direction coordinate")) return false;
+  }
+  if (!reader.AtEnd()) {
+    *error = path + ":" + std::to_string(reader.line()) + ": extra data after " +
+             std::to_string(num_faces) + " faces";
+    return false;
+  }
+  return true;
+}
+
 std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {
   std::string out;
   out.reserve(static_cast<size_t>(field.num_faces()) * 12 * 24 + 32);

@@ -24,6 +24,12 @@ struct RawField {
 
 bool ReadRawField(const std::string& path, RawField* field, std::string* error);
 
+// The Myles et al. 2014 benchmark's reference field (.ffield): a `#` comment line, possibly a
+// `target_frame` line, a line with the face count, one header line, then per face
+// `k1 k2 d1x d1y d1z d2x d2y d2z` (two curvature values and two directions). Read as a
+// 2-vector raw field (d1, d2); the curvature values are not used.
+bool ReadFfield(const std::string& path, RawField* field, std::string* error);
+
 // Writes the frame field as a 4-field: per face alpha, beta, -alpha, -beta in world
 // coordinates (counter-clockwise about the face normal when Im(beta conj(alpha)) > 0).
 std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry);

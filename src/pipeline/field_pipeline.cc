@@ -43,7 +43,10 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
 
   if (!inputs.init_field_path.empty()) {
     RawField raw_field;
-    if (!ReadRawField(inputs.init_field_path, &raw_field, error)) return false;
+    const std::string& path = inputs.init_field_path;
+    const bool ffield = path.size() > 7 && path.compare(path.size() - 7, 7, ".ffield") == 0;
+    if (!(ffield ? ReadFfield(path, &raw_field, error) : ReadRawField(path, &raw_field, error)))
+      return false;
     if (!RawFieldToFrameField(raw_field, state->geometry, inputs.init_field_path,
                               &state->initial_field, error))
       return false;

@@ -85,8 +85,17 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"residual_seconds", s.residual_seconds},
                {"linear_solver_seconds", s.linear_solver_seconds},
                {"preprocessor_seconds", s.preprocessor_seconds}};
-    if (i < state.stage_diagnostics.size())
+    if (i < state.stage_diagnostics.size()) {
       js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
+      const IntegrationSummary& in = state.stage_diagnostics[i].integration;
+      if (in.ok)
+        js["integration"] = {{"flipped_faces", in.measures.flipped_faces},
+                             {"poisson_mean", in.measures.poisson_mean},
+                             {"poisson_max", in.measures.poisson_max},
+                             {"seam_mismatch", in.measures.seam_mismatch},
+                             {"singularities", in.singularities},
+                             {"seconds", in.seconds}};
+    }
     stages.push_back(js);
   }
   j["stages"] = stages;

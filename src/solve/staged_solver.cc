@@ -145,6 +145,15 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       report.termination = "converged (Ceres: " + summary.message + ")";
       break;
     }
+    // Nothing left to gain: Ceres converged inside the stage, the stage changed the energy by a
+    // relative 1e-9 at most, and the smoothness term (the only one the schedule still changes)
+    // holds at most 1e-9 of the energy, so further halvings cannot move the field.
+    const double smoothness = s.end.energy[static_cast<int>(Term::kSmoothness)];
+    if (!s.ended_by_callback && s.start.Total() - s.end.Total() <= 1e-9 * s.start.Total() &&
+        smoothness <= 1e-9 * s.end.Total()) {
+      report.termination = "converged: the energy no longer decreases and w_s has decayed";
+      break;
+    }
     if (!s.ended_by_callback && s.accepted_steps == 0 && stage > 0 &&
         report.stages[stage - 1].accepted_steps == 0) {
       report.termination = "converged: two stages in a row without an accepted step";

@@ -1,0 +1,46 @@
+// Batch bookkeeping: one batch_status.json per mesh folder (how its ipvf process ended), and
+// the batch summary (summary.csv, summary.md) built from those and each mesh's report.json,
+// with the aggregate statistics the paper reports (§6 "Benchmark and timings": success count,
+// mean / median / max time, the fraction under four minutes).
+#ifndef IPVF_REPORT_BATCH_SUMMARY_H_
+#define IPVF_REPORT_BATCH_SUMMARY_H_
+
+#include <string>
+#include <vector>
+
+namespace ipvf {
+
+struct BatchMesh {
+  std::string name;     // file stem
+  std::string path;     // the mesh
+  std::string sidecar;  // .ffield, .rawfield or .constraints of the same stem, or ""
+};
+
+struct BatchStatus {
+  std::string status;  // ok, not converged, bad input, failed, timeout, crashed (signal ...)
+  int exit_code = 0;   // ipvf's, or -signal
+  double seconds = 0.0;
+  double peak_memory_mb = 0.0;  // the process's maximum resident set size
+};
+
+bool WriteBatchStatus(const std::string& mesh_dir, const BatchMesh& mesh, const BatchStatus& status,
+                      std::string* error);
+
+struct BatchRow {
+  std::string name, status, input;
+  double seconds = 0.0, peak_memory_mb = 0.0;
+  bool has_report = false;
+  long faces = 0;
+  int iterations = 0, flips = -1, singularities = -1;
+  double poisson_mean = -1.0, poisson_max = -1.0;
+};
+
+// Reads mesh_dir/batch_status.json and, when present, mesh_dir/report.json.
+BatchRow ReadBatchRow(const std::string& mesh_dir);
+
+// Writes out_dir/summary.csv and out_dir/summary.md (atomically).
+bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, std::string* error);
+
+}  // namespace ipvf
+
+#endif  // IPVF_REPORT_BATCH_SUMMARY_H_
