@@ -19,6 +19,7 @@ find_package(glog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
+find_library(METIS_LIBRARY NAMES metis REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 
 # Debian's libceres links ATLAS directly. Linking OpenBLAS first (and keeping it even though
@@ -54,6 +55,7 @@ add_library(ipvf_core STATIC
   src/solve/solver_options.cc
   src/solve/problem_builder.cc
   src/solve/staged_solver.cc
+  src/solve/metis_ordering.cc
   src/report/report.cc
   src/report/batch_summary.cc
   src/pipeline/field_pipeline.cc
@@ -69,7 +71,7 @@ target_include_directories(ipvf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_
                                      PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(ipvf_core
   PUBLIC ipvf_blas ipvf_cost_functions OpenMeshCore Eigen3::Eigen Ceres::ceres glog::glog
-  PRIVATE ${CHOLMOD_LIBRARY} nlohmann_json::nlohmann_json)
+  PRIVATE ${CHOLMOD_LIBRARY} ${METIS_LIBRARY} nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_core PUBLIC _USE_MATH_DEFINES)
 ipvf_warnings(ipvf_core)
 

@@ -97,6 +97,19 @@ TEST(StagedSolverTest, HandCodedAndAutodiffJacobiansGiveTheSameRun) {
     EXPECT_NEAR(a.field.data()[i], b.field.data()[i], 1e-7);
 }
 
+TEST(StagedSolverTest, MetisOrderingGivesTheSameSteps) {
+  Problem a, b;
+  SolverOptions options;
+  options.max_iterations = 5;
+  const SolveReport ra = StagedSolver(options).Solve(a.geometry, {}, &a.field);
+  options.ordering = "metis";
+  const SolveReport rb = StagedSolver(options).Solve(b.geometry, {}, &b.field);
+  ASSERT_TRUE(ra.ok && rb.ok) << rb.error;
+  EXPECT_NEAR(ra.stages[0].end.Total(), rb.stages[0].end.Total(), 1e-8 * ra.stages[0].end.Total());
+  for (size_t i = 0; i < a.field.data().size(); ++i)
+    EXPECT_NEAR(a.field.data()[i], b.field.data()[i], 1e-7);
+}
+
 TEST(StagedSolverTest, ObserverCanStopTheRun) {
   Problem p;
   SolverOptions options;
@@ -144,6 +157,10 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   o = SolverOptions();
   o.smoothness_decay = 1.5;
   EXPECT_FALSE(o.IsValid(&error));
+  o = SolverOptions();
+  o.ordering = "nope";
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("ordering must be amd or metis"), std::string::npos);
   o = SolverOptions();
   o.linear_solver = "iterative_schur";
   EXPECT_FALSE(o.IsValid(&error));

@@ -73,6 +73,9 @@ DEFINE_string(linear_solver, "sparse_normal_cholesky",
               "sparse_normal_cholesky, cgnr, dense_qr or dense_normal_cholesky (tiny meshes).");
 DEFINE_string(sparse_linear_algebra_library, "suite_sparse",
               "suite_sparse, eigen_sparse or cx_sparse.");
+DEFINE_string(ordering, "amd",
+              "Fill-reducing order for sparse Cholesky: amd (Ceres' default) or metis (nested "
+              "dissection of the face graph, one ordering group per face).");
 DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
 DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
 DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
@@ -99,6 +102,7 @@ ipvf::SolverOptions OptionsFromFlags() {
   o.minimizer = FLAGS_minimizer;
   o.linear_solver = FLAGS_linear_solver;
   o.sparse_linear_algebra_library = FLAGS_sparse_linear_algebra_library;
+  o.ordering = FLAGS_ordering;
   o.initial_trust_region_radius = FLAGS_initial_trust_region_radius;
   o.num_threads = FLAGS_num_threads;
   o.hand_coded_jacobians = FLAGS_hand_coded_jacobians;

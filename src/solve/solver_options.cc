@@ -50,6 +50,10 @@ bool SolverOptions::IsValid(std::string* error) const {
     *error = "minimizer must be dogleg or levenberg_marquardt (got '" + minimizer + "')";
     return false;
   }
+  if (ordering != "amd" && ordering != "metis") {
+    *error = "ordering must be amd or metis (got '" + ordering + "')";
+    return false;
+  }
   ceres::LinearSolverType linear_type;
   std::string upper = linear_solver;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));

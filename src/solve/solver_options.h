@@ -31,6 +31,9 @@ struct SolverOptions {
   std::string minimizer = "dogleg";  // dogleg | levenberg_marquardt
   std::string linear_solver = "sparse_normal_cholesky";
   std::string sparse_linear_algebra_library = "suite_sparse";
+  // Fill-reducing order of the normal matrix: "amd" (Ceres' default) or "metis" (nested
+  // dissection of the face graph, one Ceres ordering group per face).
+  std::string ordering = "amd";
   double initial_trust_region_radius = 1e8;  // large: Gauss-Newton steps
   int num_threads = 0;                       // 0 = all cores
   bool hand_coded_jacobians = true;          // false: autodiff (slower, same values)

@@ -5,7 +5,9 @@
 #include <thread>
 
 #include "ceres/iteration_callback.h"
+#include "ceres/ordered_groups.h"
 #include "ceres/solver.h"
+#include "solve/metis_ordering.h"
 
 namespace ipvf {
 namespace {
@@ -79,6 +81,20 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
   ceres_options.max_num_consecutive_invalid_steps = 20;
   ceres_options.logging_type = ceres::SILENT;
   ceres_options.minimizer_progress_to_stdout = false;
+  if (options_.ordering == "metis") {
+    std::vector<int> position;
+    std::string metis_error;
+    if (!NestedDissectionOrder(geometry, &position, &metis_error)) {
+      report.ok = false;
+      report.error = metis_error;
+      report.termination = "invalid options";
+      return report;
+    }
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (int f = 0; f < field->num_faces(); ++f)
+      ordering->AddElementToGroup(field->face(f), position[f]);
+    ceres_options.linear_solver_ordering = ordering;
+  }
   std::string ceres_error;
   if (!ceres_options.IsValid(&ceres_error)) {
     report.ok = false;
