@@ -47,8 +47,8 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
   j["inputs"] = {
       {"mesh", inputs.mesh_path},
       {"constraints", inputs.constraints_path},
-      {"constraints_dmat", inputs.constraints_b_path.empty()
-                               ? ""
+      {"constraints_dmat", inputs.constraints_bc_path.empty()
+                               ? inputs.constraints_b_path
                                : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
       {"init_field", inputs.init_field_path}};
   int full = 0;

@@ -25,7 +25,7 @@ struct SolverOptions {
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;   // accepted steps per Solve
   double smoothness_decay = 0.5;  // w_s *= decay between stages (paper: halved)
-  int max_iterations = 100;       // accepted steps in total
+  int max_iterations = 300;  // accepted steps in total (the stopping test usually ends a run first)
 
   // ---- Ceres ----
   std::string minimizer = "dogleg";  // dogleg | levenberg_marquardt
