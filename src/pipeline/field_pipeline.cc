@@ -99,6 +99,16 @@ IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField
   return summary;
 }
 
+namespace {
+
+// Paper §5 "Implementation details": no inversions and a small mean Poisson residual.
+bool MeetsStoppingTest(const IntegrationSummary& integration, const StoppingTest& stopping) {
+  return integration.ok && integration.measures.flipped_faces == 0 &&
+         integration.measures.poisson_mean < stopping.poisson_error;
+}
+
+}  // namespace
+
 void SolveField(const SolverOptions& options, const StoppingTest& stopping, FieldState* state,
                 const std::function<void(const std::string&)>& progress) {
   state->field = state->initial_field;
@@ -111,8 +121,7 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
     bool met = false;
     if (stopping.enabled) {
       d.integration = IntegrateAndMeasure(*state, field, &state->integration, &state->measures);
-      met = d.integration.ok && d.integration.measures.flipped_faces == 0 &&
-            d.integration.measures.poisson_mean < stopping.poisson_error;
+      met = MeetsStoppingTest(d.integration, stopping);
     }
     if (progress) {
       char line[512];
@@ -136,9 +145,8 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
   if (!stopping.enabled || state->stage_diagnostics.size() != state->solve.stages.size() ||
       state->solve.stages.empty()) {
     const FrameField& result = state->solve.stages.empty() ? state->initial_field : state->field;
-    IntegrateAndMeasure(*state, result, &state->integration, &state->measures);
-    state->stopping_test_met = state->integration.ok && state->measures.flipped_faces == 0 &&
-                               state->measures.poisson_mean < stopping.poisson_error;
+    state->stopping_test_met = MeetsStoppingTest(
+        IntegrateAndMeasure(*state, result, &state->integration, &state->measures), stopping);
   }
 }
 
