@@ -54,6 +54,7 @@ TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
   EXPECT_LT(integration["poisson_mean"].get<double>(), 1e-3);
   EXPECT_LT(integration["seam_mismatch"].get<double>(), 1e-9);
   EXPECT_EQ(integration["cut_mesh_euler_characteristic"].get<int>(), 1);
+  EXPECT_EQ(integration["comb_mismatches"].get<int>(), 0);
   EXPECT_LT(report["result"]["iterations"].get<int>(), 100);  // stopped by the test, not the cap
 
   // param.obj: input vertices and faces in input order, one vt per cut-mesh vertex.

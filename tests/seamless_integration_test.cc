@@ -116,6 +116,8 @@ TEST(SeamlessIntegrationTest, RecoversKnownFunctionsFromShuffledGradients) {
   ASSERT_TRUE(r.ok) << r.error;
   const ParamMeasures pm = MeasureParameterization(s.mesh, s.geometry, r.param);
   EXPECT_LT(pm.poisson_max, 1e-9);
+  EXPECT_EQ(r.param.comb_mismatches, 0);
+  EXPECT_EQ(r.param.cut_mesh_euler, 1);
   // Fit the rotation i^q and translation on corner 0 of face 0 and a neighbour, then check all.
   const int c0 = r.param.corner[0][0], c1 = r.param.corner[0][1];
   auto truth = [&](int c) {

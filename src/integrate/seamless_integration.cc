@@ -188,6 +188,12 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
       }
     }
   }
+  for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
+    const InteriorEdge& e = geometry.interior_edges[i];
+    if (!cut.seam[e.edge_index] &&
+        (param.rotation[e.f] + matchings.shift[i] - param.rotation[e.g] + 4) % 4 != 0)
+      ++param.comb_mismatches;
+  }
   param.combed = FrameField(num_faces);
   for (int f = 0; f < num_faces; ++f)
     param.combed.set(f, FrameVector(field, f, param.rotation[f]),

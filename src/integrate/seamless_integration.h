@@ -42,7 +42,8 @@ struct Parameterization {
   std::vector<int> rotation;               // per face: combing shift r_f
   FrameField combed;                       // alpha~, beta~ (local frames)
   std::vector<SeamEdge> seams;
-  int cut_mesh_euler = 0;  // V - E + F of the cut mesh: 1 per disk
+  int cut_mesh_euler = 0;   // V - E + F of the cut mesh: 1 per disk
+  int comb_mismatches = 0;  // non-seam edges whose combed matching is not the identity (0 expected)
 };
 
 struct IntegrationResult {

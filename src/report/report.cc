@@ -142,6 +142,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                       {"seam_edges", ir.cut.num_seam_edges},
                       {"cut_length", ir.cut.length},
                       {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
+                      {"comb_mismatches", ir.param.comb_mismatches},
                       {"seconds", ir.seconds}};
   j["stopping_test"] = {
       {"met", state.stopping_test_met},
