@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 #include "field/initial_field.h"
 #include "test_meshes.h"
@@ -79,7 +81,13 @@ INSTANTIATE_TEST_SUITE_P(SharedMeshes, PoincareHopfTest,
                                          std::make_pair("torus.obj", 1),
                                          std::make_pair("joint.obj", 2),
                                          std::make_pair("3holes.off", 3),
-                                         std::make_pair("fertility_tri.obj", 4)));
+                                         std::make_pair("fertility_tri.obj", 4)),
+                         [](const auto& info) {
+                           std::string name = info.param.first;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
 
 TEST(SingularitiesTest, ProceduralTorusSumsToZero) {
   const TriMesh mesh = test::MakeTorusMesh(2.0, 0.7, 30, 12);
