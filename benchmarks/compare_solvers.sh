@@ -17,7 +17,7 @@ configs=(
   "levenberg_marquardt sparse_normal_cholesky suite_sparse amd"
   "dogleg sparse_normal_cholesky eigen_sparse amd"
   "dogleg sparse_normal_cholesky cx_sparse amd"
-  "dogleg cgnr suite_sparse amd"
+  "levenberg_marquardt cgnr suite_sparse amd"
 )
 echo "| mesh | faces | minimizer | linear solver | sparse library | ordering | s/iteration | iterations | seconds to stop | final energy | success |"
 echo "|---|---:|---|---|---|---|---:|---:|---:|---:|---|"

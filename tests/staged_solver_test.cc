@@ -158,6 +158,12 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   o.smoothness_decay = 1.5;
   EXPECT_FALSE(o.IsValid(&error));
   o = SolverOptions();
+  o.linear_solver = "cgnr";
+  EXPECT_FALSE(o.IsValid(&error));  // dogleg needs a factorization
+  EXPECT_NE(error.find("cgnr needs minimizer=levenberg_marquardt"), std::string::npos);
+  o.minimizer = "levenberg_marquardt";
+  EXPECT_TRUE(o.IsValid(&error)) << error;
+  o = SolverOptions();
   o.ordering = "nope";
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("ordering must be amd or metis"), std::string::npos);

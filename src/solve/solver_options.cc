@@ -66,6 +66,12 @@ bool SolverOptions::IsValid(std::string* error) const {
         linear_solver + "')";
     return false;
   }
+  if (minimizer == "dogleg" && linear_type == ceres::CGNR) {
+    *error =
+        "linear_solver=cgnr needs minimizer=levenberg_marquardt (Ceres' dogleg needs an exact "
+        "factorization)";
+    return false;
+  }
   ceres::SparseLinearAlgebraLibraryType sparse_type;
   upper = sparse_linear_algebra_library;
   for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -76,6 +82,11 @@ bool SolverOptions::IsValid(std::string* error) const {
         "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse "
         "(got '" +
         sparse_linear_algebra_library + "')";
+    return false;
+  }
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(sparse_type)) {
+    *error = "sparse_linear_algebra_library " + sparse_linear_algebra_library +
+             " is not compiled into this Ceres";
     return false;
   }
   return true;
