@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Time per Gauss-Newton iteration of ipvf, split into Jacobian evaluation, residual evaluation
 # and linear solve (Ceres' own timers), next to a bare CHOLMOD factorization of the same normal
-# matrix (factorization_floor). Writes a markdown table to stdout.
+# matrix (factorization_floor). The stopping test is off (no integration between stages), so
+# the figures are the solver's alone. Writes a markdown table to stdout.
 #   benchmarks/iteration_time.sh [ITERATIONS] MESH...
 # Needs a built tree in ./build and python3 (to read report.json).
 set -euo pipefail
@@ -13,7 +14,7 @@ echo "| mesh | faces | iterations | s/iteration | Jacobian s/it | residual s/it 
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for mesh in "$@"; do
   name=$(basename "${mesh%.*}")
-  ./build/ipvf --mesh="$mesh" --output_dir="$out/$name" --max_iterations="$iterations" --quiet >/dev/null
+  ./build/ipvf --mesh="$mesh" --output_dir="$out/$name" --max_iterations="$iterations" --stopping_test=false --quiet >/dev/null || true
   floor=$(./build/benchmarks/factorization_floor --mesh="$mesh" --repeats=3)
   python3 - "$out/$name/report.json" "$floor" "$name" <<'PY'
 import json, sys
