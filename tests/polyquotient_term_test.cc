@@ -225,40 +225,18 @@ TEST(PolyQuotientTermTest, PrintedPlusSignWouldPenalizeValidCyclicShift) {
   }
 }
 
-double SmoothU(const Eigen::Vector3d& p) {
-  return std::sin(2.0 * p.x()) + p.y() * p.z() + 0.5 * p.z();
-}
-double SmoothV(const Eigen::Vector3d& p) {
-  return std::cos(1.5 * p.y() + 0.3 * p.x()) + p.x() * p.x() - p.z();
-}
-
-struct NamedMesh {
-  std::string name;
-  TriMesh mesh;
-};
-
-std::vector<NamedMesh> CurvedMeshes() {
-  std::vector<NamedMesh> meshes;
-  meshes.push_back(
-      {"grid z = 0.3 sin(3x) cos(2y)", test::MakeGridMesh(8, 8, [](double x, double y) {
-         return 0.3 * std::sin(3 * x) * std::cos(2 * y);
-       })});
-  meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
-  return meshes;
-}
-
 // alpha = grad u, beta = grad v of piecewise-linear u, v on curved meshes: the quotient
 // residual vanishes under the identity and the cyclic shift (alpha_g, beta_g) ->
 // (beta_g, -alpha_g), where the printed "+" form does not; under the order-reversing swap
 // (alpha_g, beta_g) -> (beta_g, alpha_g) PolyCurl still vanishes but PolyQuotient does not.
 TEST(PolyQuotientTermTest, GradientsOfPiecewiseLinearFunctionsOnCurvedMeshes) {
-  for (const NamedMesh& m : CurvedMeshes()) {
+  for (const test::NamedMesh& m : test::CurvedMeshes()) {
     SCOPED_TRACE(m.name);
     MeshGeometry geometry;
     std::string error;
     ASSERT_TRUE(ComputeMeshGeometry(m.mesh, &geometry, &error)) << error;
     ASSERT_FALSE(geometry.interior_edges.empty());
-    const FrameField field = test::GradientField(m.mesh, geometry, SmoothU, SmoothV);
+    const FrameField field = test::GradientField(m.mesh, geometry, test::SmoothU, test::SmoothV);
     const double mean_length = field.MeanLength();
     ASSERT_GT(mean_length, 0.1);
     int curved_edges = 0, plus_penalized = 0, swap_penalized = 0;

@@ -77,6 +77,23 @@ FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,
   return field;
 }
 
+double SmoothU(const Eigen::Vector3d& p) {
+  return std::sin(2.0 * p.x()) + p.y() * p.z() + 0.5 * p.z();
+}
+double SmoothV(const Eigen::Vector3d& p) {
+  return std::cos(1.5 * p.y() + 0.3 * p.x()) + p.x() * p.x() - p.z();
+}
+
+std::vector<NamedMesh> CurvedMeshes() {
+  std::vector<NamedMesh> meshes;
+  meshes.push_back(
+      {"grid z = 0.3 sin(3x) cos(2y)", test::MakeGridMesh(8, 8, [](double x, double y) {
+         return 0.3 * std::sin(3 * x) * std::cos(2 * y);
+       })});
+  meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
+  return meshes;
+}
+
 std::string SharedMesh(const std::string& name) {
   const std::string path = std::string(IPVF_SHARED_MESHES_DIR) + "/" + name;
   return std::filesystem::exists(path) ? path : std::string();

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "field/frame_field.h"
 #include "mesh/mesh_geometry.h"
@@ -25,6 +26,17 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv);
 FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,
                          const std::function<double(const Eigen::Vector3d&)>& u,
                          const std::function<double(const Eigen::Vector3d&)>& v);
+
+// Smooth functions of the 3-D position, for gradient fields of piecewise-linear u, v.
+double SmoothU(const Eigen::Vector3d& p);
+double SmoothV(const Eigen::Vector3d& p);
+
+// Curved test meshes: a height-field grid z = 0.3 sin(3x) cos(2y) and a torus.
+struct NamedMesh {
+  std::string name;
+  TriMesh mesh;
+};
+std::vector<NamedMesh> CurvedMeshes();
 
 // Path of a shared mesh, or "" when ../shared/meshes is absent.
 std::string SharedMesh(const std::string& name);
