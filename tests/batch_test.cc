@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "report/batch_summary.h"
+#include "test_meshes.h"
 
 namespace ipvf {
 namespace {
@@ -16,15 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int RunBatch(const std::string& args, std::string* output) {
-  const std::string log = testing::TempDir() + "/" +
-                          testing::UnitTest::GetInstance()->current_test_info()->name() + ".log";
-  const std::string command = std::string(IPVF_BATCH_BINARY) + " " + args + " > " + log + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  *output = ss.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::RunCommand(IPVF_BATCH_BINARY, args, output);
 }
 
 std::string MakeInputFolder() {

@@ -1,7 +1,10 @@
 #include "test_meshes.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace ipvf::test {
@@ -92,6 +95,17 @@ std::vector<NamedMesh> CurvedMeshes() {
        })});
   meshes.push_back({"torus", test::MakeTorusMesh(1.0, 0.4, 16, 10)});
   return meshes;
+}
+
+int RunCommand(const std::string& binary, const std::string& args, std::string* output) {
+  const std::string log = testing::TempDir() + "/" +
+                          testing::UnitTest::GetInstance()->current_test_info()->name() + ".log";
+  const int status = std::system((binary + " " + args + " > " + log + " 2>&1").c_str());
+  std::ifstream in(log);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  *output = ss.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::string SharedMesh(const std::string& name) {

@@ -38,6 +38,10 @@ struct NamedMesh {
 };
 std::vector<NamedMesh> CurvedMeshes();
 
+// Runs `binary args` through the shell, output (stdout and stderr) into *output, one log file
+// per test (ctest runs tests in parallel). Returns the exit code, or -1 if it did not exit.
+int RunCommand(const std::string& binary, const std::string& args, std::string* output);
+
 // Path of a shared mesh, or "" when ../shared/meshes is absent.
 std::string SharedMesh(const std::string& name);
 
