@@ -133,12 +133,8 @@ TEST(BarrierTermTest, PartialJacobianRequestsGiveSameResidualsAndJacobian) {
   const BarrierCost cost(kS, kScale);
   for (int k = 0; k < 10; ++k) {
     const Face z = RandomFrame(&rng, 0.05 * kS, 1.2 * kS);
-    const Evaluation full = EvaluateCost(cost, {z.data()}, {true});
-    ASSERT_TRUE(full.ok);
-    for (const std::vector<bool>& mask : {std::vector<bool>{false}, std::vector<bool>{}}) {
-      SCOPED_TRACE("point " + std::to_string(k) + ", mask of size " + std::to_string(mask.size()));
-      ExpectEvaluationsAgree(full, EvaluateCost(cost, {z.data()}, mask), 0.0);
-    }
+    SCOPED_TRACE("point " + std::to_string(k));
+    ExpectPartialRequestsAgree(cost, {z.data()});
   }
 }
 

@@ -101,12 +101,8 @@ TEST(ClosenessTermTest, PartialJacobianRequestsGiveSameResidualsAndJacobian) {
     constexpr int kCount = decltype(count)::value;
     const Face target = RandomEntries(&rng), z = RandomEntries(&rng);
     const ClosenessCost<kCount> cost(target.data(), offset, kScale);
-    const Evaluation full = EvaluateCost(cost, {z.data()}, {true});
-    ASSERT_TRUE(full.ok);
-    for (const std::vector<bool>& mask : {std::vector<bool>{false}, std::vector<bool>{}}) {
-      SCOPED_TRACE(name + ", mask of size " + std::to_string(mask.size()));
-      ExpectEvaluationsAgree(full, EvaluateCost(cost, {z.data()}, mask), 0.0);
-    }
+    SCOPED_TRACE(name);
+    ExpectPartialRequestsAgree(cost, {z.data()});
   });
 }
 

@@ -93,6 +93,36 @@ inline void ExpectGradientCheckerPasses(const ceres::CostFunction& cost,
   EXPECT_TRUE(checker.Probe(params.data(), 1e-6, &results)) << results.error_log;
 }
 
+// The reference (autodiff) and the hand-coded cost give the same residuals and Jacobian
+// blocks at `params`, to `tolerance` relative.
+inline void ExpectCostsAgree(const ceres::CostFunction& reference,
+                             const ceres::CostFunction& actual,
+                             const std::vector<const double*>& params, double tolerance) {
+  const std::vector<bool> all(params.size(), true);
+  const Evaluation expected = EvaluateCost(reference, params, all);
+  ASSERT_TRUE(expected.ok);
+  ExpectEvaluationsAgree(expected, EvaluateCost(actual, params, all), tolerance);
+}
+
+// Requesting any subset of the Jacobian blocks, or none (jacobians == nullptr), gives the full
+// evaluation's residuals and requested blocks bit for bit.
+inline void ExpectPartialRequestsAgree(const ceres::CostFunction& cost,
+                                       const std::vector<const double*>& params) {
+  const size_t n = params.size();
+  const Evaluation full = EvaluateCost(cost, params, std::vector<bool>(n, true));
+  ASSERT_TRUE(full.ok);
+  std::vector<std::vector<bool>> masks = {{}};  // {} = jacobians == nullptr
+  for (size_t bits = 0; bits + 1 < (size_t{1} << n); ++bits) {
+    std::vector<bool> mask(n);
+    for (size_t i = 0; i < n; ++i) mask[i] = (bits >> i) & 1;
+    masks.push_back(mask);
+  }
+  for (const std::vector<bool>& mask : masks) {
+    SCOPED_TRACE("mask of size " + std::to_string(mask.size()));
+    ExpectEvaluationsAgree(full, EvaluateCost(cost, params, mask), 0.0);
+  }
+}
+
 inline Complex RandomUnit(std::mt19937* rng) {
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   return std::polar(1.0, angle(*rng));
@@ -130,7 +160,6 @@ inline Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
 inline Complex Alpha(const Face& z) { return {z[0], z[1]}; }
 inline Complex Beta(const Face& z) { return {z[2], z[3]}; }
 
-// x = <v, e> = Re(v conj(e)) (Eq. 8, NOTES.md item 2).
 // x = <v, e> = Re(v conj(e)) (Eq. 8, NOTES.md item 2).
 inline double Project(Complex v, Complex e) { return (v * std::conj(e)).real(); }
 

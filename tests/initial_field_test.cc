@@ -34,17 +34,23 @@ struct Fixture {
   MeshGeometry geometry;
   std::vector<int> components;
   int num_components = 0;
+
+  // ComputeInitialField on this mesh (constraints rescaled in place); a failure fails the test.
+  FrameField Initial(std::vector<FaceConstraint>* constraints, InitialFieldInfo* info) const {
+    FrameField field;
+    std::string error;
+    EXPECT_TRUE(ComputeInitialField(geometry, components, num_components, constraints, &field, info,
+                                    &error))
+        << error;
+    return field;
+  }
 };
 
 TEST(InitialFieldTest, NoConstraintsGivesUnitCrossFieldParallelOnAFlatPatch) {
   Fixture fx(test::MakeGridMesh(8, 8, [](double, double) { return 0.0; }));
   std::vector<FaceConstraint> none;
-  FrameField field;
   InitialFieldInfo info;
-  std::string error;
-  ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &none, &field,
-                                  &info, &error))
-      << error;
+  const FrameField field = fx.Initial(&none, &info);
   EXPECT_EQ(info.cross_field_components, 1);
   EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
   for (int f = 0; f < field.num_faces(); ++f) {
@@ -58,12 +64,8 @@ TEST(InitialFieldTest, NoConstraintsGivesUnitCrossFieldParallelOnAFlatPatch) {
 TEST(InitialFieldTest, CrossFieldIsSmootherThanPerturbedOnesOnACurvedTorus) {
   Fixture fx(test::MakeTorusMesh(2.0, 0.8, 24, 12));
   std::vector<FaceConstraint> none;
-  FrameField field;
   InitialFieldInfo info;
-  std::string error;
-  ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &none, &field,
-                                  &info, &error))
-      << error;
+  const FrameField field = fx.Initial(&none, &info);
   const double e0 = SmoothnessEnergy(fx.geometry, field);
   // The eigenvector minimizes the Rayleigh quotient: perturbations with the same mean length
   // cannot have lower energy per squared length.
@@ -87,19 +89,17 @@ TEST(InitialFieldTest, ConstraintsAreMetExactly) {
   c[1] = {40, false, Complex(0.5, 0.7), Complex()};
   c[2] = {71, true, Complex(0.0, 1.1), Complex(-0.9, 0.1)};
   std::vector<FaceConstraint> scaled = c;
-  FrameField field;
   InitialFieldInfo info;
-  std::string error;
-  ASSERT_TRUE(ComputeInitialField(fx.geometry, fx.components, fx.num_components, &scaled, &field,
-                                  &info, &error))
-      << error;
+  const FrameField field = fx.Initial(&scaled, &info);
   EXPECT_EQ(info.constrained_components, 1);
   EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
   const double s = std::abs(scaled[0].alpha) / std::abs(c[0].alpha);  // one common factor
   for (size_t k = 0; k < c.size(); ++k) {
     EXPECT_NEAR(std::abs(scaled[k].alpha - s * c[k].alpha), 0.0, 1e-12);
     EXPECT_NEAR(std::abs(field.alpha(c[k].face) - scaled[k].alpha), 0.0, 1e-12);
-    if (c[k].full) EXPECT_NEAR(std::abs(field.beta(c[k].face) - scaled[k].beta), 0.0, 1e-12);
+    if (c[k].full) {
+      EXPECT_NEAR(std::abs(field.beta(c[k].face) - scaled[k].beta), 0.0, 1e-12);
+    }
   }
   for (int f = 0; f < field.num_faces(); ++f) EXPECT_GT(field.orientation(f), 0.0);
 }
@@ -116,12 +116,8 @@ TEST(InitialFieldTest, InterpolatesTheCoefficientsHarmonically) {
     fc.beta = fx.geometry.ToLocal(fc.face, Eigen::Vector3d(0.3, 0.9, 0));
     if (std::imag(fc.beta * std::conj(fc.alpha)) < 0) fc.beta = -fc.beta;
   }
-  FrameField field;
   InitialFieldInfo info;
-  std::string error;
-  ASSERT_TRUE(
-      ComputeInitialField(fx.geometry, fx.components, fx.num_components, &c, &field, &info, &error))
-      << error;
+  const FrameField field = fx.Initial(&c, &info);
   EXPECT_LT(SmoothnessEnergy(fx.geometry, field), 1e-12);
 }
 

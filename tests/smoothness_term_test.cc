@@ -85,11 +85,7 @@ std::vector<EdgePoint> TargetedPoints() {
 void ExpectHandCodedMatchesAutodiff(const EdgeConstants& edge, const Face& z_f, const Face& z_g) {
   const std::unique_ptr<ceres::CostFunction> autodiff(SmoothnessFunctor::Create(edge, kScale));
   const SmoothnessCost hand_coded(edge, kScale);
-  const std::vector<const double*> params = {z_f.data(), z_g.data()};
-  const Evaluation expected = EvaluateCost(*autodiff, params, {true, true});
-  const Evaluation actual = EvaluateCost(hand_coded, params, {true, true});
-  ASSERT_TRUE(expected.ok);
-  ExpectEvaluationsAgree(expected, actual, kTolerance);
+  ExpectCostsAgree(*autodiff, hand_coded, {z_f.data(), z_g.data()}, kTolerance);
 }
 
 // ---- Layer 1: hand-coded == autodiff ---------------------------------------------------
@@ -117,15 +113,8 @@ TEST(SmoothnessTermTest, PartialJacobianRequestsGiveSameResidualsAndBlocks) {
     const EdgeConstants edge = RandomEdge(&rng);
     const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
     const SmoothnessCost cost(edge, kScale);
-    const std::vector<const double*> params = {z_f.data(), z_g.data()};
-    const Evaluation full = EvaluateCost(cost, params, {true, true});
-    ASSERT_TRUE(full.ok);
-    const std::vector<std::vector<bool>> masks = {{true, false}, {false, true}, {false, false}, {}};
-    for (const std::vector<bool>& mask : masks) {
-      SCOPED_TRACE("point " + std::to_string(k) + ", mask of size " + std::to_string(mask.size()));
-      const Evaluation partial = EvaluateCost(cost, params, mask);
-      ExpectEvaluationsAgree(full, partial, 0.0);  // bitwise: the same code path
-    }
+    SCOPED_TRACE("point " + std::to_string(k));
+    ExpectPartialRequestsAgree(cost, {z_f.data(), z_g.data()});
   }
 }
 
