@@ -55,6 +55,7 @@ add_library(ipvf_core STATIC
   src/solve/solver_options.cc
   src/solve/problem_builder.cc
   src/solve/staged_solver.cc
+  src/solve/gauss_newton.cc
   src/solve/metis_ordering.cc
   src/report/report.cc
   src/report/batch_summary.cc

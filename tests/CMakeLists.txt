@@ -17,6 +17,7 @@ add_executable(ipvf_tests
   initial_field_test.cc
   curl_measure_test.cc
   staged_solver_test.cc
+  gauss_newton_test.cc
   matchings_test.cc
   cut_graph_test.cc
   seamless_integration_test.cc

@@ -7,6 +7,7 @@
 
 #include "field/curl_measure.h"
 #include "field/initial_field.h"
+#include "noisy_torus_problem.h"
 #include "test_meshes.h"
 
 namespace ipvf {
@@ -14,27 +15,7 @@ namespace {
 
 using Complex = std::complex<double>;
 
-// A small curved torus, no constraints, initial field = the smoothest cross field with noise.
-struct Problem {
-  Problem() : mesh(test::MakeTorusMesh(2.0, 0.8, 24, 10)) {
-    std::string error;
-    EXPECT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
-    std::vector<int> components;
-    const int n = FaceComponents(mesh, &components);
-    InitialFieldInfo info;
-    std::vector<FaceConstraint> none;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, n, &none, &field, &info, &error));
-    std::mt19937 rng(1);
-    std::normal_distribution<double> noise(0.0, 0.1);
-    for (int f = 0; f < field.num_faces(); ++f)
-      field.set(f, field.alpha(f) * std::polar(1.0 + noise(rng), noise(rng)),
-                field.beta(f) * std::polar(1.0 + noise(rng), noise(rng)));
-    RepairOrientation(&field);
-  }
-  TriMesh mesh;
-  MeshGeometry geometry;
-  FrameField field;
-};
+using Problem = test::NoisyTorusProblem;
 
 TEST(StagedSolverTest, StagesOfFiveStepsWithHalvedSmoothnessAndAConstantObjectivePerSolve) {
   Problem p;
@@ -153,11 +134,13 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   o = SolverOptions();
   o.minimizer = "newton";
   EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("minimizer must be dogleg or levenberg_marquardt"), std::string::npos);
+  EXPECT_NE(error.find("minimizer must be dogleg, levenberg_marquardt or gauss_newton"),
+            std::string::npos);
   o = SolverOptions();
   o.smoothness_decay = 1.5;
   EXPECT_FALSE(o.IsValid(&error));
   o = SolverOptions();
+  o.minimizer = "dogleg";
   o.linear_solver = "cgnr";
   EXPECT_FALSE(o.IsValid(&error));  // dogleg needs a factorization
   EXPECT_NE(error.find("cgnr needs minimizer=levenberg_marquardt"), std::string::npos);
@@ -170,6 +153,15 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   o = SolverOptions();
   o.linear_solver = "iterative_schur";
   EXPECT_FALSE(o.IsValid(&error));
+  o = SolverOptions();
+  o.minimizer = "gauss_newton";
+  o.sparse_linear_algebra_library = "eigen_sparse";
+  EXPECT_FALSE(o.IsValid(&error));  // gauss_newton factorizes with CHOLMOD itself
+  EXPECT_NE(error.find("minimizer=gauss_newton factorizes with CHOLMOD"), std::string::npos);
+  o = SolverOptions();
+  o.max_cg_iterations = -1;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("max_cg_iterations must be >= 0"), std::string::npos);
 }
 
 }  // namespace

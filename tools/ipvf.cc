@@ -69,7 +69,10 @@ DEFINE_double(stop_poisson_error, 1e-3,
               "misalignment).");
 
 // ---- Ceres ----
-DEFINE_string(minimizer, "dogleg", "Trust-region strategy: dogleg or levenberg_marquardt.");
+DEFINE_string(minimizer, "gauss_newton",
+              "dogleg or levenberg_marquardt (Ceres' trust region), or gauss_newton (the paper's "
+              "Gauss-Newton with backtracking line search, on CHOLMOD with one symbolic analysis "
+              "per run).");
 DEFINE_string(linear_solver, "sparse_normal_cholesky",
               "sparse_normal_cholesky, cgnr, dense_qr or dense_normal_cholesky (tiny meshes).");
 DEFINE_string(sparse_linear_algebra_library, "suite_sparse",
@@ -81,6 +84,13 @@ DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
 DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
 DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
 DEFINE_double(function_tolerance, 1e-10, "Ceres' relative cost-change convergence test.");
+DEFINE_bool(reuse_factorization, true,
+            "--minimizer=gauss_newton: seek each step by CG preconditioned with the last "
+            "Cholesky factor; refactorize only when CG needs more than --max_cg_iterations.");
+DEFINE_int32(max_cg_iterations, 10,
+             "--minimizer=gauss_newton: CG iterations before refactorizing.");
+DEFINE_double(cg_tolerance, 1e-2,
+              "--minimizer=gauss_newton: CG stops at |N d + g| <= cg_tolerance |g|.");
 DEFINE_int32(blas_threads, 1,
              "OpenBLAS threads for CHOLMOD (0 = OpenBLAS default). 1 measured fastest on 2 cores: "
              "see benchmarks/README.md.");
@@ -108,6 +118,9 @@ ipvf::SolverOptions OptionsFromFlags() {
   o.num_threads = FLAGS_num_threads;
   o.hand_coded_jacobians = FLAGS_hand_coded_jacobians;
   o.function_tolerance = FLAGS_function_tolerance;
+  o.reuse_factorization = FLAGS_reuse_factorization;
+  o.max_cg_iterations = FLAGS_max_cg_iterations;
+  o.cg_tolerance = FLAGS_cg_tolerance;
   return o;
 }
 

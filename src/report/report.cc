@@ -77,7 +77,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"total_accepted_steps", s.total_accepted_steps},
                {"energy_start", Energies(s.start)},
                {"energy_end", Energies(s.end)},
-               {"ended_by", s.ended_by_callback ? "stage step budget" : "ceres"},
+               {"ended_by", s.ended_by_callback ? "stage step budget" : "minimizer"},
                {"ceres_message", s.ceres_termination},
                {"max_step_ratio", s.max_step_ratio},
                {"seconds", s.seconds},
@@ -85,16 +85,14 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"residual_seconds", s.residual_seconds},
                {"linear_solver_seconds", s.linear_solver_seconds},
                {"preprocessor_seconds", s.preprocessor_seconds}};
+    if (s.factorizations >= 0) {
+      js["factorizations"] = s.factorizations;
+      js["cg_iterations"] = s.cg_iterations;
+    }
     if (i < state.stage_diagnostics.size()) {
       js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
       const IntegrationSummary& in = state.stage_diagnostics[i].integration;
-      if (in.ok)
-        js["integration"] = {{"flipped_faces", in.measures.flipped_faces},
-                             {"poisson_mean", in.measures.poisson_mean},
-                             {"poisson_max", in.measures.poisson_max},
-                             {"seam_mismatch", in.measures.seam_mismatch},
-                             {"singularities", in.singularities},
-                             {"seconds", in.seconds}};
+      if (in.ok) js["integration"] = Integration(in);
     }
     stages.push_back(js);
   }
@@ -102,7 +100,14 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
   const FieldDiagnostics final_d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
   double jac = 0, lin = 0, res = 0, pre = 0;
+  int factorizations = 0, cg_iterations = 0;
+  bool counted = false;
   for (const StageReport& s : state.solve.stages) {
+    if (s.factorizations >= 0) {
+      counted = true;
+      factorizations += s.factorizations;
+      cg_iterations += s.cg_iterations;
+    }
     pre += s.preprocessor_seconds;
     jac += s.jacobian_seconds;
     lin += s.linear_solver_seconds;
@@ -125,6 +130,10 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
       {"curl_max_reduction",
        final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
       {"diagnostics", Diagnostics(final_d)}};
+  if (counted) {
+    j["result"]["factorizations"] = factorizations;
+    j["result"]["cg_iterations"] = cg_iterations;
+  }
   const IntegrationResult& ir = state.integration;
   const ParamMeasures& m = state.measures;
   j["integration"] = {{"ok", ir.ok},

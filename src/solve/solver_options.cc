@@ -28,7 +28,8 @@ bool SolverOptions::IsValid(std::string* error) const {
       !Positive(w_regularization, "w_regularization", error) ||
       !Positive(w_regularization_unconstrained, "w_regularization_unconstrained", error) ||
       !Positive(initial_trust_region_radius, "initial_trust_region_radius", error) ||
-      !NonNegative(function_tolerance, "function_tolerance", error))
+      !NonNegative(function_tolerance, "function_tolerance", error) ||
+      !Positive(cg_tolerance, "cg_tolerance", error))
     return false;
   if (iterations_per_stage < 1) {
     *error = "iterations_per_stage must be >= 1 (got " + std::to_string(iterations_per_stage) + ")";
@@ -42,12 +43,24 @@ bool SolverOptions::IsValid(std::string* error) const {
     *error = "max_iterations must be >= 0 (got " + std::to_string(max_iterations) + ")";
     return false;
   }
+  if (max_cg_iterations < 0) {
+    *error = "max_cg_iterations must be >= 0 (got " + std::to_string(max_cg_iterations) + ")";
+    return false;
+  }
   if (num_threads < 0) {
     *error = "num_threads must be >= 0 (0 = all cores; got " + std::to_string(num_threads) + ")";
     return false;
   }
-  if (minimizer != "dogleg" && minimizer != "levenberg_marquardt") {
-    *error = "minimizer must be dogleg or levenberg_marquardt (got '" + minimizer + "')";
+  if (minimizer != "dogleg" && minimizer != "levenberg_marquardt" && minimizer != "gauss_newton") {
+    *error =
+        "minimizer must be dogleg, levenberg_marquardt or gauss_newton (got '" + minimizer + "')";
+    return false;
+  }
+  if (minimizer == "gauss_newton" && (linear_solver != "sparse_normal_cholesky" ||
+                                      sparse_linear_algebra_library != "suite_sparse")) {
+    *error =
+        "minimizer=gauss_newton factorizes with CHOLMOD itself: it needs "
+        "linear_solver=sparse_normal_cholesky and sparse_linear_algebra_library=suite_sparse";
     return false;
   }
   if (ordering != "amd" && ordering != "metis") {

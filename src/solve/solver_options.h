@@ -28,7 +28,9 @@ struct SolverOptions {
   int max_iterations = 300;  // accepted steps in total (the stopping test usually ends a run first)
 
   // ---- Ceres ----
-  std::string minimizer = "dogleg";  // dogleg | levenberg_marquardt
+  // dogleg | levenberg_marquardt (Ceres' trust region) | gauss_newton (the paper's Gauss-Newton
+  // with backtracking line search on CHOLMOD, src/solve/gauss_newton.h)
+  std::string minimizer = "gauss_newton";
   std::string linear_solver = "sparse_normal_cholesky";
   std::string sparse_linear_algebra_library = "suite_sparse";
   // Fill-reducing order of the normal matrix: "amd" (Ceres' default) or "metis" (nested
@@ -38,6 +40,12 @@ struct SolverOptions {
   int num_threads = 0;                       // 0 = all cores
   bool hand_coded_jacobians = true;          // false: autodiff (slower, same values)
   double function_tolerance = 1e-10;         // Ceres' relative cost-change test
+  // minimizer=gauss_newton only: reuse the last factorization as a CG preconditioner
+  // (src/solve/gauss_newton.h), refactorizing when CG needs more than max_cg_iterations.
+  // Defaults measured on inspired_mesh and fertility_tri (benchmarks/README.md).
+  bool reuse_factorization = true;
+  int max_cg_iterations = 10;
+  double cg_tolerance = 1e-2;
 
   // Checks ranges and names; on failure writes one line naming the option and the range.
   bool IsValid(std::string* error) const;

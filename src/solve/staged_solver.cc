@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <thread>
 
 #include "ceres/iteration_callback.h"
 #include "ceres/ordered_groups.h"
 #include "ceres/solver.h"
+#include "solve/gauss_newton.h"
 #include "solve/metis_ordering.h"
 
 namespace ipvf {
@@ -103,6 +105,19 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     return report;
   }
 
+  const bool gauss_newton = options_.minimizer == "gauss_newton";
+  std::unique_ptr<GaussNewtonMinimizer> gn;
+  if (gauss_newton) {
+    gn = std::make_unique<GaussNewtonMinimizer>(&problem.problem(), field, options_);
+    std::string gn_error;
+    if (!gn->Initialize(&gn_error)) {
+      report.ok = false;
+      report.error = gn_error;
+      report.termination = "invalid options";
+      return report;
+    }
+  }
+
   double w_s = options_.w_smooth;
   for (int stage = 0; report.total_accepted_steps < options_.max_iterations; ++stage) {
     if (stage > 0) {
@@ -121,34 +136,60 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     }
     const int budget = std::min(options_.iterations_per_stage,
                                 options_.max_iterations - report.total_accepted_steps);
-    StageCallback callback(budget);
-    ceres_options.callbacks = {&callback};
-    ceres_options.max_num_iterations = 10 * budget + 20;
-    ceres::Solver::Summary summary;
-    ceres::Solve(ceres_options, &problem.problem(), &summary);
-    problem.EvaluateEnergies(&s.end);
-    s.accepted_steps = callback.accepted();
-    s.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
-    s.ended_by_callback = callback.reached_limit();
-    s.ceres_termination = summary.message;
-    s.ceres_initial_cost = summary.initial_cost;
-    s.ceres_final_cost = summary.final_cost;
-    s.max_step_ratio = callback.max_ratio();
-    s.seconds = summary.total_time_in_seconds;
-    s.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
-    s.residual_seconds = summary.residual_evaluation_time_in_seconds;
-    s.linear_solver_seconds = summary.linear_solver_time_in_seconds;
-    s.preprocessor_seconds = summary.preprocessor_time_in_seconds;
+    std::string failure;
+    if (gauss_newton) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const GaussNewtonStage g = gn->RunStage(budget);
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (stage == 0) {
+        s.preprocessor_seconds = gn->setup_seconds();
+        s.seconds += gn->setup_seconds();
+      }
+      problem.EvaluateEnergies(&s.end);
+      s.accepted_steps = g.accepted_steps;
+      s.ceres_iterations = g.iterations;
+      s.ended_by_callback = g.ended_by_budget;
+      s.ceres_termination = g.termination;
+      s.ceres_initial_cost = g.initial_cost;
+      s.ceres_final_cost = g.final_cost;
+      s.max_step_ratio = g.max_step_ratio;
+      s.jacobian_seconds = g.jacobian_seconds;
+      s.residual_seconds = g.residual_seconds;
+      s.linear_solver_seconds = g.linear_solver_seconds;
+      s.factorizations = g.factorizations;
+      s.cg_iterations = g.cg_iterations;
+      if (g.failed) failure = "Gauss-Newton failed: " + g.termination;
+    } else {
+      StageCallback callback(budget);
+      ceres_options.callbacks = {&callback};
+      ceres_options.max_num_iterations = 10 * budget + 20;
+      ceres::Solver::Summary summary;
+      ceres::Solve(ceres_options, &problem.problem(), &summary);
+      problem.EvaluateEnergies(&s.end);
+      s.accepted_steps = callback.accepted();
+      s.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
+      s.ended_by_callback = callback.reached_limit();
+      s.ceres_termination = summary.message;
+      s.ceres_initial_cost = summary.initial_cost;
+      s.ceres_final_cost = summary.final_cost;
+      s.max_step_ratio = callback.max_ratio();
+      s.seconds = summary.total_time_in_seconds;
+      s.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
+      s.residual_seconds = summary.residual_evaluation_time_in_seconds;
+      s.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+      s.preprocessor_seconds = summary.preprocessor_time_in_seconds;
+      // Carry the trust region radius across stages (each Solve would restart it).
+      if (callback.radius() > 0.0) ceres_options.initial_trust_region_radius = callback.radius();
+      if (summary.termination_type == ceres::FAILURE) failure = "Ceres failed: " + summary.message;
+    }
     s.min_orientation = MinOrientation(*field);
     report.total_accepted_steps += s.accepted_steps;
     s.total_accepted_steps = report.total_accepted_steps;
-    // Carry the trust region radius across stages (each Solve would restart it).
-    if (callback.radius() > 0.0) ceres_options.initial_trust_region_radius = callback.radius();
     report.stages.push_back(s);
 
-    if (summary.termination_type == ceres::FAILURE) {
+    if (!failure.empty()) {
       report.ok = false;
-      report.error = "Ceres failed: " + summary.message;
+      report.error = failure;
       report.termination = "numerical failure";
       break;
     }
@@ -158,7 +199,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       break;
     }
     if (!s.ended_by_callback && s.accepted_steps == 0 && options_.smoothness_decay == 1.0) {
-      report.termination = "converged (Ceres: " + summary.message + ")";
+      report.termination = "converged (" + s.ceres_termination + ")";
       break;
     }
     // Nothing left to gain: Ceres converged inside the stage, the stage changed the energy by a

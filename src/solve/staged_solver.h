@@ -11,10 +11,11 @@
 // DEPARTURE FROM THE AUTHORS' CODE (NOTES.md item 11): there the regularization pulls to the
 // previous *iterate*, which changes the objective every iteration; here the anchor moves only
 // between stages, so each Solve minimizes one fixed objective.
-// DEPARTURE FROM THE PAPER (§5 "Optimization"): the paper's step is Gauss-Newton with a
-// backtracking line search; here Ceres' trust region (dogleg by default, with a large initial
-// radius, so that the steps are Gauss-Newton steps where the model is good) provides the
-// globalization.
+// Minimizer (§5 "Optimization"): the default is the paper's own Gauss-Newton with a backtracking
+// line search (src/solve/gauss_newton.h, on CHOLMOD with one symbolic analysis per run and the
+// factorization reused as a CG preconditioner). Ceres' trust region (dogleg or LM, with a large
+// initial radius, so that its steps are Gauss-Newton steps where the model is good) is the
+// alternative for solver comparisons; it re-runs its preprocessing at every stage.
 #ifndef IPVF_SOLVE_STAGED_SOLVER_H_
 #define IPVF_SOLVE_STAGED_SOLVER_H_
 
@@ -43,7 +44,9 @@ struct StageReport {
   double max_step_ratio = 0.0;     // largest accepted relative_decrease (rho) in the stage
   double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
   double preprocessor_seconds = 0.0;  // Ceres' per-Solve setup (program, symbolic analysis)
-  double min_orientation = 0.0;       // min over faces of Im(beta conj(alpha)) at the stage's end
+  int factorizations = -1;            // gauss_newton only (-1: Ceres, which does not report them)
+  int cg_iterations = 0;         // gauss_newton only: CG iterations with a reused factorization
+  double min_orientation = 0.0;  // min over faces of Im(beta conj(alpha)) at the stage's end
 };
 
 struct SolveReport {

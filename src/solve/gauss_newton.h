@@ -1,0 +1,85 @@
+// The paper's own minimizer (§5 "Optimization"): Gauss-Newton steps with a backtracking line
+// search, written on ipvf's residual blocks and CHOLMOD instead of Ceres' trust-region loop.
+//
+// Why it exists next to Ceres (issue 4): every ceres::Solve redoes its preprocessing, the
+// symbolic analysis of J^T J included (0.76 s per 5-iteration stage on koala, 100k faces), and
+// forms J^T J explicitly before factorizing it. The problem's sparsity never changes during a
+// run, so here the structure of J and CHOLMOD's symbolic analysis are built once; every
+// iteration evaluates the cost functions of the same ceres::Problem (so the terms, weights and
+// the stage schedule are shared with the Ceres path), and CHOLMOD factorizes A A^T with A = J^T
+// directly. The objective is still never changed inside a stage.
+//
+// Step: solve (J^T J) d = -J^T r. If J^T J is not numerically positive definite, mu I is added
+// (mu = 1e-8 * max diag, grown 100x per retry); ipvf's regularization term keeps J^T J >= w_r I,
+// so this is a safety net only. Line search: t = 1, 1/2, 1/4, ... until the cost is finite (the
+// barrier of Eq. 22 is infinite at Im(beta conj(alpha)) <= 0) and satisfies Armijo's condition
+// cost(x + t d) <= cost(x) + 1e-4 t g^T d. A stage ends after `budget` accepted steps, or when an
+// accepted step would lower the cost by at most function_tolerance * cost (the step is not
+// taken: the same rule as Ceres' function tolerance), or when the line search fails.
+//
+// Factorization reuse (options.reuse_factorization): the step is first sought by conjugate
+// gradients on J^T J d = -g, preconditioned with the last Cholesky factor (two triangular solves
+// per CG iteration, ~30x cheaper than a factorization on the meshes measured); only when CG does
+// not reach |residual| <= cg_tolerance |g| within max_cg_iterations is J^T J factorized afresh.
+// The steps are then inexact Gauss-Newton steps (relative accuracy cg_tolerance); the line
+// search and the stage rules are unchanged.
+//
+// Loss functions: ipvf uses only ScaledLoss (rho(s) = a s), for which Ceres' correction is an
+// exact scaling of residual and Jacobian by sqrt(a); losses with rho'' != 0 are rejected.
+#ifndef IPVF_SOLVE_GAUSS_NEWTON_H_
+#define IPVF_SOLVE_GAUSS_NEWTON_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Eigen/SparseCore"
+#include "ceres/problem.h"
+#include "field/frame_field.h"
+#include "solve/solver_options.h"
+
+namespace ipvf {
+
+struct GaussNewtonStage {
+  int accepted_steps = 0;
+  int iterations = 0;      // steps tried, including ones the line search could not accept
+  int backtracks = 0;      // halvings of t over the stage
+  int factorizations = 0;  // Cholesky factorizations of J^T J
+  int cg_iterations = 0;   // preconditioned CG iterations (factorization reuse)
+  double initial_cost = 0.0, final_cost = 0.0;  // 1/2 sum r^2, as Ceres reports it
+  double max_step_ratio = 0.0;  // largest actual / model-predicted decrease of an accepted step
+  bool ended_by_budget = false;
+  bool failed = false;  // a numerical failure (message in `termination`)
+  std::string termination;
+  double jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
+};
+
+class GaussNewtonMinimizer {
+ public:
+  // `problem` holds the residual blocks on the 4-blocks of `field`; both must outlive this.
+  GaussNewtonMinimizer(ceres::Problem* problem, FrameField* field, const SolverOptions& options);
+  ~GaussNewtonMinimizer();
+  GaussNewtonMinimizer(const GaussNewtonMinimizer&) = delete;
+  GaussNewtonMinimizer& operator=(const GaussNewtonMinimizer&) = delete;
+
+  // Builds the structure of J and runs CHOLMOD's symbolic analysis. False with a message if the
+  // problem cannot be handled (a loss with rho'' != 0, a parameter block outside `field`).
+  bool Initialize(std::string* error);
+  double setup_seconds() const { return setup_seconds_; }
+  // Up to `budget` accepted steps on the problem's current objective; moves `field`.
+  GaussNewtonStage RunStage(int budget);
+  // The normal equations at the field's current value as the minimizer forms them (for tests):
+  // the upper triangle of J^T J, g = J^T r, and the cost 1/2 sum r^2. False where the cost
+  // cannot be evaluated. After Initialize only.
+  bool Linearize(Eigen::SparseMatrix<double>* normal_upper, Eigen::VectorXd* gradient,
+                 double* cost);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  double setup_seconds_ = 0.0;
+};
+
+}  // namespace ipvf
+
+#endif  // IPVF_SOLVE_GAUSS_NEWTON_H_
