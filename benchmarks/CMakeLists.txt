@@ -2,3 +2,7 @@ add_executable(factorization_floor factorization_floor.cc)
 target_include_directories(factorization_floor PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(factorization_floor PRIVATE ipvf_core gflags ${CHOLMOD_LIBRARY})
 ipvf_warnings(factorization_floor)
+
+add_executable(subdivide_mesh subdivide_mesh.cc)
+target_link_libraries(subdivide_mesh PRIVATE ipvf_core gflags)
+ipvf_warnings(subdivide_mesh)

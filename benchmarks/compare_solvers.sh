@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Ceres solver comparison, in the style of Ceres' bundle_adjuster: every mesh through a matrix of
 # minimizer x linear solver x sparse library x ordering, default flags otherwise (stopping test
-# on). Writes a markdown table: seconds per iteration, iterations and seconds to the stopping
+# on). gauss_newton is the default (factorization reuse on); gauss_newton_exact is the same with
+# --reuse_factorization=false. Writes a markdown table: seconds per iteration, iterations and seconds to the stopping
 # test, final energy, success (exit code 0).
 #   benchmarks/compare_solvers.sh [--max_iterations=N] MESH...     (needs ./build, python3)
 # A sidecar MESH_STEM.constraints next to a mesh is used as --constraints.
@@ -12,6 +13,9 @@ while [[ "${1:-}" == --* ]]; do extra+=("$1"); shift; done
 bin=${IPVF_BIN:-./build/ipvf}
 out=$(mktemp -d)
 configs=(
+  "gauss_newton sparse_normal_cholesky suite_sparse amd"
+  "gauss_newton_exact sparse_normal_cholesky suite_sparse amd"
+  "gauss_newton sparse_normal_cholesky suite_sparse metis"
   "dogleg sparse_normal_cholesky suite_sparse amd"
   "dogleg sparse_normal_cholesky suite_sparse metis"
   "levenberg_marquardt sparse_normal_cholesky suite_sparse amd"
@@ -27,9 +31,11 @@ for mesh in "$@"; do
   [ -f "$stem.constraints" ] && cargs+=(--constraints="$stem.constraints")
   for config in "${configs[@]}"; do
     read -r minimizer linear library ordering <<< "$config"
+    margs=(--minimizer="$minimizer")
+    [ "$minimizer" = gauss_newton_exact ] && margs=(--minimizer=gauss_newton --reuse_factorization=false)
     dir="$out/$(basename "$stem")_${minimizer}_${linear}_${library}_${ordering}"
     set +e
-    "$bin" --mesh="$mesh" --output_dir="$dir" --quiet --minimizer="$minimizer" --linear_solver="$linear" \
+    "$bin" --mesh="$mesh" --output_dir="$dir" --quiet "${margs[@]}" --linear_solver="$linear" \
       --sparse_linear_algebra_library="$library" --ordering="$ordering" "${cargs[@]}" "${extra[@]}" >/dev/null 2>&1
     code=$?
     set -e

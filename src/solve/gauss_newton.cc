@@ -9,6 +9,7 @@
 
 #include "ceres/cost_function.h"
 #include "ceres/loss_function.h"
+#include "solve/metis_ordering.h"
 
 namespace ipvf {
 namespace {
@@ -59,7 +60,9 @@ struct GaussNewtonMinimizer::Impl {
     cholmod_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
     common.nmethods = 1;
-    common.method[0].ordering = o.ordering == "metis" ? CHOLMOD_METIS : CHOLMOD_AMD;
+    // "metis": a METIS nested-dissection order of the face graph, expanded to the 4 unknowns
+    // of each face and given to CHOLMOD (as the Ceres path gives it to Ceres).
+    common.method[0].ordering = o.ordering == "metis" ? CHOLMOD_GIVEN : CHOLMOD_AMD;
     common.print = 0;
     common.error_handler = nullptr;
   }
@@ -188,7 +191,17 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   diag_blocks.assign(size_t(num_faces) * 16, 0.0);
   pair_blocks.assign(pairs.size() * 16, 0.0);
   jacobian_scratch.assign(max_scratch, 0.0);
-  factor = cholmod_analyze(normal, &common);
+  if (options.ordering == "metis") {
+    std::vector<int> position;
+    if (!NestedDissectionOrder(num_faces, pairs, &position, error)) return false;
+    std::vector<int> perm(num_cols);
+    for (int f = 0; f < num_faces; ++f)
+      for (int c = 0; c < kFaceBlockSize; ++c)
+        perm[kFaceBlockSize * position[f] + c] = kFaceBlockSize * f + c;
+    factor = cholmod_analyze_p(normal, perm.data(), nullptr, 0, &common);
+  } else {
+    factor = cholmod_analyze(normal, &common);
+  }
   if (!factor || common.status < CHOLMOD_OK) {
     *error = "gauss_newton: CHOLMOD's symbolic analysis failed (status " +
              std::to_string(common.status) + ")";

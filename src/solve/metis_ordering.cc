@@ -6,18 +6,25 @@ namespace ipvf {
 
 bool NestedDissectionOrder(const MeshGeometry& geometry, std::vector<int>* position,
                            std::string* error) {
-  const int n = geometry.num_faces();
+  std::vector<std::pair<int, int>> edges;
+  edges.reserve(geometry.interior_edges.size());
+  for (const InteriorEdge& e : geometry.interior_edges) edges.push_back({e.f, e.g});
+  return NestedDissectionOrder(geometry.num_faces(), edges, position, error);
+}
+
+bool NestedDissectionOrder(int n, const std::vector<std::pair<int, int>>& edges,
+                           std::vector<int>* position, std::string* error) {
   std::vector<idx_t> degree(n + 1, 0);
-  for (const InteriorEdge& e : geometry.interior_edges) {
-    ++degree[e.f + 1];
-    ++degree[e.g + 1];
+  for (const auto& [f, g] : edges) {
+    ++degree[f + 1];
+    ++degree[g + 1];
   }
   std::vector<idx_t> xadj(n + 1, 0);
   for (int f = 0; f < n; ++f) xadj[f + 1] = xadj[f] + degree[f + 1];
   std::vector<idx_t> adjncy(xadj[n]), fill(xadj.begin(), xadj.end() - 1);
-  for (const InteriorEdge& e : geometry.interior_edges) {
-    adjncy[fill[e.f]++] = e.g;
-    adjncy[fill[e.g]++] = e.f;
+  for (const auto& [f, g] : edges) {
+    adjncy[fill[f]++] = g;
+    adjncy[fill[g]++] = f;
   }
   idx_t nvtxs = n;
   std::vector<idx_t> perm(n), iperm(n);

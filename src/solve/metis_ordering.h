@@ -15,6 +15,9 @@ namespace ipvf {
 // position[f] = the place of face f in the elimination order. False (and a message) if METIS fails.
 bool NestedDissectionOrder(const MeshGeometry& geometry, std::vector<int>* position,
                            std::string* error);
+// The same for any face graph given as its edges (f, g), f != g, each listed once.
+bool NestedDissectionOrder(int num_faces, const std::vector<std::pair<int, int>>& edges,
+                           std::vector<int>* position, std::string* error);
 
 }  // namespace ipvf
 
