@@ -46,6 +46,7 @@ ipvf_warnings(ipvf_cost_functions)
 
 add_library(ipvf_core STATIC
   src/mesh/tri_mesh.cc
+  src/mesh/mesh_validation.cc
   src/mesh/mesh_geometry.cc
   src/field/frame_field.cc
   src/field/field_io.cc

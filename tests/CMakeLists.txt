@@ -18,6 +18,7 @@ add_executable(ipvf_tests
   curl_measure_test.cc
   staged_solver_test.cc
   gauss_newton_test.cc
+  mesh_validation_test.cc
   matchings_test.cc
   cut_graph_test.cc
   seamless_integration_test.cc

@@ -192,6 +192,8 @@ int main(int argc, char** argv) {
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldState state;
   if (!ipvf::PrepareField(inputs, &state, &error)) return Fail(error);
+  for (const std::string& w : state.warnings)
+    std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
 
   std::error_code ec;
   std::filesystem::create_directories(FLAGS_output_dir, ec);

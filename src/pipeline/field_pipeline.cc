@@ -9,7 +9,7 @@
 namespace ipvf {
 
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
-  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error)) return false;
+  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error, &state->warnings)) return false;
   std::string geometry_error;
   if (!ComputeMeshGeometry(state->mesh, &state->geometry, &geometry_error)) {
     *error = inputs.mesh_path + ": " + geometry_error;

@@ -56,6 +56,7 @@ struct FieldDiagnostics {
 
 struct FieldState {
   TriMesh mesh;
+  std::vector<std::string> warnings;  // input repairs (one line each), also in report.json
   MeshGeometry geometry;
   std::vector<int> component_of_face;
   int num_components = 0;

@@ -57,6 +57,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                {"faces", state.mesh.n_faces()},
                {"interior_edges", state.geometry.interior_edges.size()},
                {"components", state.num_components}};
+  j["warnings"] = state.warnings;
   j["constraints"] = {{"faces", state.constraints.size()},
                       {"full", full},
                       {"partial", static_cast<int>(state.constraints.size()) - full}};

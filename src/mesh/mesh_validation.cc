@@ -1,0 +1,402 @@
+#include "mesh/mesh_validation.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <sstream>
+#include <unordered_map>
+
+namespace ipvf {
+namespace {
+
+std::string Line(int line) { return line > 0 ? " (line " + std::to_string(line) + ")" : ""; }
+
+bool ParseDouble(const std::string& token, double* value) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  *value = std::strtod(token.c_str(), &end);
+  return end == token.c_str() + token.size();
+}
+
+bool ParseInt(const std::string& token, long* value) {
+  if (token.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  *value = std::strtol(token.c_str(), &end, 10);
+  return end == token.c_str() + token.size() && errno == 0;
+}
+
+std::vector<std::string> Tokens(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> tokens;
+  std::string t;
+  while (in >> t) tokens.push_back(t);
+  return tokens;
+}
+
+uint64_t EdgeKey(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
+
+int Find(std::vector<int>& parent, int x) {
+  while (parent[x] != x) x = parent[x] = parent[parent[x]];
+  return x;
+}
+
+}  // namespace
+
+bool ReadObj(const std::string& path, PolygonSoup* soup, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot be opened";
+    return false;
+  }
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::vector<std::string> t = Tokens(line);
+    if (t.empty()) continue;
+    if (t[0] == "v") {
+      std::array<double, 3> p;
+      if (t.size() < 4 || !ParseDouble(t[1], &p[0]) || !ParseDouble(t[2], &p[1]) ||
+          !ParseDouble(t[3], &p[2])) {
+        *error = path + ": line " + std::to_string(number) + ": a vertex needs 3 numbers";
+        return false;
+      }
+      soup->points.push_back(p);
+      soup->point_line.push_back(number);
+    } else if (t[0] == "f") {
+      std::vector<int> polygon;
+      for (size_t k = 1; k < t.size(); ++k) {
+        long index = 0;
+        if (!ParseInt(t[k].substr(0, t[k].find('/')), &index) || index == 0) {
+          *error =
+              path + ": line " + std::to_string(number) + ": unparsable face index '" + t[k] + "'";
+          return false;
+        }
+        // OBJ counts from 1; negative indices count back from the last vertex read.
+        const long n = static_cast<long>(soup->points.size());
+        const long zero_based = index > 0 ? index - 1 : n + index;
+        if (zero_based < 0 || zero_based >= n) {
+          *error = path + ": line " + std::to_string(number) + ": face index " + t[k] +
+                   " is out of range (" + std::to_string(n) + " vertices so far)";
+          return false;
+        }
+        polygon.push_back(static_cast<int>(zero_based));
+      }
+      if (polygon.size() < 3) {
+        *error = path + ": line " + std::to_string(number) + ": a face needs at least 3 vertices";
+        return false;
+      }
+      soup->polygons.push_back(std::move(polygon));
+      soup->polygon_line.push_back(number);
+    }
+  }
+  return true;
+}
+
+bool ReadOff(const std::string& path, PolygonSoup* soup, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path + ": cannot be opened";
+    return false;
+  }
+  // Line-based, comments (#) and blank lines skipped.
+  int number = 0;
+  std::string line;
+  auto next = [&](std::vector<std::string>* t) {
+    while (std::getline(in, line)) {
+      ++number;
+      const size_t hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      *t = Tokens(line);
+      if (!t->empty()) return true;
+    }
+    return false;
+  };
+  auto fail = [&](const std::string& what) {
+    *error = path + ": line " + std::to_string(number) + ": " + what;
+    return false;
+  };
+  std::vector<std::string> t;
+  if (!next(&t) || t[0].size() < 3 || t[0].compare(t[0].size() - 3, 3, "OFF") != 0)
+    return fail("expected an OFF header");
+  if (t.size() > 1 && t[1] == "BINARY") return fail("binary OFF is not supported");
+  std::vector<std::string> counts(t.begin() + 1, t.end());
+  if (counts.empty() && !next(&counts)) return fail("missing vertex and face counts");
+  long nv = 0, nf = 0;
+  if (counts.size() < 2 || !ParseInt(counts[0], &nv) || !ParseInt(counts[1], &nf) || nv < 0 ||
+      nf < 0)
+    return fail("expected vertex and face counts");
+  for (long v = 0; v < nv; ++v) {
+    if (!next(&t))
+      return fail("the file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
+                  " vertices");
+    std::array<double, 3> p;
+    if (t.size() < 3 || !ParseDouble(t[0], &p[0]) || !ParseDouble(t[1], &p[1]) ||
+        !ParseDouble(t[2], &p[2]))
+      return fail("a vertex needs 3 numbers");
+    soup->points.push_back(p);
+    soup->point_line.push_back(number);
+  }
+  for (long f = 0; f < nf; ++f) {
+    if (!next(&t))
+      return fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
+                  " faces");
+    long n = 0;
+    if (!ParseInt(t[0], &n) || n < 3 || static_cast<long>(t.size()) < n + 1)
+      return fail("a face needs a vertex count >= 3 and that many indices");
+    std::vector<int> polygon;
+    for (long k = 1; k <= n; ++k) {
+      long index = 0;
+      if (!ParseInt(t[k], &index)) return fail("unparsable face index '" + t[k] + "'");
+      if (index < 0 || index >= nv)
+        return fail("face index " + t[k] + " is out of range (" + std::to_string(nv) +
+                    " vertices)");
+      polygon.push_back(static_cast<int>(index));
+    }
+    soup->polygons.push_back(std::move(polygon));
+    soup->polygon_line.push_back(number);
+  }
+  return true;
+}
+
+bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh,
+                        std::vector<std::string>* warnings, std::string* error) {
+  auto fail = [&](const std::string& what) {
+    *error = name + ": " + what;
+    return false;
+  };
+  if (soup.polygons.empty()) return fail("the mesh has no faces");
+  for (size_t v = 0; v < soup.points.size(); ++v) {
+    const auto& p = soup.points[v];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      return fail("vertex " + std::to_string(v) + Line(soup.point_line[v]) +
+                  " has a NaN or Inf coordinate");
+  }
+  // Faces that repeat a vertex.
+  int repeated = 0, first_repeated = -1;
+  for (size_t f = 0; f < soup.polygons.size(); ++f) {
+    std::vector<int> sorted = soup.polygons[f];
+    std::sort(sorted.begin(), sorted.end());
+    if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+      if (repeated++ == 0) first_repeated = static_cast<int>(f);
+    }
+  }
+  if (repeated > 0)
+    return fail(std::to_string(repeated) + " degenerate faces that repeat a vertex (first: face " +
+                std::to_string(first_repeated) + Line(soup.polygon_line[first_repeated]) + ")");
+
+  // Fan-triangulate polygons in place (face ids are those of the triangulated mesh).
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> tri_line;
+  int polygons = 0;
+  for (size_t f = 0; f < soup.polygons.size(); ++f) {
+    const std::vector<int>& p = soup.polygons[f];
+    if (p.size() > 3) ++polygons;
+    for (size_t k = 1; k + 1 < p.size(); ++k) {
+      tris.push_back({p[0], p[k], p[k + 1]});
+      tri_line.push_back(soup.polygon_line[f]);
+    }
+  }
+  if (polygons > 0)
+    warnings->push_back(name + ": triangulated " + std::to_string(polygons) +
+                        " faces with more than 3 vertices (fan); face ids in constraint and field "
+                        "files refer to the " +
+                        std::to_string(tris.size()) + " triangles");
+  const int nf = static_cast<int>(tris.size());
+  auto face_ref = [&](int f) { return "face " + std::to_string(f) + Line(tri_line[f]); };
+
+  // Zero-area faces: twice the area <= 1e-12 times the longest edge squared (height / edge
+  // below 1e-12, so no face frame can be built).
+  int zero_area = 0, first_zero = -1;
+  for (int f = 0; f < nf; ++f) {
+    const auto& a = soup.points[tris[f][0]];
+    const auto& b = soup.points[tris[f][1]];
+    const auto& c = soup.points[tris[f][2]];
+    double e1[3], e2[3], e3[3];
+    for (int k = 0; k < 3; ++k) {
+      e1[k] = b[k] - a[k];
+      e2[k] = c[k] - a[k];
+      e3[k] = c[k] - b[k];
+    }
+    const double cx = e1[1] * e2[2] - e1[2] * e2[1];
+    const double cy = e1[2] * e2[0] - e1[0] * e2[2];
+    const double cz = e1[0] * e2[1] - e1[1] * e2[0];
+    const double twice_area = std::sqrt(cx * cx + cy * cy + cz * cz);
+    auto sq = [](const double* e) { return e[0] * e[0] + e[1] * e[1] + e[2] * e[2]; };
+    const double longest = std::max({sq(e1), sq(e2), sq(e3)});
+    if (!(twice_area > 1e-12 * longest)) {
+      if (zero_area++ == 0) first_zero = f;
+    }
+  }
+  if (zero_area > 0)
+    return fail(std::to_string(zero_area) + " zero-area faces (first: " + face_ref(first_zero) +
+                ")");
+
+  // Duplicate faces (the same three vertices, in any order).
+  {
+    std::map<std::array<int, 3>, int> seen;
+    int duplicates = 0, first_a = -1, first_b = -1;
+    for (int f = 0; f < nf; ++f) {
+      std::array<int, 3> key = tris[f];
+      std::sort(key.begin(), key.end());
+      auto [it, inserted] = seen.insert({key, f});
+      if (!inserted && duplicates++ == 0) {
+        first_a = it->second;
+        first_b = f;
+      }
+    }
+    if (duplicates > 0)
+      return fail(std::to_string(duplicates) + " duplicate faces (first: " + face_ref(first_a) +
+                  " and " + face_ref(first_b) + ")");
+  }
+
+  // Non-manifold edges: used by more than two faces.
+  std::unordered_map<uint64_t, std::vector<int>> edge_faces;
+  edge_faces.reserve(size_t(nf) * 2);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) edge_faces[EdgeKey(tris[f][k], tris[f][(k + 1) % 3])].push_back(f);
+  {
+    int bad = 0;
+    uint64_t first = 0;
+    for (const auto& [key, faces] : edge_faces)
+      if (faces.size() > 2 && (bad++ == 0 || key < first)) first = key;
+    if (bad > 0)
+      return fail(std::to_string(bad) + " non-manifold edges (first: vertices " +
+                  std::to_string(first >> 32) + "-" + std::to_string(first & 0xffffffffu) +
+                  "); ipvf needs a 2-manifold mesh");
+  }
+
+  // Orientation: flip faces so that every interior edge is traversed in opposite directions,
+  // keeping the majority orientation of each component; a conflict means non-orientable.
+  {
+    auto has_directed = [&](int f, int a, int b) {
+      for (int k = 0; k < 3; ++k)
+        if (tris[f][k] == a && tris[f][(k + 1) % 3] == b) return true;
+      return false;
+    };
+    std::vector<int> flip(nf, -1), component(nf, -1);
+    std::vector<int> stack;
+    int flipped_total = 0, components = 0;
+    for (int seed = 0; seed < nf; ++seed) {
+      if (flip[seed] >= 0) continue;
+      std::vector<int> members;
+      flip[seed] = 0;
+      stack.push_back(seed);
+      while (!stack.empty()) {
+        const int f = stack.back();
+        stack.pop_back();
+        members.push_back(f);
+        component[f] = components;
+        for (int k = 0; k < 3; ++k) {
+          const int a = tris[f][k], b = tris[f][(k + 1) % 3];
+          for (int g : edge_faces[EdgeKey(a, b)]) {
+            if (g == f) continue;
+            // Same direction in both faces (as stored) means they disagree.
+            const int relative = has_directed(g, a, b) ? 1 : 0;
+            const int want = flip[f] ^ relative;
+            if (flip[g] < 0) {
+              flip[g] = want;
+              stack.push_back(g);
+            } else if (flip[g] != want) {
+              return fail(
+                  "the mesh is not orientable (first conflict at the edge between vertices " +
+                  std::to_string(std::min(a, b)) + "-" + std::to_string(std::max(a, b)) + ", " +
+                  face_ref(f) + ")");
+            }
+          }
+        }
+      }
+      int ones = 0;
+      for (int f : members) ones += flip[f];
+      const bool invert = 2 * ones > static_cast<int>(members.size());
+      for (int f : members) {
+        if (invert) flip[f] ^= 1;
+        if (flip[f]) {
+          std::swap(tris[f][1], tris[f][2]);
+          ++flipped_total;
+        }
+      }
+      ++components;
+    }
+    if (flipped_total > 0)
+      warnings->push_back(name + ": re-oriented " + std::to_string(flipped_total) +
+                          " faces to agree with their neighbours");
+  }
+
+  // Non-manifold vertices: the faces around a vertex must form one fan (connected through
+  // edges that contain the vertex).
+  {
+    const int nv = static_cast<int>(soup.points.size());
+    std::vector<int> start(nv + 1, 0);
+    for (const auto& t : tris)
+      for (int v : t) ++start[v + 1];
+    for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<int> incident(start[nv]), fill(start.begin(), start.end() - 1);
+    for (int f = 0; f < nf; ++f)
+      for (int v : tris[f]) incident[fill[v]++] = f;
+    std::vector<int> parent(nf);
+    std::iota(parent.begin(), parent.end(), 0);
+    int bad = 0, first = -1;
+    for (int v = 0; v < nv; ++v) {
+      const int begin = start[v], end = start[v + 1];
+      if (end - begin < 2) continue;
+      for (int i = begin; i < end; ++i) parent[incident[i]] = incident[i];
+      for (int i = begin; i < end; ++i) {
+        const int f = incident[i];
+        for (int k = 0; k < 3; ++k) {
+          const int w = tris[f][k];
+          if (w == v) continue;
+          for (int g : edge_faces[EdgeKey(v, w)]) parent[Find(parent, g)] = Find(parent, f);
+        }
+      }
+      const int root = Find(parent, incident[begin]);
+      for (int i = begin + 1; i < end; ++i) {
+        if (Find(parent, incident[i]) != root) {
+          if (bad++ == 0) first = v;
+          break;
+        }
+      }
+    }
+    if (bad > 0)
+      return fail(std::to_string(bad) + " non-manifold vertices (first: vertex " +
+                  std::to_string(first) + Line(soup.point_line[first]) +
+                  "); ipvf needs a 2-manifold mesh");
+  }
+
+  // Unreferenced vertices: dropped.
+  std::vector<int> new_index(soup.points.size(), -1);
+  for (const auto& t : tris)
+    for (int v : t) new_index[v] = 0;
+  int kept = 0;
+  for (int& i : new_index)
+    if (i == 0) i = kept++;
+  const int dropped = static_cast<int>(soup.points.size()) - kept;
+  if (dropped > 0)
+    warnings->push_back(name + ": dropped " + std::to_string(dropped) + " unreferenced vertices");
+
+  mesh->clear();
+  std::vector<TriMesh::VertexHandle> handles(soup.points.size());
+  for (size_t v = 0; v < soup.points.size(); ++v)
+    if (new_index[v] >= 0)
+      handles[v] = mesh->add_vertex({soup.points[v][0], soup.points[v][1], soup.points[v][2]});
+  omerr().disable();
+  for (int f = 0; f < nf; ++f) {
+    const auto fh = mesh->add_face(handles[tris[f][0]], handles[tris[f][1]], handles[tris[f][2]]);
+    if (!fh.is_valid()) {
+      omerr().enable();
+      return fail("OpenMesh could not add " + face_ref(f) + " after validation");
+    }
+  }
+  omerr().enable();
+  return true;
+}
+
+}  // namespace ipvf

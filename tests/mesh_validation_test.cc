@@ -1,0 +1,130 @@
+// Mesh input validation (issue 5): every defective file in tests/data/bad gets one line naming
+// the file, the problem, a count and a first example; safe repairs are made with a warning.
+#include "mesh/mesh_validation.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mesh/tri_mesh.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+std::string Bad(const std::string& name) {
+  return std::string(IPVF_SOURCE_DIR) + "/tests/data/bad/" + name;
+}
+
+struct ErrorCase {
+  const char* file;
+  const char* message;  // the whole message after "<path>: "
+};
+
+class MeshErrorTest : public ::testing::TestWithParam<ErrorCase> {};
+
+TEST_P(MeshErrorTest, IsOneLineNamingFileAndProblem) {
+  const ErrorCase& c = GetParam();
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  EXPECT_FALSE(ReadTriMesh(Bad(c.file), &mesh, &error, &warnings));
+  EXPECT_EQ(error, Bad(c.file) + ": " + c.message);
+  EXPECT_EQ(error.find('\n'), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadMeshes, MeshErrorTest,
+    ::testing::Values(
+        ErrorCase{"missing.obj", "no such file"},
+        ErrorCase{"mesh.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)"},
+        ErrorCase{"empty.obj", "the mesh has no faces"},
+        ErrorCase{"nan_coordinate.obj", "vertex 1 (line 2) has a NaN or Inf coordinate"},
+        ErrorCase{"nonmanifold_edge.obj",
+                  "1 non-manifold edges (first: vertices 0-1); ipvf needs a 2-manifold mesh"},
+        ErrorCase{"nonmanifold_vertex.obj",
+                  "1 non-manifold vertices (first: vertex 0 (line 1)); ipvf needs a 2-manifold "
+                  "mesh"},
+        ErrorCase{"zero_area.obj", "1 zero-area faces (first: face 0 (line 5))"},
+        ErrorCase{"repeated_vertex.obj",
+                  "1 degenerate faces that repeat a vertex (first: face 1 (line 5))"},
+        ErrorCase{"duplicate_face.obj",
+                  "1 duplicate faces (first: face 0 (line 5) and face 2 (line 7))"},
+        ErrorCase{"index_out_of_range.obj",
+                  "line 4: face index 7 is out of range (3 vertices so far)"},
+        ErrorCase{"unparsable_index.obj", "line 4: unparsable face index 'x'"},
+        ErrorCase{"short_vertex.obj", "line 1: a vertex needs 3 numbers"},
+        ErrorCase{"truncated.off", "line 5: the file ends after 3 of 4 vertices"},
+        ErrorCase{"moebius.obj",
+                  "the mesh is not orientable (first conflict at the edge between vertices 2-3, "
+                  "face 2 (line 20))"}),
+    [](const ::testing::TestParamInfo<ErrorCase>& info) {
+      std::string name = info.param.file;
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return name;
+    });
+
+TEST(MeshRepairTest, PolygonsAreTriangulatedInPlaceWithAWarning) {
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(Bad("quads.obj"), &mesh, &error, &warnings)) << error;
+  EXPECT_EQ(mesh.n_faces(), 4u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("triangulated 2 faces with more than 3 vertices"), std::string::npos);
+  // Face 0 and 1 come from the first quad (vertices 0-3), faces 2 and 3 from the second.
+  for (int f = 0; f < 2; ++f)
+    for (const auto& vh : mesh.fv_range(mesh.face_handle(f))) EXPECT_LE(vh.idx(), 3);
+}
+
+TEST(MeshRepairTest, UnreferencedVerticesAreDropped) {
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(Bad("unreferenced_vertex.obj"), &mesh, &error, &warnings)) << error;
+  EXPECT_EQ(mesh.n_vertices(), 4u);
+  EXPECT_EQ(mesh.n_faces(), 2u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("dropped 1 unreferenced vertices"), std::string::npos);
+}
+
+TEST(MeshRepairTest, InconsistentOrientationIsRepairedToTheMajority) {
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(Bad("inconsistent_orientation.obj"), &mesh, &error, &warnings)) << error;
+  ASSERT_EQ(mesh.n_faces(), 3u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("re-oriented 1 faces"), std::string::npos);
+  // All three normals now agree (the mesh is planar: z = 0).
+  mesh.request_face_normals();
+  mesh.update_face_normals();
+  for (const auto& fh : mesh.faces()) EXPECT_GT(mesh.normal(fh)[2], 0.5);
+}
+
+TEST(MeshRepairTest, ValidMeshesGiveNoWarning) {
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.obj", &mesh, &error,
+                          &warnings));
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(mesh.n_faces(), 4288u);
+}
+
+TEST(MeshErrorEndToEndTest, ExitsWithOneAndWritesNothing) {
+  const std::string out = ::testing::TempDir() + "/ipvf_bad_mesh_out";
+  std::filesystem::remove_all(out);
+  std::string output;
+  const int code = test::RunCommand(
+      IPVF_BINARY, "--mesh=" + Bad("nonmanifold_edge.obj") + " --output_dir=" + out, &output);
+  EXPECT_EQ(code, 1);
+  EXPECT_EQ(output, "ipvf: " + Bad("nonmanifold_edge.obj") +
+                        ": 1 non-manifold edges (first: vertices 0-1); ipvf needs a 2-manifold "
+                        "mesh\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+}  // namespace
+}  // namespace ipvf
