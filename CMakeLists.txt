@@ -10,6 +10,14 @@ endif()
 
 option(IPVF_BUILD_TESTS "Build the test suite" ON)
 option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (issue 5):
+#   cmake -B build-asan -DIPVF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo && cmake --build build-asan -j2
+#   (cd build-asan && ctest --output-on-failure)
+option(IPVF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(IPVF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)

@@ -2,6 +2,7 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -113,6 +114,13 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   result.matchings = ComputeMatchings(mesh, geometry, field);
   result.singularities = ComputeSingularities(mesh, geometry, field, result.matchings);
   result.cut = ComputeCutGraph(mesh, result.singularities.vertex);
+  auto lap = [last = start]() mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - last).count();
+    last = now;
+    return s;
+  };
+  result.topology_seconds = lap();
   const Matchings& matchings = result.matchings;
   const CutGraph& cut = result.cut;
   Parameterization& param = result.param;
@@ -254,9 +262,18 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     return e;
   };
 
+  result.elimination_seconds = lap();
   // ---- Least squares: 4 rows per face, sqrt(A_f) (grad u - alpha~, grad v - beta~). ----
+  // The normal equations N = A^T A, rhs = A^T b are accumulated face by face: each face's rows
+  // touch only the unknowns of its three corners' expressions, so its 4 x K block of A gives a
+  // dense K x K contribution to N (measured on koala: 0.94 s to assemble A and form A^T A with
+  // Eigen's sparse product, against 0.25 s this way; both measured with other runs on the
+  // second core).
   std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::VectorXd b(4 * num_faces);
+  triplets.reserve(size_t(num_faces) * 36);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * num_unknowns);
+  std::vector<int> cols;
+  std::vector<double> rows;  // 4 rows x cols.size(), row-major by column
   for (int f = 0; f < num_faces; ++f) {
     Complex p[3];
     const auto q0 = mesh.point(mesh.vertex_handle(face_vertices[f][0]));
@@ -266,46 +283,69 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     }
     const double area = geometry.face_area[f];
     const double w = std::sqrt(area);
-    const int row = 4 * f;
+    cols.clear();
+    rows.clear();
     for (int j = 0; j < 3; ++j) {
       // Hat-function gradient: i (p_{j+2} - p_{j+1}) / (2A), the opposite edge turned by +pi/2.
       const Complex G = Complex(0.0, 1.0) * (p[(j + 2) % 3] - p[(j + 1) % 3]) / (2.0 * area);
       for (const auto& [m, a] : expression(param.corner[f][j])) {
-        const int cu = 2 * column[m], cv = cu + 1;
         const double gr = w * G.real(), gi = w * G.imag();
-        triplets.emplace_back(row, cu, gr * a.real());
-        triplets.emplace_back(row, cv, -gr * a.imag());
-        triplets.emplace_back(row + 1, cu, gi * a.real());
-        triplets.emplace_back(row + 1, cv, -gi * a.imag());
-        triplets.emplace_back(row + 2, cu, gr * a.imag());
-        triplets.emplace_back(row + 2, cv, gr * a.real());
-        triplets.emplace_back(row + 3, cu, gi * a.imag());
-        triplets.emplace_back(row + 3, cv, gi * a.real());
+        // Column u of copy m, then column v: the four rows (grad u)_x, (grad u)_y, (grad v)_x,
+        // (grad v)_y of psi = u + i v times a.
+        const double cu[4] = {gr * a.real(), gi * a.real(), gr * a.imag(), gi * a.imag()};
+        const double cv[4] = {-gr * a.imag(), -gi * a.imag(), gr * a.real(), gi * a.real()};
+        for (int uv = 0; uv < 2; ++uv) {
+          const int col = 2 * column[m] + uv;
+          const double* c = uv == 0 ? cu : cv;
+          auto it = std::find(cols.begin(), cols.end(), col);
+          if (it == cols.end()) {
+            cols.push_back(col);
+            rows.insert(rows.end(), c, c + 4);
+          } else {
+            double* dst = rows.data() + 4 * (it - cols.begin());
+            for (int r = 0; r < 4; ++r) dst[r] += c[r];
+          }
+        }
       }
     }
     const Complex alpha = param.combed.alpha(f), beta = param.combed.beta(f);
-    b[row] = w * alpha.real();
-    b[row + 1] = w * alpha.imag();
-    b[row + 2] = w * beta.real();
-    b[row + 3] = w * beta.imag();
+    const double bf[4] = {w * alpha.real(), w * alpha.imag(), w * beta.real(), w * beta.imag()};
+    const size_t k = cols.size();
+    for (size_t a = 0; a < k; ++a) {
+      const double* ra = rows.data() + 4 * a;
+      rhs[cols[a]] += ra[0] * bf[0] + ra[1] * bf[1] + ra[2] * bf[2] + ra[3] * bf[3];
+      for (size_t c = 0; c < k; ++c) {
+        if (cols[c] < cols[a]) continue;  // upper triangle only
+        const double* rc = rows.data() + 4 * c;
+        triplets.emplace_back(cols[a], cols[c],
+                              ra[0] * rc[0] + ra[1] * rc[1] + ra[2] * rc[2] + ra[3] * rc[3]);
+      }
+    }
   }
   Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * num_unknowns);
   if (num_unknowns > 0) {
-    Eigen::SparseMatrix<double> A(4 * num_faces, 2 * num_unknowns);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    const Eigen::SparseMatrix<double> N = A.transpose() * A;
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+    Eigen::SparseMatrix<double> N(2 * num_unknowns, 2 * num_unknowns);
+    N.setFromTriplets(triplets.begin(), triplets.end());
+    triplets = {};
+    result.assembly_seconds = lap();
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Upper> cholesky;
+    // One AMD ordering: CHOLMOD's default also tries METIS and NESDIS and keeps the best,
+    // which made the factorization on koala 1.14 s against 0.68 s with AMD alone.
+    cholesky.cholmod().nmethods = 1;
+    cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
+    cholesky.compute(N);
     if (cholesky.info() != Eigen::Success) {
       result.error =
           "integration: the Poisson system is not positive definite (cut mesh not a disk?)";
       return result;
     }
-    y = cholesky.solve(A.transpose() * b);
+    y = cholesky.solve(rhs);
     if (cholesky.info() != Eigen::Success || !y.allFinite()) {
       result.error = "integration: the Poisson solve failed";
       return result;
     }
   }
+  result.factorization_seconds = lap();
   param.uv.assign(num_copies, Complex(0.0, 0.0));
   for (int c = 0; c < num_copies; ++c)
     for (const auto& [m, a] : expression(c))

@@ -54,6 +54,10 @@ struct IntegrationResult {
   CutGraph cut;
   Parameterization param;
   double seconds = 0.0;
+  // Where the seconds go: matchings + singularities + cut graph; combing + seam elimination;
+  // assembling A and N = A^T A; CHOLMOD analysis + factorization + solve.
+  double topology_seconds = 0.0, elimination_seconds = 0.0, assembly_seconds = 0.0,
+         factorization_seconds = 0.0;
 };
 
 IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,

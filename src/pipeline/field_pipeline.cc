@@ -1,6 +1,7 @@
 #include "pipeline/field_pipeline.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -90,11 +91,18 @@ IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField
   *result = IntegrateField(state.mesh, state.geometry, field);
   summary.ok = result->ok;
   summary.seconds = result->seconds;
+  summary.topology_seconds = result->topology_seconds;
+  summary.elimination_seconds = result->elimination_seconds;
+  summary.assembly_seconds = result->assembly_seconds;
+  summary.factorization_seconds = result->factorization_seconds;
   summary.singularities = static_cast<int>(result->singularities.vertex.size());
   summary.index_sum = result->singularities.index_sum;
   if (result->ok) {
+    const auto t0 = std::chrono::steady_clock::now();
     *measures = MeasureParameterization(state.mesh, state.geometry, result->param);
     summary.measures = *measures;
+    summary.measure_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return summary;
 }

@@ -43,7 +43,9 @@ struct IntegrationSummary {
   bool ok = false;
   int singularities = 0, index_sum = 0;
   ParamMeasures measures;
-  double seconds = 0.0;
+  double seconds = 0.0;  // IntegrateField; the split below, then the measures
+  double topology_seconds = 0.0, elimination_seconds = 0.0, assembly_seconds = 0.0,
+         factorization_seconds = 0.0, measure_seconds = 0.0;
 };
 
 struct FieldDiagnostics {

@@ -21,7 +21,13 @@ json Integration(const IntegrationSummary& i) {
               {"poisson_max", i.measures.poisson_max},
               {"seam_mismatch", i.measures.seam_mismatch},
               {"singularities", i.singularities},
-              {"seconds", i.seconds}};
+              {"seconds", i.seconds},
+              {"seconds_split",
+               {{"topology", i.topology_seconds},
+                {"elimination", i.elimination_seconds},
+                {"assembly", i.assembly_seconds},
+                {"factorization", i.factorization_seconds},
+                {"measures", i.measure_seconds}}}};
 }
 
 json Diagnostics(const FieldDiagnostics& d) {
