@@ -14,6 +14,13 @@ option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 #   cmake -B build-asan -DIPVF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo && cmake --build build-asan -j2
 #   (cd build-asan && ctest --output-on-failure)
 option(IPVF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets (tests/fuzz), with ASan + UBSan; needs clang (see README):
+#   CC=clang CXX=clang++ cmake -B build-fuzz -DIPVF_FUZZ=ON -DIPVF_BUILD_TESTS=OFF -DIPVF_BUILD_BENCHMARKS=OFF
+option(IPVF_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(IPVF_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(IPVF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -101,4 +108,8 @@ endif()
 if(IPVF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(IPVF_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -19,6 +19,8 @@ add_executable(ipvf_tests
   staged_solver_test.cc
   gauss_newton_test.cc
   mesh_validation_test.cc
+  fuzz_replay_test.cc
+  fuzz/fuzz_targets.cc
   matchings_test.cc
   cut_graph_test.cc
   seamless_integration_test.cc

@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "ceres/crs_matrix.h"
+#include "ceres/sized_cost_function.h"
 #include "noisy_torus_problem.h"
 #include "solve/problem_builder.h"
 #include "solve/staged_solver.h"
@@ -120,6 +123,35 @@ TEST(GaussNewtonTest, FactorizationReuseKeepsTheStagesAndTheEnergy) {
   // Inexact steps (CG to 1e-6) end within 1e-4 of the exact run's energy.
   EXPECT_NEAR(reuse.stages.back().end.Total(), exact.stages.back().end.Total(),
               1e-4 * exact.stages.back().end.Total());
+}
+
+// A residual on one face whose Jacobian is NaN (a numerical fault inside an iteration).
+class NanJacobianCost final : public ceres::SizedCostFunction<1, kFaceBlockSize> {
+ public:
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    residuals[0] = parameters[0][0] - 2.0;
+    if (jacobians && jacobians[0])
+      for (int k = 0; k < kFaceBlockSize; ++k) jacobians[0][k] = std::nan("");
+    return true;
+  }
+};
+
+TEST(GaussNewtonTest, NanInTheJacobianStopsWithAMessageAndKeepsTheField) {
+  NoisyTorusProblem p;
+  const std::vector<double> before = p.field.data();
+  ceres::Problem problem;
+  for (int f = 0; f < p.field.num_faces(); ++f) problem.AddParameterBlock(p.field.face(f), 4);
+  problem.AddResidualBlock(new NanJacobianCost, nullptr, p.field.face(3));
+  SolverOptions options;
+  GaussNewtonMinimizer gn(&problem, &p.field, options);
+  std::string error;
+  ASSERT_TRUE(gn.Initialize(&error)) << error;
+  const GaussNewtonStage stage = gn.RunStage(5);
+  EXPECT_TRUE(stage.failed);
+  EXPECT_EQ(stage.accepted_steps, 0);
+  EXPECT_NE(stage.termination.find("not finite"), std::string::npos) << stage.termination;
+  EXPECT_EQ(p.field.data(), before);
 }
 
 }  // namespace

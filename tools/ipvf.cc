@@ -59,7 +59,7 @@ DEFINE_double(
 // ---- Schedule ----
 DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
 DEFINE_double(smoothness_decay, 0.5, "w_s is multiplied by this between stages (paper: 0.5).");
-DEFINE_int32(max_iterations, 300,
+DEFINE_int32(max_iterations, 500,
              "Accepted steps in total (the stopping test usually ends a run sooner).");
 DEFINE_bool(stopping_test, true,
             "Integrate after every stage and stop when no face is flipped and the mean Poisson "

@@ -472,6 +472,12 @@ GaussNewtonStage GaussNewtonMinimizer::RunStage(int budget) {
     s.linear_solver_seconds += Now() - t0;
     const double slope =
         std::inner_product(m.gradient.begin(), m.gradient.end(), m.step.begin(), 0.0);
+    if (!std::isfinite(slope)) {
+      // NaN or Inf in J^T J or g: stop with the field of the last accepted step.
+      s.failed = true;
+      s.termination = "the Gauss-Newton step is not finite (NaN or Inf in the Jacobian)";
+      break;
+    }
     if (!(slope < 0.0)) {
       s.termination = "converged: the Gauss-Newton step is not a descent direction (g^T d = " +
                       std::to_string(slope) + ")";

@@ -25,7 +25,7 @@ struct SolverOptions {
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;   // accepted steps per Solve
   double smoothness_decay = 0.5;  // w_s *= decay between stages (paper: halved)
-  int max_iterations = 300;  // accepted steps in total (the stopping test usually ends a run first)
+  int max_iterations = 500;  // accepted steps in total (the stopping test usually ends a run first)
 
   // ---- Ceres ----
   // dogleg | levenberg_marquardt (Ceres' trust region) | gauss_newton (the paper's Gauss-Newton

@@ -1,0 +1,122 @@
+#include "fuzz_targets.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "field/constraints.h"
+#include "field/field_io.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf::fuzz {
+namespace {
+
+// A 4 x 4 grid of squares split into 32 triangles, slightly curved.
+struct FixedMesh {
+  FixedMesh() {
+    const int n = 4;
+    std::vector<TriMesh::VertexHandle> v;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        v.push_back(mesh.add_vertex({double(i), double(j), 0.05 * (i * i - j)}));
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+        mesh.add_face(v[a], v[b], v[d]);
+        mesh.add_face(v[a], v[d], v[c]);
+      }
+    std::string error;
+    ComputeMeshGeometry(mesh, &geometry, &error);
+  }
+  TriMesh mesh;
+  MeshGeometry geometry;
+};
+
+const FixedMesh& Mesh() {
+  static const FixedMesh* m = new FixedMesh();
+  return *m;
+}
+
+// One scratch file per process (libFuzzer may run several jobs).
+std::string Scratch(const uint8_t* data, size_t size, const char* extension) {
+  const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
+  const std::string path = dir + "/ipvf_fuzz_" + std::to_string(getpid()) + extension;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  return path;
+}
+
+}  // namespace
+
+int FuzzConstraints(const uint8_t* data, size_t size) {
+  const std::string path = Scratch(data, size, ".constraints");
+  std::vector<RawConstraint> raw;
+  std::vector<FaceConstraint> out;
+  std::string error;
+  if (ParseConstraintsText(path, &raw, &error))
+    PrepareConstraints(raw, Mesh().geometry, path, &out, &error);
+  return 0;
+}
+
+namespace {
+// A field file read by `reader`, then converted on the fixed mesh.
+int FuzzField(const uint8_t* data, size_t size, const char* extension,
+              bool (*reader)(const std::string&, RawField*, std::string*)) {
+  const std::string path = Scratch(data, size, extension);
+  RawField raw;
+  FrameField field;
+  std::string error;
+  if (reader(path, &raw, &error)) RawFieldToFrameField(raw, Mesh().geometry, path, &field, &error);
+  return 0;
+}
+}  // namespace
+
+int FuzzRawField(const uint8_t* data, size_t size) {
+  return FuzzField(data, size, ".rawfield", ReadRawField);
+}
+
+int FuzzFfield(const uint8_t* data, size_t size) {
+  return FuzzField(data, size, ".ffield", ReadFfield);
+}
+
+int FuzzDmat(const uint8_t* data, size_t size) {
+  const std::string path = Scratch(data, size, ".dmat");
+  Eigen::MatrixXd m;
+  std::string error;
+  ReadDmat(path, &m, &error);
+  for (int level : {1, 2}) {
+    std::vector<RawConstraint> raw;
+    std::vector<FaceConstraint> out;
+    if (ReadConstraintsDmatTable(path, Mesh().geometry.num_faces(), level, &raw, &error))
+      PrepareConstraints(raw, Mesh().geometry, path, &out, &error);
+  }
+  return 0;
+}
+
+int FuzzMesh(const uint8_t* data, size_t size) {
+  // The first byte picks the format, the rest is the file.
+  if (size == 0) return 0;
+  const std::string path = Scratch(data + 1, size - 1, data[0] % 2 ? ".off" : ".obj");
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  if (ReadTriMesh(path, &mesh, &error, &warnings)) {
+    MeshGeometry geometry;
+    std::vector<int> components;
+    if (ComputeMeshGeometry(mesh, &geometry, &error)) FaceComponents(mesh, &components);
+  }
+  return 0;
+}
+
+Target TargetByName(const std::string& name) {
+  if (name == "constraints") return FuzzConstraints;
+  if (name == "rawfield") return FuzzRawField;
+  if (name == "ffield") return FuzzFfield;
+  if (name == "dmat") return FuzzDmat;
+  if (name == "mesh") return FuzzMesh;
+  return nullptr;
+}
+
+}  // namespace ipvf::fuzz
