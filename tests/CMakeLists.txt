@@ -20,6 +20,7 @@ add_executable(ipvf_tests
   gauss_newton_test.cc
   mesh_validation_test.cc
   fuzz_replay_test.cc
+  atomic_file_test.cc
   fuzz/fuzz_targets.cc
   matchings_test.cc
   cut_graph_test.cc
