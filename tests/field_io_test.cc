@@ -84,7 +84,14 @@ TEST_F(FieldIoTest, RawFieldErrorsNameFileAndLine) {
   EXPECT_NE(error.find("t.rawfield:3"), std::string::npos) << error;
   EXPECT_NE(error.find("'x' is not a number"), std::string::npos) << error;
   EXPECT_FALSE(ReadRawField(WriteTemp("t2.rawfield", "4 2\n1 2 3\n"), &raw, &error));
+  EXPECT_NE(error.find("announces 2 faces of 4 vectors, more than the file's 10 bytes"),
+            std::string::npos)
+      << error;
+  EXPECT_FALSE(ReadRawField(WriteTemp("t2b.rawfield", "1 2\n1 2 3 4 5\n"), &raw, &error));
   EXPECT_NE(error.find("ends early"), std::string::npos) << error;
+  // A corrupt face count is refused before anything is allocated (found by fuzzing).
+  EXPECT_FALSE(ReadRawField(WriteTemp("t2c.rawfield", "64 2000000000\n1 2 3\n"), &raw, &error));
+  EXPECT_NE(error.find("announces 2000000000 faces"), std::string::npos) << error;
   // Wrong face count for this mesh.
   ASSERT_TRUE(ReadRawField(WriteTemp("t3.rawfield", "2 1\n1 0 0 0 1 0\n"), &raw, &error));
   FrameField back;

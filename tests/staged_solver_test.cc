@@ -121,7 +121,8 @@ TEST(StagedSolverTest, StopsWhenNothingIsLeftToGain) {
   EXPECT_LT(report.total_accepted_steps, 2000);
   EXPECT_EQ(report.termination.rfind("converged", 0), 0u) << report.termination;
   const StageReport& last = report.stages.back();
-  EXPECT_LE(last.start.Total() - last.end.Total(), 1e-9 * last.start.Total());
+  EXPECT_LE(last.start.Total() - last.end.Total(),
+            std::max(1e-9 * last.start.Total(), 1e-12 * report.stages.front().start.Total()));
 }
 
 TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {

@@ -53,8 +53,8 @@ DEFINE_double(barrier_s, 0.5, "s, where the barrier starts to act (Eq. 22).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
 DEFINE_double(
-    w_regularization_unconstrained, 1e-3,
-    "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-3).");
+    w_regularization_unconstrained, 1e-5,
+    "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-5).");
 
 // ---- Schedule ----
 DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,20 @@ namespace ipvf {
 namespace {
 
 // Reads whitespace-separated numbers while tracking line numbers for messages.
+// The entries a header announces must fit in the file: each needs at least `bytes_each` bytes
+// (1 for an ASCII number, which keeps line-level parse errors first; 8 for a binary double).
+// Checked before allocating, so that a corrupt count gives a message instead of an out-of-memory
+// abort or a long stall (both found by fuzzing: tests/fuzz/corpus/*/crash-*). Doubles: no overflow.
+bool FitsInFile(const std::string& path, double entries, double bytes_each, const std::string& what,
+                std::string* error) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || entries * bytes_each <= static_cast<double>(size)) return true;
+  *error = path + ": the header announces " + what + ", more than the file's " +
+           std::to_string(size) + " bytes can hold (truncated or corrupt file)";
+  return false;
+}
+
 class NumberReader {
  public:
   NumberReader(std::istream& in, const std::string& path, int lines_before = 0)
@@ -94,6 +109,9 @@ bool ReadRawField(const std::string& path, RawField* field, std::string* error) 
              "' (expected 'N #F' with N >= 1 and #F >= 1)";
     return false;
   }
+  if (!FitsInFile(path, double(num_faces) * double(n) * 3, 1,
+                  std::to_string(num_faces) + " faces of " + std::to_string(n) + " vectors", error))
+    return false;
   field->n = static_cast<int>(n);
   field->vectors.assign(num_faces, std::vector<Eigen::Vector3d>(n));
   for (long f = 0; f < num_faces; ++f)
@@ -143,6 +161,8 @@ bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
     return false;
   }
   ++line_number;
+  if (!FitsInFile(path, double(num_faces) * 8, 1, std::to_string(num_faces) + " faces", error))
+    return false;
   NumberReader reader(in, path, line_number);
   field->n = 2;
   field->vectors.assign(num_faces, std::vector<Eigen::Vector3d>(2));
@@ -263,10 +283,13 @@ bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* err
     std::string header2;
     std::getline(in, header2);
     std::istringstream hs(header2);
-    if (!(hs >> cols >> rows) || cols <= 0 || rows <= 0 || cols * rows > (1L << 31)) {
+    if (!(hs >> cols >> rows) || cols <= 0 || rows <= 0 || double(cols) * double(rows) > 2e9) {
       *error = path + ":2: bad binary DMAT header '" + header2 + "'";
       return false;
     }
+    if (!FitsInFile(path, double(cols) * double(rows), sizeof(double),
+                    std::to_string(cols) + "x" + std::to_string(rows) + " doubles", error))
+      return false;
     matrix->resize(rows, cols);
     in.read(reinterpret_cast<char*>(matrix->data()),
             static_cast<std::streamsize>(sizeof(double) * rows * cols));
@@ -281,10 +304,13 @@ bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* err
     }
     return true;
   }
-  if (cols * rows > (1L << 31)) {
+  if (double(cols) * double(rows) > 2e9) {
     *error = path + ":1: DMAT header '" + header + "' is too large";
     return false;
   }
+  if (!FitsInFile(path, double(cols) * double(rows), 1,
+                  std::to_string(cols) + "x" + std::to_string(rows) + " entries", error))
+    return false;
   matrix->resize(rows, cols);
   NumberReader reader(in, path, /*lines_before=*/1);
   for (long c = 0; c < cols; ++c)

@@ -19,8 +19,12 @@ struct SolverOptions {
   // w_r when nothing is constrained. DEPARTURE FROM THE PAPER (§5: w_r = 1): measured on
   // fertility_tri (28k faces, no constraints, 100 iterations), w_r = 1 lowers the largest
   // order-preserving curl only 2x (0.56 -> 0.30), w_r = 1e-3 439x (0.70 -> 1.6e-3): with the
-  // field at unit length, w_r = 1 holds the proximal step too tightly. configs/paper.flags keeps 1.
-  double w_regularization_unconstrained = 1e-3;
+  // field at unit length, w_r = 1 holds the proximal step too tightly. Going further, 1e-5
+  // against 1e-3 over the 20 shared meshes (ipvf_batch, default flags otherwise): all 20 meet
+  // the stopping test with 0 flips either way, in 475 s against 970 s in all (koala 167 s
+  // against 541 s, 75 against 329 iterations), with as many or fewer singularities on 19 of 20;
+  // the largest Poisson error grows on some (koala 0.13 against 0.02). configs/paper.flags keeps 1.
+  double w_regularization_unconstrained = 1e-5;
 
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;   // accepted steps per Solve

@@ -202,12 +202,16 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       report.termination = "converged (" + s.ceres_termination + ")";
       break;
     }
-    // Nothing left to gain: Ceres converged inside the stage, the stage changed the energy by a
-    // relative 1e-9 at most, and the smoothness term (the only one the schedule still changes)
-    // holds at most 1e-9 of the energy, so further halvings cannot move the field.
+    // Nothing left to gain: the smoothness term (the only one the schedule still changes) holds
+    // at most 1e-9 of the energy, and either the minimizer converged inside the stage with a
+    // relative change of 1e-9 at most, or the stage changed the energy by at most 1e-12 of the
+    // run's initial energy (a field that is already integrable approaches zero energy
+    // geometrically, so the relative change alone never becomes small).
     const double smoothness = s.end.energy[static_cast<int>(Term::kSmoothness)];
-    if (!s.ended_by_callback && s.start.Total() - s.end.Total() <= 1e-9 * s.start.Total() &&
-        smoothness <= 1e-9 * s.end.Total()) {
+    const double change = s.start.Total() - s.end.Total();
+    const double floor = 1e-12 * report.stages.front().start.Total();
+    if (smoothness <= std::max(1e-9 * s.end.Total(), floor) &&
+        (change <= floor || (!s.ended_by_callback && change <= 1e-9 * s.start.Total()))) {
       report.termination = "converged: the energy no longer decreases and w_s has decayed";
       break;
     }
