@@ -128,5 +128,41 @@ TEST(EndToEndTest, SharedMeshWithoutConstraints) {
   EXPECT_EQ(report["integration"]["singularity_index_sum"].get<double>(), 2.0);  // chi of a sphere
 }
 
+TEST(EndToEndTest, EveryComponentIsSolvedAndReported) {
+  // Two disjoint curved patches in one OBJ: both are solved, and report.json has one entry per
+  // component whose faces add up to the mesh.
+  const TriMesh patch = test::MakeGridMesh(
+      8, 8, [](double x, double y) { return 0.2 * std::sin(2 * x) * std::cos(y); });
+  const std::string path = testing::TempDir() + "/two_patches.obj";
+  {
+    std::ofstream out(path);
+    for (int copy = 0; copy < 2; ++copy)
+      for (const auto& vh : patch.vertices()) {
+        const auto& p = patch.point(vh);
+        out << "v " << p[0] + 10.0 * copy << " " << p[1] << " " << p[2] << "\n";
+      }
+    for (int copy = 0; copy < 2; ++copy)
+      for (const auto& fh : patch.faces()) {
+        out << "f";
+        for (const auto& vh : fh.vertices())
+          out << " " << vh.idx() + 1 + copy * static_cast<int>(patch.n_vertices());
+        out << "\n";
+      }
+  }
+  const std::string out = testing::TempDir() + "/e2e_components";
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(RunIpvf("--mesh=" + path + " --output_dir=" + out, &log), 0) << log;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_EQ(report["mesh"]["components"].get<int>(), 2);
+  ASSERT_EQ(report["components"].size(), 2u);
+  for (const auto& c : report["components"]) {
+    EXPECT_EQ(c["faces"].get<int>(), static_cast<int>(patch.n_faces()));
+    EXPECT_EQ(c["flipped_faces"].get<int>(), 0);
+    EXPECT_LT(c["poisson_mean"].get<double>(), 1e-3);
+  }
+}
+
 }  // namespace
 }  // namespace ipvf

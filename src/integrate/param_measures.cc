@@ -8,6 +8,8 @@ namespace ipvf {
 ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& geometry,
                                       const Parameterization& param) {
   ParamMeasures m;
+  m.face_poisson_error.assign(mesh.n_faces(), 0.0);
+  m.face_flipped.assign(mesh.n_faces(), false);
   double uv_edge_sum = 0.0;
   int uv_edges = 0;
   for (const auto& fh : mesh.faces()) {
@@ -26,6 +28,7 @@ ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& g
     if (!(signed_area > 0.0)) {
       if (m.flipped_faces == 0) m.first_flipped_face = f;
       ++m.flipped_faces;
+      m.face_flipped[f] = true;
     }
     for (int k = 0; k < 3; ++k) uv_edge_sum += std::abs(uv[(k + 1) % 3] - uv[k]);
     uv_edges += 3;
@@ -44,6 +47,7 @@ ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& g
     const double e = ((grad_u - a).norm() + (grad_v - b).norm()) / (a.norm() + b.norm());
     m.poisson_mean += e;
     m.poisson_max = std::max(m.poisson_max, e);
+    m.face_poisson_error[f] = e;
   }
   if (mesh.n_faces() > 0) m.poisson_mean /= mesh.n_faces();
   static const std::complex<double> kPowI[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};

@@ -11,6 +11,8 @@
 #ifndef IPVF_INTEGRATE_PARAM_MEASURES_H_
 #define IPVF_INTEGRATE_PARAM_MEASURES_H_
 
+#include <vector>
+
 #include "integrate/seamless_integration.h"
 
 namespace ipvf {
@@ -19,8 +21,10 @@ struct ParamMeasures {
   int flipped_faces = 0;
   int first_flipped_face = -1;
   double poisson_mean = 0.0, poisson_max = 0.0;
-  double seam_mismatch = 0.0;           // absolute, in UV units
-  double seam_mismatch_relative = 0.0;  // divided by the mean UV edge length
+  double seam_mismatch = 0.0;              // absolute, in UV units
+  double seam_mismatch_relative = 0.0;     // divided by the mean UV edge length
+  std::vector<double> face_poisson_error;  // e_f per face
+  std::vector<bool> face_flipped;          // per face
 };
 
 ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& geometry,

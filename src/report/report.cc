@@ -1,6 +1,8 @@
 #include "report/report.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 namespace ipvf {
 namespace {
@@ -160,6 +162,38 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                       {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
                       {"comb_mismatches", ir.param.comb_mismatches},
                       {"seconds", ir.seconds}};
+  // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
+  // is one piece of the surface; the solve treats all at once (their terms do not interact).
+  if (ir.ok && m.face_poisson_error.size() == state.component_of_face.size()) {
+    const int nc = state.num_components;
+    std::vector<int> faces(nc, 0), flips(nc, 0), singular(nc, 0), index_sum(nc, 0);
+    std::vector<double> mean(nc, 0.0), max(nc, 0.0);
+    for (size_t f = 0; f < state.component_of_face.size(); ++f) {
+      const int c = state.component_of_face[f];
+      ++faces[c];
+      flips[c] += m.face_flipped[f] ? 1 : 0;
+      mean[c] += m.face_poisson_error[f];
+      max[c] = std::max(max[c], m.face_poisson_error[f]);
+    }
+    for (size_t k = 0; k < ir.singularities.vertex.size(); ++k) {
+      const auto vh = state.mesh.vertex_handle(ir.singularities.vertex[k]);
+      for (const auto& fh : state.mesh.vf_range(vh)) {
+        const int c = state.component_of_face[fh.idx()];
+        ++singular[c];
+        index_sum[c] += ir.singularities.index[k];
+        break;
+      }
+    }
+    json components = json::array();
+    for (int c = 0; c < nc; ++c)
+      components.push_back({{"faces", faces[c]},
+                            {"flipped_faces", flips[c]},
+                            {"poisson_mean", faces[c] > 0 ? mean[c] / faces[c] : 0.0},
+                            {"poisson_max", max[c]},
+                            {"singularities", singular[c]},
+                            {"singularity_index_sum", index_sum[c] / 4.0}});
+    j["components"] = components;
+  }
   j["stopping_test"] = {
       {"met", state.stopping_test_met},
       {"ended_by", state.stopping_test_met ? "stopping test (no flips, Poisson error)"
