@@ -456,49 +456,60 @@ GaussNewtonStage GaussNewtonMinimizer::RunStage(int budget) {
   s.initial_cost = s.final_cost = cost;
   while (s.accepted_steps < budget) {
     ++s.iterations;
-    t0 = Now();
-    std::string error;
-    int cg = 0;
-    const bool by_cg = m.options.reuse_factorization && m.ComputeStepByCg(&cg);
-    s.cg_iterations += cg;
-    if (!by_cg) {
-      if (!m.ComputeStep(&error)) {
-        s.failed = true;
-        s.termination = error;
+    // A step by CG with the reused factor first; if it is not a descent direction or the line
+    // search finds no acceptable point along it, the same iteration retries with an exact step.
+    bool exact = !m.options.reuse_factorization;
+    bool accepted = false, stop = false;
+    double slope = 0.0, t = 1.0, trial_cost = 0.0;
+    for (;;) {
+      t0 = Now();
+      std::string error;
+      int cg = 0;
+      const bool by_cg = !exact && m.ComputeStepByCg(&cg);
+      s.cg_iterations += cg;
+      if (!by_cg) {
+        exact = true;
+        if (!m.ComputeStep(&error)) {
+          s.failed = stop = true;
+          s.termination = error;
+          break;
+        }
+        ++s.factorizations;
+      }
+      s.linear_solver_seconds += Now() - t0;
+      slope = std::inner_product(m.gradient.begin(), m.gradient.end(), m.step.begin(), 0.0);
+      if (!std::isfinite(slope)) {
+        // NaN or Inf in J^T J or g: stop with the field of the last accepted step.
+        s.failed = stop = true;
+        s.termination = "the Gauss-Newton step is not finite (NaN or Inf in the Jacobian)";
         break;
       }
-      ++s.factorizations;
+      if (slope < 0.0) {
+        m.saved = x;
+        t = 1.0;
+        t0 = Now();
+        for (int k = 0; k <= kMaxBacktracks; ++k, t *= 0.5) {
+          for (size_t c = 0; c < x.size(); ++c) x[c] = m.saved[c] + t * m.step[c];
+          if (m.Evaluate(/*with_normal_equations=*/false, &trial_cost) &&
+              trial_cost <= cost + kArmijo * t * slope) {
+            accepted = true;
+            break;
+          }
+          ++s.backtracks;
+        }
+        s.residual_seconds += Now() - t0;
+        if (!accepted) x = m.saved;
+      }
+      if (accepted || exact) break;
+      exact = true;  // retry this iteration with an exact step
     }
-    s.linear_solver_seconds += Now() - t0;
-    const double slope =
-        std::inner_product(m.gradient.begin(), m.gradient.end(), m.step.begin(), 0.0);
-    if (!std::isfinite(slope)) {
-      // NaN or Inf in J^T J or g: stop with the field of the last accepted step.
-      s.failed = true;
-      s.termination = "the Gauss-Newton step is not finite (NaN or Inf in the Jacobian)";
-      break;
-    }
+    if (stop) break;
     if (!(slope < 0.0)) {
       s.termination = "converged: the Gauss-Newton step is not a descent direction (g^T d = " +
                       std::to_string(slope) + ")";
       break;
     }
-    m.saved = x;
-    double t = 1.0, trial_cost = 0.0;
-    bool accepted = false;
-    t0 = Now();
-    for (int k = 0; k <= kMaxBacktracks; ++k, t *= 0.5) {
-      for (size_t c = 0; c < x.size(); ++c) x[c] = m.saved[c] + t * m.step[c];
-      if (m.Evaluate(/*with_normal_equations=*/false, &trial_cost) &&
-          trial_cost <= cost + kArmijo * t * slope) {
-        accepted = true;
-        break;
-      }
-      ++s.backtracks;
-    }
-    s.residual_seconds += Now() - t0;
     if (!accepted) {
-      x = m.saved;
       s.termination =
           "line search failed: no step along the Gauss-Newton direction lowers the cost";
       break;

@@ -22,7 +22,8 @@
 // per CG iteration, ~30x cheaper than a factorization on the meshes measured); only when CG does
 // not reach |residual| <= cg_tolerance |g| within max_cg_iterations is J^T J factorized afresh.
 // The steps are then inexact Gauss-Newton steps (relative accuracy cg_tolerance); the line
-// search and the stage rules are unchanged.
+// search and the stage rules are unchanged. If an inexact step is not a descent direction or
+// the line search finds no acceptable point along it, the iteration retries with an exact step.
 //
 // Loss functions: ipvf uses only ScaledLoss (rho(s) = a s), for which Ceres' correction is an
 // exact scaling of residual and Jacobian by sqrt(a); losses with rho'' != 0 are rejected.
