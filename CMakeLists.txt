@@ -17,12 +17,20 @@ option(IPVF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 # libFuzzer targets (tests/fuzz), with ASan + UBSan; needs clang (see README):
 #   CC=clang CXX=clang++ cmake -B build-fuzz -DIPVF_FUZZ=ON -DIPVF_BUILD_TESTS=OFF -DIPVF_BUILD_BENCHMARKS=OFF
 option(IPVF_FUZZ "Build the libFuzzer targets (clang)" OFF)
+# Under ASan, Eigen stops assuming that glibc's malloc is 16-byte aligned (Memory.h checks
+# __SANITIZE_ADDRESS__) and switches to its own aligned allocator, whose blocks cannot be freed by
+# code built without ASan (Debian's libceres) or the other way round: the gradient-checker tests
+# failed with heap-buffer-overflow in handmade_aligned_free. Both builds keep the system
+# library's assumption.
+set(IPVF_SANITIZER_EIGEN_FLAG -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 if(IPVF_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g
+                      ${IPVF_SANITIZER_EIGEN_FLAG})
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(IPVF_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+                      ${IPVF_SANITIZER_EIGEN_FLAG})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
