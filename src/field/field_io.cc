@@ -304,7 +304,7 @@ bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* err
     }
     return true;
   }
-  if (double(cols) * double(rows) > 2e9) {
+  if (double(cols) * double(rows) > 2e9 || cols > 2000000000L || rows > 2000000000L) {
     *error = path + ":1: DMAT header '" + header + "' is too large";
     return false;
   }
@@ -313,12 +313,15 @@ bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* err
     return false;
   matrix->resize(rows, cols);
   NumberReader reader(in, path, /*lines_before=*/1);
-  for (long c = 0; c < cols; ++c)
-    for (long r = 0; r < rows; ++r) {
-      double v;
-      if (!reader.Next(&v, error, "a matrix entry")) return false;
-      (*matrix)(r, c) = v;
-    }
+  // Column-major in the file and in Eigen. One loop over the entries: a header like
+  // '44132132341 0' announces no entries, and nested loops would still spin over the columns
+  // (a fuzz-found stall, tests/fuzz/corpus/dmat/crash-timeout-*).
+  const long entries = rows * cols;
+  for (long k = 0; k < entries; ++k) {
+    double v;
+    if (!reader.Next(&v, error, "a matrix entry")) return false;
+    matrix->data()[k] = v;
+  }
   if (!reader.AtEnd()) {
     *error = path + ": more entries than the header's " + std::to_string(cols) + "x" +
              std::to_string(rows);
