@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -61,11 +63,19 @@ TEST(AtomicFileTest, AKilledRunLeavesCompleteFilesOrNone) {
   const fs::path full = fs::path(::testing::TempDir()) / "ipvf_kill_full";
   fs::remove_all(full);
   std::string output;
+  const auto t0 = std::chrono::steady_clock::now();
   ASSERT_EQ(test::RunCommand(IPVF_BINARY, args + " --output_dir=" + full.string(), &output), 3)
       << output;
+  // Kill moments as fractions of the complete run's time, so that they fall inside the run on
+  // a loaded machine too.
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   int files_seen = 0;
-  for (const char* delay : {"0.05", "0.15", "0.3", "0.6", "1.0"}) {
-    const fs::path killed = fs::path(::testing::TempDir()) / (std::string("ipvf_kill_") + delay);
+  for (double fraction : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    char delay[32];
+    std::snprintf(delay, sizeof(delay), "%.3f", fraction * seconds);
+    const fs::path killed =
+        fs::path(::testing::TempDir()) / ("ipvf_kill_" + std::to_string(int(fraction * 10)));
     fs::remove_all(killed);
     test::RunCommand("timeout",
                      std::string("-s KILL ") + delay + " " + IPVF_BINARY + " " + args +

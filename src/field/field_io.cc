@@ -10,7 +10,6 @@
 namespace ipvf {
 namespace {
 
-// Reads whitespace-separated numbers while tracking line numbers for messages.
 // The entries a header announces must fit in the file: each needs at least `bytes_each` bytes
 // (1 for an ASCII number, which keeps line-level parse errors first; 8 for a binary double).
 // Checked before allocating, so that a corrupt count gives a message instead of an out-of-memory
@@ -25,6 +24,7 @@ bool FitsInFile(const std::string& path, double entries, double bytes_each, cons
   return false;
 }
 
+// Reads whitespace-separated numbers while tracking line numbers for messages.
 class NumberReader {
  public:
   NumberReader(std::istream& in, const std::string& path, int lines_before = 0)

@@ -273,7 +273,7 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   triplets.reserve(size_t(num_faces) * 36);
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(2 * num_unknowns);
   std::vector<int> cols;
-  std::vector<double> rows;  // 4 rows x cols.size(), row-major by column
+  std::vector<double> rows;  // per entry of cols: its column of the face's 4 rows of A
   for (int f = 0; f < num_faces; ++f) {
     Complex p[3];
     const auto q0 = mesh.point(mesh.vertex_handle(face_vertices[f][0]));
