@@ -147,7 +147,7 @@ TEST(GaussNewtonTest, NanInTheJacobianStopsWithAMessageAndKeepsTheField) {
   GaussNewtonMinimizer gn(&problem, &p.field, options);
   std::string error;
   ASSERT_TRUE(gn.Initialize(&error)) << error;
-  const GaussNewtonStage stage = gn.RunStage(5);
+  const MinimizerStage stage = gn.RunStage(5);
   EXPECT_TRUE(stage.failed);
   EXPECT_EQ(stage.accepted_steps, 0);
   EXPECT_NE(stage.termination.find("not finite"), std::string::npos) << stage.termination;

@@ -44,7 +44,7 @@ struct GaussNewtonMinimizer::Impl {
   // row-major over j < k: num_params (num_params - 1) / 2 entries from pair_start[block].
   std::vector<int> pair_start, pair_of;
   std::vector<std::pair<int, int>> pairs;  // (lower face, upper face)
-  std::vector<int> pair_offset;            // per pair: start of its rows in column 4 upper + 0
+  std::vector<int> pair_offset;            // per pair: where its 4 rows start in column 4 * upper
   int num_rows = 0, num_cols = 0, num_faces = 0;
   std::vector<double> residuals, step, gradient, saved;
   // J^T J as dense 4x4 blocks, row-major: one per face (diagonal) and one per face pair.
@@ -441,15 +441,18 @@ bool GaussNewtonMinimizer::Linearize(Eigen::SparseMatrix<double>* normal_upper,
   return true;
 }
 
-GaussNewtonStage GaussNewtonMinimizer::RunStage(int budget) {
+MinimizerStage GaussNewtonMinimizer::RunStage(int budget) {
   Impl& m = *impl_;
-  GaussNewtonStage s;
+  MinimizerStage s;
+  s.factorizations = 0;
+  const double stage_start = Now();
   std::vector<double>& x = m.field->data();
   double cost = 0.0;
   double t0 = Now();
   if (!m.Evaluate(/*with_normal_equations=*/true, &cost)) {
     s.failed = true;
     s.termination = "the cost cannot be evaluated at the stage's start";
+    s.seconds = Now() - stage_start;
     return s;
   }
   s.jacobian_seconds += Now() - t0;
@@ -533,6 +536,7 @@ GaussNewtonStage GaussNewtonMinimizer::RunStage(int budget) {
     s.ended_by_budget = true;
     s.termination = "stage budget reached";
   }
+  s.seconds = Now() - stage_start;
   return s;
 }
 

@@ -19,7 +19,8 @@
 //
 // Factorization reuse (options.reuse_factorization): the step is first sought by conjugate
 // gradients on J^T J d = -g, preconditioned with the last Cholesky factor (two triangular solves
-// per CG iteration, ~30x cheaper than a factorization on the meshes measured); only when CG does
+// per CG iteration, 25-43x cheaper than a factorization: factorization_floor at 4k, 28k and
+// 100k faces); only when CG does
 // not reach |residual| <= cg_tolerance |g| within max_cg_iterations is J^T J factorized afresh.
 // The steps are then inexact Gauss-Newton steps (relative accuracy cg_tolerance); the line
 // search and the stage rules are unchanged. If an inexact step is not a descent direction or
@@ -41,18 +42,21 @@
 
 namespace ipvf {
 
-struct GaussNewtonStage {
+// What one stage of a minimizer did: Gauss-Newton's RunStage fills it, and so does the staged
+// solver from Ceres' Solver::Summary, so that StageReport is filled in one place.
+struct MinimizerStage {
   int accepted_steps = 0;
-  int iterations = 0;      // steps tried, including ones the line search could not accept
-  int backtracks = 0;      // halvings of t over the stage
-  int factorizations = 0;  // Cholesky factorizations of J^T J
-  int cg_iterations = 0;   // preconditioned CG iterations (factorization reuse)
+  int iterations = 0;       // steps tried, including ones that were not accepted
+  int backtracks = 0;       // Gauss-Newton: halvings of t over the stage
+  int factorizations = -1;  // Gauss-Newton: Cholesky factorizations of J^T J (-1: Ceres)
+  int cg_iterations = 0;    // Gauss-Newton: preconditioned CG iterations (factorization reuse)
   double initial_cost = 0.0, final_cost = 0.0;  // 1/2 sum r^2, as Ceres reports it
   double max_step_ratio = 0.0;  // largest actual / model-predicted decrease of an accepted step
   bool ended_by_budget = false;
   bool failed = false;  // a numerical failure (message in `termination`)
   std::string termination;
-  double jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
+  double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0,
+         preprocessor_seconds = 0.0;
 };
 
 class GaussNewtonMinimizer {
@@ -68,7 +72,7 @@ class GaussNewtonMinimizer {
   bool Initialize(std::string* error);
   double setup_seconds() const { return setup_seconds_; }
   // Up to `budget` accepted steps on the problem's current objective; moves `field`.
-  GaussNewtonStage RunStage(int budget);
+  MinimizerStage RunStage(int budget);
   // The normal equations at the field's current value as the minimizer forms them (for tests):
   // the upper triangle of J^T J, g = J^T r, and the cost 1/2 sum r^2. False where the cost
   // cannot be evaluated. After Initialize only.

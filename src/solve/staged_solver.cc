@@ -55,6 +55,68 @@ double MinOrientation(const FrameField& field) {
   return m;
 }
 
+// Ceres' trust-region options from ours; with ordering=metis, the METIS order of the faces as
+// one ordering group per face. On failure fills *error.
+void MakeCeresOptions(const SolverOptions& o, const MeshGeometry& geometry, FrameField* field,
+                      ceres::Solver::Options* ceres_options, std::string* error) {
+  ceres::Solver::Options& c = *ceres_options;
+  c.minimizer_type = ceres::TRUST_REGION;
+  c.trust_region_strategy_type =
+      o.minimizer == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+  ceres::StringToLinearSolverType(Upper(o.linear_solver), &c.linear_solver_type);
+  ceres::StringToSparseLinearAlgebraLibraryType(Upper(o.sparse_linear_algebra_library),
+                                                &c.sparse_linear_algebra_library_type);
+  c.num_threads =
+      o.num_threads > 0 ? o.num_threads : std::max(1u, std::thread::hardware_concurrency());
+  c.initial_trust_region_radius = o.initial_trust_region_radius;
+  c.max_trust_region_radius = std::max(1e16, o.initial_trust_region_radius);
+  c.function_tolerance = o.function_tolerance;
+  c.gradient_tolerance = 1e-16;
+  c.parameter_tolerance = 1e-12;
+  // Barrier rejections (Evaluate == false) count as invalid steps; allow a few in a row.
+  c.max_num_consecutive_invalid_steps = 20;
+  c.logging_type = ceres::SILENT;
+  c.minimizer_progress_to_stdout = false;
+  if (o.ordering == "metis") {
+    std::vector<int> position;
+    if (!NestedDissectionOrder(geometry, &position, error)) return;
+    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+    for (int f = 0; f < field->num_faces(); ++f)
+      ordering->AddElementToGroup(field->face(f), position[f]);
+    c.linear_solver_ordering = ordering;
+  }
+  std::string ceres_error;
+  if (!c.IsValid(&ceres_error)) *error = "Ceres rejects the solver options: " + ceres_error;
+}
+
+// One stage with Ceres: Solve until the callback has seen `budget` accepted steps. Carries the
+// trust-region radius into the options for the next stage (each Solve would restart it).
+MinimizerStage RunCeresStage(int budget, ceres::Problem* problem,
+                             ceres::Solver::Options* ceres_options) {
+  StageCallback callback(budget);
+  ceres_options->callbacks = {&callback};
+  ceres_options->max_num_iterations = 10 * budget + 20;
+  ceres::Solver::Summary summary;
+  ceres::Solve(*ceres_options, problem, &summary);
+  ceres_options->callbacks.clear();
+  MinimizerStage m;
+  m.accepted_steps = callback.accepted();
+  m.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  m.ended_by_budget = callback.reached_limit();
+  m.termination = summary.message;
+  m.failed = summary.termination_type == ceres::FAILURE;
+  m.initial_cost = summary.initial_cost;
+  m.final_cost = summary.final_cost;
+  m.max_step_ratio = callback.max_ratio();
+  m.seconds = summary.total_time_in_seconds;
+  m.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
+  m.residual_seconds = summary.residual_evaluation_time_in_seconds;
+  m.linear_solver_seconds = summary.linear_solver_time_in_seconds;
+  m.preprocessor_seconds = summary.preprocessor_time_in_seconds;
+  if (callback.radius() > 0.0) ceres_options->initial_trust_region_radius = callback.radius();
+  return m;
+}
+
 }  // namespace
 
 SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
@@ -64,58 +126,23 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
   SolveReport report;
   IntegrableFieldProblem problem(geometry, constraints, options_, field);
 
-  ceres::Solver::Options ceres_options;
-  ceres_options.minimizer_type = ceres::TRUST_REGION;
-  ceres_options.trust_region_strategy_type =
-      options_.minimizer == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
-  ceres::StringToLinearSolverType(Upper(options_.linear_solver), &ceres_options.linear_solver_type);
-  ceres::StringToSparseLinearAlgebraLibraryType(Upper(options_.sparse_linear_algebra_library),
-                                                &ceres_options.sparse_linear_algebra_library_type);
-  ceres_options.num_threads = options_.num_threads > 0
-                                  ? options_.num_threads
-                                  : std::max(1u, std::thread::hardware_concurrency());
-  ceres_options.initial_trust_region_radius = options_.initial_trust_region_radius;
-  ceres_options.max_trust_region_radius = std::max(1e16, options_.initial_trust_region_radius);
-  ceres_options.function_tolerance = options_.function_tolerance;
-  ceres_options.gradient_tolerance = 1e-16;
-  ceres_options.parameter_tolerance = 1e-12;
-  // Barrier rejections (Evaluate == false) count as invalid steps; allow a few in a row.
-  ceres_options.max_num_consecutive_invalid_steps = 20;
-  ceres_options.logging_type = ceres::SILENT;
-  ceres_options.minimizer_progress_to_stdout = false;
-  if (options_.ordering == "metis") {
-    std::vector<int> position;
-    std::string metis_error;
-    if (!NestedDissectionOrder(geometry, &position, &metis_error)) {
-      report.ok = false;
-      report.error = metis_error;
-      report.termination = "invalid options";
-      return report;
-    }
-    auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-    for (int f = 0; f < field->num_faces(); ++f)
-      ordering->AddElementToGroup(field->face(f), position[f]);
-    ceres_options.linear_solver_ordering = ordering;
-  }
-  std::string ceres_error;
-  if (!ceres_options.IsValid(&ceres_error)) {
-    report.ok = false;
-    report.error = "Ceres rejects the solver options: " + ceres_error;
-    report.termination = "invalid options";
-    return report;
-  }
-
+  // One minimizer for the run: Gauss-Newton (set up once: structure and symbolic analysis), or
+  // Ceres' trust region (its options, and the METIS ordering when asked for).
   const bool gauss_newton = options_.minimizer == "gauss_newton";
   std::unique_ptr<GaussNewtonMinimizer> gn;
+  ceres::Solver::Options ceres_options;
+  std::string setup_error;
   if (gauss_newton) {
     gn = std::make_unique<GaussNewtonMinimizer>(&problem.problem(), field, options_);
-    std::string gn_error;
-    if (!gn->Initialize(&gn_error)) {
-      report.ok = false;
-      report.error = gn_error;
-      report.termination = "invalid options";
-      return report;
-    }
+    gn->Initialize(&setup_error);
+  } else {
+    MakeCeresOptions(options_, geometry, field, &ceres_options, &setup_error);
+  }
+  if (!setup_error.empty()) {
+    report.ok = false;
+    report.error = setup_error;
+    report.termination = "invalid options";
+    return report;
   }
 
   double w_s = options_.w_smooth;
@@ -136,52 +163,34 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     }
     const int budget = std::min(options_.iterations_per_stage,
                                 options_.max_iterations - report.total_accepted_steps);
-    std::string failure;
+    MinimizerStage m;
     if (gauss_newton) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const GaussNewtonStage g = gn->RunStage(budget);
-      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      m = gn->RunStage(budget);
       if (stage == 0) {
-        s.preprocessor_seconds = gn->setup_seconds();
-        s.seconds += gn->setup_seconds();
+        m.preprocessor_seconds = gn->setup_seconds();
+        m.seconds += gn->setup_seconds();
       }
-      problem.EvaluateEnergies(&s.end);
-      s.accepted_steps = g.accepted_steps;
-      s.ceres_iterations = g.iterations;
-      s.ended_by_callback = g.ended_by_budget;
-      s.ceres_termination = g.termination;
-      s.ceres_initial_cost = g.initial_cost;
-      s.ceres_final_cost = g.final_cost;
-      s.max_step_ratio = g.max_step_ratio;
-      s.jacobian_seconds = g.jacobian_seconds;
-      s.residual_seconds = g.residual_seconds;
-      s.linear_solver_seconds = g.linear_solver_seconds;
-      s.factorizations = g.factorizations;
-      s.cg_iterations = g.cg_iterations;
-      if (g.failed) failure = "Gauss-Newton failed: " + g.termination;
     } else {
-      StageCallback callback(budget);
-      ceres_options.callbacks = {&callback};
-      ceres_options.max_num_iterations = 10 * budget + 20;
-      ceres::Solver::Summary summary;
-      ceres::Solve(ceres_options, &problem.problem(), &summary);
-      problem.EvaluateEnergies(&s.end);
-      s.accepted_steps = callback.accepted();
-      s.ceres_iterations = static_cast<int>(summary.iterations.size()) - 1;
-      s.ended_by_callback = callback.reached_limit();
-      s.ceres_termination = summary.message;
-      s.ceres_initial_cost = summary.initial_cost;
-      s.ceres_final_cost = summary.final_cost;
-      s.max_step_ratio = callback.max_ratio();
-      s.seconds = summary.total_time_in_seconds;
-      s.jacobian_seconds = summary.jacobian_evaluation_time_in_seconds;
-      s.residual_seconds = summary.residual_evaluation_time_in_seconds;
-      s.linear_solver_seconds = summary.linear_solver_time_in_seconds;
-      s.preprocessor_seconds = summary.preprocessor_time_in_seconds;
-      // Carry the trust region radius across stages (each Solve would restart it).
-      if (callback.radius() > 0.0) ceres_options.initial_trust_region_radius = callback.radius();
-      if (summary.termination_type == ceres::FAILURE) failure = "Ceres failed: " + summary.message;
+      m = RunCeresStage(budget, &problem.problem(), &ceres_options);
     }
+    problem.EvaluateEnergies(&s.end);
+    s.accepted_steps = m.accepted_steps;
+    s.ceres_iterations = m.iterations;
+    s.ended_by_callback = m.ended_by_budget;
+    s.ceres_termination = m.termination;
+    s.ceres_initial_cost = m.initial_cost;
+    s.ceres_final_cost = m.final_cost;
+    s.max_step_ratio = m.max_step_ratio;
+    s.seconds = m.seconds;
+    s.jacobian_seconds = m.jacobian_seconds;
+    s.residual_seconds = m.residual_seconds;
+    s.linear_solver_seconds = m.linear_solver_seconds;
+    s.preprocessor_seconds = m.preprocessor_seconds;
+    s.factorizations = m.factorizations;
+    s.cg_iterations = m.cg_iterations;
+    const std::string failure =
+        m.failed ? (gauss_newton ? "Gauss-Newton failed: " : "Ceres failed: ") + m.termination
+                 : std::string();
     s.min_orientation = MinOrientation(*field);
     report.total_accepted_steps += s.accepted_steps;
     s.total_accepted_steps = report.total_accepted_steps;
