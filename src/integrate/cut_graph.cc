@@ -1,7 +1,6 @@
 #include "integrate/cut_graph.h"
 
 #include <algorithm>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -14,24 +13,11 @@ CutGraph ComputeCutGraph(const TriMesh& mesh, const std::vector<int>& singular_v
 
   // 1. Dual spanning tree.
   std::vector<bool> tree(num_edges, false);
-  std::vector<bool> visited(mesh.n_faces(), false);
-  std::deque<int> queue;
-  for (const auto& seed : mesh.faces()) {
-    if (visited[seed.idx()]) continue;
-    visited[seed.idx()] = true;
-    queue.push_back(seed.idx());
-    while (!queue.empty()) {
-      const auto fh = OpenMesh::make_smart(mesh.face_handle(queue.front()), mesh);
-      queue.pop_front();
-      for (const auto& heh : fh.halfedges()) {
-        const auto gh = heh.opp().face();
-        if (!gh.is_valid() || visited[gh.idx()]) continue;
-        visited[gh.idx()] = true;
-        tree[heh.edge().idx()] = true;
-        queue.push_back(gh.idx());
-      }
-    }
-  }
+  TraverseFaces(
+      mesh, [](int) { return true; },
+      [&](int, TriMesh::HalfedgeHandle from, int) {
+        if (from.is_valid()) tree[mesh.edge_handle(from).idx()] = true;
+      });
 
   // 2. The complement graph, pruned.
   std::vector<bool> in_graph(num_edges, false);

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <deque>
 
 namespace ipvf {
 namespace {
@@ -174,28 +173,21 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   param.rotation.assign(num_faces, -1);
   std::vector<int> component(num_faces, -1);
   std::vector<int> component_seed;
-  for (const auto& seed : mesh.faces()) {
-    if (param.rotation[seed.idx()] >= 0) continue;
-    const int c = static_cast<int>(component_seed.size());
-    component_seed.push_back(seed.idx());
-    param.rotation[seed.idx()] = 0;
-    component[seed.idx()] = c;
-    std::deque<int> queue = {seed.idx()};
-    while (!queue.empty()) {
-      const auto fh = OpenMesh::make_smart(mesh.face_handle(queue.front()), mesh);
-      queue.pop_front();
-      for (const auto& heh : fh.halfedges()) {
-        const auto gh = heh.opp().face();
-        if (!gh.is_valid() || param.rotation[gh.idx()] >= 0 || cut.seam[heh.edge().idx()]) continue;
-        const int i = matchings.interior_index[heh.edge().idx()];
+  TraverseFaces(
+      mesh, [&](int edge) { return !cut.seam[edge]; },
+      [&](int g, TriMesh::HalfedgeHandle from, int c) {
+        component[g] = c;
+        if (!from.is_valid()) {
+          component_seed.push_back(g);
+          param.rotation[g] = 0;
+          return;
+        }
+        const int f = mesh.face_handle(from).idx();
+        const int i = matchings.interior_index[mesh.edge_handle(from).idx()];
         const InteriorEdge& e = geometry.interior_edges[i];
-        const int k = e.f == fh.idx() ? matchings.shift[i] : 4 - matchings.shift[i];
-        param.rotation[gh.idx()] = (param.rotation[fh.idx()] + k) % 4;
-        component[gh.idx()] = c;
-        queue.push_back(gh.idx());
-      }
-    }
-  }
+        const int k = e.f == f ? matchings.shift[i] : 4 - matchings.shift[i];
+        param.rotation[g] = (param.rotation[f] + k) % 4;
+      });
   for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
     const InteriorEdge& e = geometry.interior_edges[i];
     if (!cut.seam[e.edge_index] &&

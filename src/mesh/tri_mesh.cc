@@ -76,25 +76,9 @@ bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
 
 int FaceComponents(const TriMesh& mesh, std::vector<int>* component_of_face) {
   component_of_face->assign(mesh.n_faces(), -1);
-  int count = 0;
-  std::vector<int> stack;
-  for (const auto& seed : mesh.faces()) {
-    if ((*component_of_face)[seed.idx()] >= 0) continue;
-    (*component_of_face)[seed.idx()] = count;
-    stack.push_back(seed.idx());
-    while (!stack.empty()) {
-      const auto fh = OpenMesh::make_smart(mesh.face_handle(stack.back()), mesh);
-      stack.pop_back();
-      for (const auto& heh : fh.halfedges()) {
-        const auto gh = heh.opp().face();
-        if (!gh.is_valid() || (*component_of_face)[gh.idx()] >= 0) continue;
-        (*component_of_face)[gh.idx()] = count;
-        stack.push_back(gh.idx());
-      }
-    }
-    ++count;
-  }
-  return count;
+  return TraverseFaces(
+      mesh, [](int) { return true; },
+      [&](int f, TriMesh::HalfedgeHandle, int c) { (*component_of_face)[f] = c; });
 }
 
 }  // namespace ipvf

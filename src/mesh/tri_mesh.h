@@ -4,6 +4,7 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>  // must precede the mesh headers
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,37 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 // appended to `warnings`, one line each.
 bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
                  std::vector<std::string>* warnings = nullptr);
+
+// Breadth-first traversal of the faces through the interior edges that `crossable(edge index)`
+// allows, one component after the other, seeds in face order. Calls visit(face, halfedge,
+// component) once per face: `halfedge` lies in the face it was reached from and points across
+// the crossed edge, or is invalid for a seed. Returns the number of components. Shared by the
+// face components, the cut graph's dual spanning tree and the integration's combing.
+template <typename Crossable, typename Visit>
+int TraverseFaces(const TriMesh& mesh, Crossable crossable, Visit visit) {
+  std::vector<bool> visited(mesh.n_faces(), false);
+  std::deque<int> queue;
+  int components = 0;
+  for (const auto& seed : mesh.faces()) {
+    if (visited[seed.idx()]) continue;
+    visited[seed.idx()] = true;
+    visit(seed.idx(), TriMesh::HalfedgeHandle(), components);
+    queue.push_back(seed.idx());
+    while (!queue.empty()) {
+      const auto fh = OpenMesh::make_smart(mesh.face_handle(queue.front()), mesh);
+      queue.pop_front();
+      for (const auto& heh : fh.halfedges()) {
+        const auto gh = heh.opp().face();
+        if (!gh.is_valid() || visited[gh.idx()] || !crossable(heh.edge().idx())) continue;
+        visited[gh.idx()] = true;
+        visit(gh.idx(), TriMesh::HalfedgeHandle(heh), components);
+        queue.push_back(gh.idx());
+      }
+    }
+    ++components;
+  }
+  return components;
+}
 
 // Connected components of faces (through shared edges); returns the count.
 int FaceComponents(const TriMesh& mesh, std::vector<int>* component_of_face);
