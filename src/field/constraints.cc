@@ -18,6 +18,19 @@ bool ParseDouble(const std::string& token, double* value) {
 
 std::string At(const std::string& path, int line) { return path + ":" + std::to_string(line); }
 
+// One DMAT row as a raw constraint (level 2: both vectors; 1: the first only). False if `id` is
+// not a non-negative integer face id; the caller names the file and row.
+bool DmatRowConstraint(double id, const Eigen::Vector3d& a, const Eigen::Vector3d& b, int level,
+                       int row, RawConstraint* c) {
+  if (id != std::floor(id) || id < 0 || id > 2e9) return false;
+  c->face = static_cast<int>(id);
+  c->a = a;
+  c->b = b;
+  c->full = level >= 2;
+  c->line = row;
+  return true;
+}
+
 }  // namespace
 
 bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* out,
@@ -87,17 +100,12 @@ bool ReadConstraintsDmat(const std::string& b_path, const std::string& bc_path, 
   }
   out->clear();
   for (int i = 0; i < b.rows(); ++i) {
-    const double id = b(i, 0);
-    if (id != std::floor(id) || id < 0 || id > 2e9) {
+    RawConstraint c;
+    if (!DmatRowConstraint(b(i, 0), bc.row(i).segment<3>(0).transpose(),
+                           bc.row(i).segment<3>(3).transpose(), level, i + 1, &c)) {
       *error = b_path + ": entry " + std::to_string(i) + " is not a non-negative integer face id";
       return false;
     }
-    RawConstraint c;
-    c.face = static_cast<int>(id);
-    c.a = bc.row(i).segment<3>(0).transpose();
-    c.b = bc.row(i).segment<3>(3).transpose();
-    c.full = level >= 2;
-    c.line = i + 1;  // row number
     out->push_back(c);
   }
   return true;
@@ -117,17 +125,12 @@ bool ReadConstraintsDmatTable(const std::string& path, int num_faces, int level,
   out->clear();
   for (int i = 0; i < m.rows(); ++i) {
     if (flags && m(i, 0) == 0.0) continue;
-    const double id = flags ? i : m(i, 0);
-    if (id != std::floor(id) || id < 0 || id > 2e9) {
+    RawConstraint c;
+    if (!DmatRowConstraint(flags ? i : m(i, 0), m.row(i).segment<3>(1).transpose(),
+                           m.row(i).segment<3>(4).transpose(), level, i + 1, &c)) {
       *error = path + ": row " + std::to_string(i + 1) + " has no non-negative integer face id";
       return false;
     }
-    RawConstraint c;
-    c.face = static_cast<int>(id);
-    c.a = m.row(i).segment<3>(1).transpose();
-    c.b = m.row(i).segment<3>(4).transpose();
-    c.full = level >= 2;
-    c.line = i + 1;
     out->push_back(c);
   }
   return true;

@@ -63,6 +63,13 @@ class NumberReader {
     std::string token;
     return !NextToken(&token);
   }
+  // True at the end of the file; else fills *error: extra data after `num_faces` faces.
+  bool ExpectEndAfterFaces(long num_faces, std::string* error) {
+    if (AtEnd()) return true;
+    *error = path_ + ":" + std::to_string(line_) + ": extra data after " +
+             std::to_string(num_faces) + " faces";
+    return false;
+  }
 
  private:
   bool NextToken(std::string* token) {
@@ -118,12 +125,7 @@ bool ReadRawField(const std::string& path, RawField* field, std::string* error) 
     for (long k = 0; k < n; ++k)
       for (int c = 0; c < 3; ++c)
         if (!reader.Next(&field->vectors[f][k][c], error, "a vector coordinate")) return false;
-  if (!reader.AtEnd()) {
-    *error = path + ":" + std::to_string(reader.line()) + ": extra data after " +
-             std::to_string(num_faces) + " faces";
-    return false;
-  }
-  return true;
+  return reader.ExpectEndAfterFaces(num_faces, error);
 }
 
 bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
@@ -173,12 +175,7 @@ bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
       for (int c = 0; c < 3; ++c)
         if (!reader.Next(&field->vectors[f][v][c], error, "a direction coordinate")) return false;
   }
-  if (!reader.AtEnd()) {
-    *error = path + ":" + std::to_string(reader.line()) + ": extra data after " +
-             std::to_string(num_faces) + " faces";
-    return false;
-  }
-  return true;
+  return reader.ExpectEndAfterFaces(num_faces, error);
 }
 
 std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {

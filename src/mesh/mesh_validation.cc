@@ -282,9 +282,9 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
         if (tris[f][k] == a && tris[f][(k + 1) % 3] == b) return true;
       return false;
     };
-    std::vector<int> flip(nf, -1), component(nf, -1);
+    std::vector<int> flip(nf, -1);
     std::vector<int> stack;
-    int flipped_total = 0, components = 0;
+    int flipped_total = 0;
     for (int seed = 0; seed < nf; ++seed) {
       if (flip[seed] >= 0) continue;
       std::vector<int> members;
@@ -294,7 +294,6 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
         const int f = stack.back();
         stack.pop_back();
         members.push_back(f);
-        component[f] = components;
         for (int k = 0; k < 3; ++k) {
           const int a = tris[f][k], b = tris[f][(k + 1) % 3];
           for (int g : edge_faces[EdgeKey(a, b)]) {
@@ -324,7 +323,6 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
           ++flipped_total;
         }
       }
-      ++components;
     }
     if (flipped_total > 0)
       warnings->push_back(name + ": re-oriented " + std::to_string(flipped_total) +
