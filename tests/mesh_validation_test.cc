@@ -46,6 +46,9 @@ INSTANTIATE_TEST_SUITE_P(
                   "1 non-manifold vertices (first: vertex 0 (line 1)); ipvf needs a 2-manifold "
                   "mesh"},
         ErrorCase{"zero_area.obj", "1 zero-area faces (first: face 0 (line 5))"},
+        ErrorCase{"huge_coordinates.obj",
+                  "the bounding box diagonal is 1.41e+160; ipvf needs it between 1e-50 and 1e50 "
+                  "(rescale the mesh)"},
         ErrorCase{"repeated_vertex.obj",
                   "1 degenerate faces that repeat a vertex (first: face 1 (line 5))"},
         ErrorCase{"duplicate_face.obj",

@@ -125,6 +125,31 @@ TEST(StagedSolverTest, StopsWhenNothingIsLeftToGain) {
             std::max(1e-9 * last.start.Total(), 1e-12 * report.stages.front().start.Total()));
 }
 
+// A numerical fault in the middle of the energy (a NaN edge transport, as a corrupted geometry
+// would give) must stop every minimizer with a message, keep the field it started from and
+// never abort (issue 5, item 4).
+class NumericalFaultTest : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(NumericalFaultTest, StopsWithAMessageAndKeepsTheField) {
+  Problem p;
+  p.geometry.interior_edges[7].constants.t_fg = {std::nan(""), 0.0};
+  const std::vector<double> before = p.field.data();
+  SolverOptions options;
+  options.minimizer = GetParam();
+  options.max_iterations = 20;
+  options.num_threads = 1;
+  const SolveReport report = StagedSolver(options).Solve(p.geometry, {}, &p.field);
+  EXPECT_FALSE(report.ok);
+  EXPECT_EQ(report.termination, "numerical failure");
+  EXPECT_FALSE(report.error.empty());
+  EXPECT_EQ(report.error.find('\n'), std::string::npos) << report.error;
+  EXPECT_EQ(report.total_accepted_steps, 0);
+  EXPECT_EQ(p.field.data(), before);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMinimizer, NumericalFaultTest,
+                         ::testing::Values("gauss_newton", "dogleg", "levenberg_marquardt"));
+
 TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   SolverOptions o;
   std::string error;
@@ -154,6 +179,13 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   o = SolverOptions();
   o.linear_solver = "iterative_schur";
   EXPECT_FALSE(o.IsValid(&error));
+  o = SolverOptions();
+  o.linear_solver = "qr";  // a typo is named as such, also with the default gauss_newton
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
+                       "dense_normal_cholesky (got 'qr')"),
+            std::string::npos)
+      << error;
   o = SolverOptions();
   o.minimizer = "gauss_newton";
   o.sparse_linear_algebra_library = "eigen_sparse";

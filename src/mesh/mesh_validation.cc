@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -179,6 +180,29 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       return fail("vertex " + std::to_string(v) + Line(soup.point_line[v]) +
                   " has a NaN or Inf coordinate");
+  }
+  // Scale: areas and squared lengths enter the initial field and the energies, so a mesh far
+  // from unit size overflows or underflows. Measured on the sample scaled by powers of ten:
+  // 1e-80 to 1e60 run; at 1e80 the initial field's power iteration overflows and at 1e-100
+  // every face is "zero-area". The accepted bounding-box range keeps a margin on both sides.
+  {
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const std::vector<int>& polygon : soup.polygons)
+      for (int v : polygon)
+        if (v >= 0 && v < static_cast<int>(soup.points.size()))
+          for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], soup.points[v][k]);
+            hi[k] = std::max(hi[k], soup.points[v][k]);
+          }
+    const double diagonal = std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+    if (!(diagonal >= 1e-50 && diagonal <= 1e50)) {
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    "the bounding box diagonal is %.3g; ipvf needs it between 1e-50 and 1e50 "
+                    "(rescale the mesh)",
+                    diagonal);
+      return fail(text);
+    }
   }
   // Faces that repeat a vertex.
   int repeated = 0, first_repeated = -1;

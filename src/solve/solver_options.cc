@@ -56,13 +56,6 @@ bool SolverOptions::IsValid(std::string* error) const {
         "minimizer must be dogleg, levenberg_marquardt or gauss_newton (got '" + minimizer + "')";
     return false;
   }
-  if (minimizer == "gauss_newton" && (linear_solver != "sparse_normal_cholesky" ||
-                                      sparse_linear_algebra_library != "suite_sparse")) {
-    *error =
-        "minimizer=gauss_newton factorizes with CHOLMOD itself: it needs "
-        "linear_solver=sparse_normal_cholesky and sparse_linear_algebra_library=suite_sparse";
-    return false;
-  }
   if (ordering != "amd" && ordering != "metis") {
     *error = "ordering must be amd or metis (got '" + ordering + "')";
     return false;
@@ -95,6 +88,14 @@ bool SolverOptions::IsValid(std::string* error) const {
         "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse "
         "(got '" +
         sparse_linear_algebra_library + "')";
+    return false;
+  }
+  // Checked after both values are known to be valid, so a typo is named as a typo.
+  if (minimizer == "gauss_newton" && (linear_solver != "sparse_normal_cholesky" ||
+                                      sparse_linear_algebra_library != "suite_sparse")) {
+    *error =
+        "minimizer=gauss_newton factorizes with CHOLMOD itself: it needs "
+        "linear_solver=sparse_normal_cholesky and sparse_linear_algebra_library=suite_sparse";
     return false;
   }
   if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(sparse_type)) {

@@ -156,9 +156,17 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     s.stage = stage;
     s.w_smooth = w_s;
     if (!problem.EvaluateEnergies(&s.start)) {
+      // The barrier (Eq. 15) is infinite on reversed frames; any other non-finite residual
+      // comes from NaN or Inf in the data (field or geometry).
       report.ok = false;
-      report.error = "the field has a face with Im(beta conj(alpha)) <= 0 (Eq. 15)";
-      report.termination = "infeasible field";
+      if (MinOrientation(*field) <= 0.0) {
+        report.error = "the field has a face with Im(beta conj(alpha)) <= 0 (Eq. 15)";
+        report.termination = "infeasible field";
+      } else {
+        report.error = "the energy is not finite (NaN or Inf in a residual) at stage " +
+                       std::to_string(stage) + "; the field is left as it was";
+        report.termination = "numerical failure";
+      }
       break;
     }
     const int budget = std::min(options_.iterations_per_stage,
