@@ -100,12 +100,32 @@ target_link_libraries(ipvf_core
 target_compile_definitions(ipvf_core PUBLIC _USE_MATH_DEFINES)
 ipvf_warnings(ipvf_core)
 
+# Pictures (issue 6): OpenGL through OSMesa (Mesa's off-screen software renderer) for the 3D
+# views, Cairo for the 2D UV layout, the overlays and the PNG/SVG files.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+add_library(ipvf_render STATIC
+  src/render/image.cc
+  src/render/render_scene.cc
+  src/render/surface_render.cc
+  src/render/uv_layout.cc
+  src/render/render_results.cc
+)
+target_link_libraries(ipvf_render PUBLIC ipvf_core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO)
+ipvf_warnings(ipvf_render)
+
 add_executable(ipvf tools/ipvf.cc)
-target_link_libraries(ipvf PRIVATE ipvf_core gflags)
+target_link_libraries(ipvf PRIVATE ipvf_core ipvf_render gflags)
 ipvf_warnings(ipvf)
 
+add_executable(ipvf_render_tool tools/ipvf_render.cc)
+set_target_properties(ipvf_render_tool PROPERTIES OUTPUT_NAME ipvf_render)
+target_link_libraries(ipvf_render_tool PRIVATE ipvf_render gflags)
+ipvf_warnings(ipvf_render_tool)
+
 add_executable(ipvf_batch tools/ipvf_batch.cc)
-target_link_libraries(ipvf_batch PRIVATE ipvf_core gflags)
+target_link_libraries(ipvf_batch PRIVATE ipvf_core ipvf_render gflags)
 add_dependencies(ipvf_batch ipvf)
 ipvf_warnings(ipvf_batch)
 

@@ -27,16 +27,25 @@ add_executable(ipvf_tests
   seamless_integration_test.cc
   end_to_end_test.cc
   batch_test.cc
+  render_test.cc
 )
-target_link_libraries(ipvf_tests PRIVATE ipvf_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE
   IPVF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   IPVF_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
   IPVF_BINARY="$<TARGET_FILE:ipvf>"
-  IPVF_BATCH_BINARY="$<TARGET_FILE:ipvf_batch>")
-add_dependencies(ipvf_tests ipvf ipvf_batch)
+  IPVF_BATCH_BINARY="$<TARGET_FILE:ipvf_batch>"
+  IPVF_RENDER_BINARY="$<TARGET_FILE:ipvf_render_tool>")
+add_dependencies(ipvf_tests ipvf ipvf_batch ipvf_render_tool)
 ipvf_warnings(ipvf_tests)
-gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+if(IPVF_SANITIZE)
+  # System-library leaks the render tests meet (see the file); the tools run by the tests
+  # inherit the environment.
+  gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+else()
+  gtest_discover_tests(ipvf_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
 
 # Source formatting (.clang-format, Google base).
 add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/tools/check_format.sh)

@@ -111,6 +111,34 @@ TEST(BatchTest, TimeoutKillsTheRunAndSaysSo) {
   EXPECT_EQ(Rows(out)["sample"].status, "timeout") << log;
 }
 
+TEST(BatchTest, RenderPutsEachThumbnailInTheSummary) {
+  const std::string in = MakeInputFolder();
+  const std::string out = testing::TempDir() + "/batch_render";
+  fs::remove_all(out);
+  std::string log;
+  // Name order: broken, flat, sample; shard 0/3 and 1/3 are broken and flat.
+  for (const char* shard : {"0/3", "1/3"})
+    ASSERT_EQ(RunBatch("--input_dir=" + in + " --output_dir=" + out +
+                           " --render --render_size=64 --shard=" + shard,
+                       &log),
+              0)
+        << log;
+  auto rows = Rows(out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows["flat"].status, "ok");
+  EXPECT_EQ(rows["flat"].thumbnail, out + "/flat/thumbnail.png");
+  EXPECT_TRUE(fs::exists(out + "/flat/param.png"));
+  EXPECT_EQ(rows["broken"].thumbnail, "");
+  std::ifstream md(out + "/summary.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find(" picture |"), std::string::npos) << ss.str();
+  EXPECT_NE(ss.str().find("| <img src=\"flat/thumbnail.png\" width=\"128\"> |"), std::string::npos)
+      << ss.str();
+  EXPECT_EQ(RunBatch("--input_dir=" + in + " --output_dir=" + out + " --render_size=2", &log), 1);
+  EXPECT_NE(log.find("--render_size must be in [16, 8192] (got 2)"), std::string::npos) << log;
+}
+
 TEST(BatchTest, BadFlagsAreRejected) {
   std::string log;
   EXPECT_EQ(RunBatch("--input_dir=/nonexistent --output_dir=/tmp/x", &log), 1);

@@ -16,6 +16,8 @@ packages=(
   libgflags-dev libgoogle-glog-dev
   libgtest-dev libgmock-dev
   nlohmann-json3-dev     # report.json
+  libosmesa6-dev         # pictures: OpenGL off-screen (Mesa llvmpipe), no display needed
+  libcairo2-dev          # pictures: UV layout, overlays, PNG and SVG files
 )
 
 missing=()

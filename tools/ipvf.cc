@@ -20,6 +20,8 @@
 #include "field/field_io.h"
 #include "integrate/param_io.h"
 #include "pipeline/field_pipeline.h"
+#include "render/render_results.h"
+#include "render/render_scene.h"
 #include "report/report.h"
 #include "solve/solver_options.h"
 #include "util/atomic_file.h"
@@ -43,6 +45,13 @@ DEFINE_string(init_field_convention, "gradient",
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");
 DEFINE_bool(quiet, false, "No progress lines.");
+DEFINE_bool(render, false,
+            "Also write pictures (field.png, param.png, uv.png, uv.svg, thumbnail.png; "
+            "OSMesa, no display needed).");
+DEFINE_int32(render_size, 800, "--render: pixels per square 3D view (16 to 8192).");
+DEFINE_string(render_view, "",
+              "--render: one view instead of front and back: front, back, left, right, top, "
+              "bottom, or the direction x,y,z the camera looks along.");
 
 // ---- Energy weights (paper Eq. 16-23; defaults = paper §5) ----
 DEFINE_double(w_smooth, 1.0, "w_s, smoothness (Eq. 18), initial value.");
@@ -147,6 +156,10 @@ int main(int argc, char** argv) {
       "integrable frame fields on triangle meshes\n"
       "  ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC] "
       "[--flagfile=configs/paper.flags]");
+  // Ceres logs a 20-line dump of the residual block at WARNING when an evaluation gives NaN;
+  // ipvf reports the fault itself in one line, so only glog ERRORs are shown unless the user
+  // passes --minloglevel=0.
+  FLAGS_minloglevel = google::GLOG_ERROR;
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
@@ -166,8 +179,11 @@ int main(int argc, char** argv) {
   if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
     return Fail("--init_field_convention must be gradient or isoline (got '" +
                 FLAGS_init_field_convention + "')");
-  const ipvf::SolverOptions options = OptionsFromFlags();
+  ipvf::RenderOptions render;
   std::string error;
+  if (!ipvf::MakeRenderOptions(FLAGS_render_size, FLAGS_render_view, &render, &error))
+    return Fail(error);
+  const ipvf::SolverOptions options = OptionsFromFlags();
   if (!options.IsValid(&error)) return Fail("--" + error);
 
   ipvf::FieldInputs inputs;
@@ -238,6 +254,18 @@ int main(int argc, char** argv) {
             ipvf::WriteFileAtomically(dir + "report.json",
                                       ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
   if (!written) return Fail(error);
+  std::string pictures;
+  if (FLAGS_render) {
+    const auto render_start = std::chrono::steady_clock::now();
+    std::vector<std::string> files;
+    if (!ipvf::RenderResults(ipvf::SceneFromState(state), render, FLAGS_output_dir, &files, &error))
+      return Fail(error);
+    for (const std::string& f : files) pictures += ", " + f;
+    if (!FLAGS_quiet)
+      std::printf(
+          "ipvf: pictures in %.2fs\n",
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count());
+  }
 
   const ipvf::FieldDiagnostics& d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
@@ -259,8 +287,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ipvf: %s\n", integration.error.c_str());
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
-      "report.json, run.flags)\n",
-      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str());
+      "report.json, run.flags%s)\n",
+      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str(), pictures.c_str());
   if (!state.solve.ok || !integration.ok) {
     if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;

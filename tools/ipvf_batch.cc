@@ -1,6 +1,6 @@
 // ipvf_batch: ipvf over every mesh of a folder, each in its own process, with a summary.
 //   ipvf_batch --input_dir=DIR --output_dir=OUT [--flagfile=F] [--jobs=N] [--resume]
-//              [--per_mesh_timeout_s=S] [--shard=K/N]
+//              [--per_mesh_timeout_s=S] [--shard=K/N] [--render]
 //   ipvf_batch --merge=OUT1,OUT2,... --output_dir=OUT
 // Meshes: *.obj, *.off, *.ply, *.stl in DIR, in name order, each with an optional sidecar of
 // the same stem: <name>.ffield (Myles et al. 2014 reference field, read as iso-line
@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "render/render_results.h"
 #include "report/batch_summary.h"
 #include "util/atomic_file.h"
 
@@ -37,6 +38,10 @@ DEFINE_string(shard, "", "K/N: only the meshes whose index in name order is K mo
 DEFINE_string(merge, "",
               "OUT1,OUT2,...: merge finished batch folders into --output_dir's summary.");
 DEFINE_string(ipvf, "", "The ipvf binary (default: next to ipvf_batch).");
+DEFINE_bool(render, false,
+            "Run ipvf with --render (pictures per mesh) and put each mesh's thumbnail in "
+            "summary.md.");
+DEFINE_int32(render_size, 400, "--render: pixels per 3D view of the per-mesh pictures.");
 
 namespace fs = std::filesystem;
 
@@ -85,6 +90,10 @@ std::vector<std::string> IpvfArguments(const std::string& binary, const ipvf::Ba
                                        const std::string& out, const std::string& flagfile) {
   std::vector<std::string> args = {binary, "--mesh=" + m.path, "--output_dir=" + out, "--quiet"};
   if (!flagfile.empty()) args.push_back("--flagfile=" + flagfile);
+  if (FLAGS_render) {
+    args.push_back("--render");
+    args.push_back("--render_size=" + std::to_string(FLAGS_render_size));
+  }
   const std::string ext = fs::path(m.sidecar).extension().string();
   if (ext == ".ffield") {
     args.push_back("--init_field=" + m.sidecar);
@@ -172,6 +181,11 @@ int main(int argc, char** argv) {
   if (FLAGS_input_dir.empty()) return Fail("--input_dir is required");
   if (!fs::is_directory(FLAGS_input_dir)) return Fail(FLAGS_input_dir + ": no such folder");
   if (FLAGS_jobs < 1) return Fail("--jobs must be >= 1 (got " + std::to_string(FLAGS_jobs) + ")");
+  {
+    ipvf::RenderOptions render;
+    std::string error;
+    if (!ipvf::MakeRenderOptions(FLAGS_render_size, "", &render, &error)) return Fail(error);
+  }
   if (FLAGS_per_mesh_timeout_s < 0 || !std::isfinite(FLAGS_per_mesh_timeout_s))
     return Fail("--per_mesh_timeout_s must be >= 0");
   if (!flagfile.empty() && !fs::is_regular_file(flagfile))

@@ -55,6 +55,8 @@ BatchRow ReadBatchRow(const std::string& mesh_dir) {
     row.peak_memory_mb = status.value("peak_memory_mb", 0.0);
     row.input = fs::path(status.value("input", "")).filename().string();
   }
+  if (fs::is_regular_file(fs::path(mesh_dir) / "thumbnail.png"))
+    row.thumbnail = (fs::path(mesh_dir) / "thumbnail.png").string();
   if (ReadJsonFile(fs::path(mesh_dir) / "report.json", &report) && report.contains("integration")) {
     row.has_report = true;
     row.faces = report["mesh"].value("faces", 0L);
@@ -74,9 +76,13 @@ bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, s
   std::string csv =
       "mesh,faces,input,status,iterations,seconds,peak_memory_mb,flips,poisson_mean,poisson_max,"
       "singularities\n";
+  const bool pictures =
+      std::any_of(rows.begin(), rows.end(), [](const BatchRow& r) { return !r.thumbnail.empty(); });
   std::string md =
       "| mesh | faces | input | status | iterations | seconds | peak MB | flips | Poisson mean | "
-      "Poisson max | singularities |\n|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+      "Poisson max | singularities |" +
+      std::string(pictures ? " picture |" : "") +
+      "\n|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|" + (pictures ? "---|" : "") + "\n";
   std::vector<double> times;
   int ok = 0;
   for (const BatchRow& r : rows) {
@@ -92,7 +98,17 @@ bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, s
     md += "| " + r.name + " | " + faces + " | " + (r.input.empty() ? "none" : r.input) + " | " +
           r.status + " | " + it + " | " + Number(r.seconds, "%.1f") + " | " +
           Number(r.peak_memory_mb, "%.0f") + " | " + flips + " | " + pm + " | " + px + " | " + sg +
-          " |\n";
+          " |";
+    if (pictures) {
+      std::error_code ec;
+      const fs::path relative = fs::relative(r.thumbnail, out_dir, ec);
+      if (!r.thumbnail.empty())
+        md += " <img src=\"" + (ec ? fs::path(r.thumbnail) : relative).generic_string() +
+              "\" width=\"128\"> |";
+      else
+        md += "  |";
+    }
+    md += "\n";
     times.push_back(r.seconds);
     ok += r.status == "ok";
   }

@@ -33,12 +33,14 @@ struct BatchRow {
   long faces = 0;
   int iterations = 0, flips = -1, singularities = -1;
   double poisson_mean = -1.0, poisson_max = -1.0;
+  std::string thumbnail;  // mesh_dir/thumbnail.png when ipvf ran with --render, else ""
 };
 
 // Reads mesh_dir/batch_status.json and, when present, mesh_dir/report.json.
 BatchRow ReadBatchRow(const std::string& mesh_dir);
 
-// Writes out_dir/summary.csv and out_dir/summary.md (atomically).
+// Writes out_dir/summary.csv and out_dir/summary.md (atomically). When a row has a thumbnail,
+// summary.md gets a picture column (an <img> with a path relative to out_dir).
 bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, std::string* error);
 
 }  // namespace ipvf

@@ -1,0 +1,239 @@
+#include "render/render_scene.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "field/field_io.h"
+#include "pipeline/field_pipeline.h"
+
+namespace ipvf {
+
+std::vector<bool> FlippedFaces(const RenderScene& scene) {
+  std::vector<bool> flipped(scene.corner_uv.size(), false);
+  for (size_t f = 0; f < scene.corner_uv.size(); ++f) {
+    const auto& t = scene.corner_uv[f];
+    const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0];
+    flipped[f] = !(a.x() * b.y() - a.y() * b.x() > 0.0);
+  }
+  return flipped;
+}
+
+RenderScene SceneFromMesh(const TriMesh& mesh) {
+  RenderScene scene;
+  for (const auto& vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    scene.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto& fh : mesh.faces()) {
+    std::array<int, 3> f{};
+    int k = 0;
+    for (const auto& vh : fh.vertices()) f[k++] = vh.idx();
+    scene.faces.push_back(f);
+  }
+  return scene;
+}
+
+RenderScene SceneFromState(const FieldState& state) {
+  const TriMesh& mesh = state.mesh;
+  RenderScene scene = SceneFromMesh(mesh);
+  const FrameField& field = state.solve.stages.empty() ? state.initial_field : state.field;
+  for (int f = 0; f < field.num_faces(); ++f)
+    scene.frame.push_back(
+        {state.geometry.ToWorld(f, field.alpha(f)), state.geometry.ToWorld(f, field.beta(f))});
+  const IntegrationResult& integration = state.integration;
+  if (integration.ok) {
+    const Singularities& s = integration.singularities;
+    for (size_t i = 0; i < s.vertex.size(); ++i)
+      scene.singularities.emplace_back(s.vertex[i], s.index[i]);
+    const Parameterization& param = integration.param;
+    for (size_t f = 0; f < param.corner.size(); ++f) {
+      std::array<Eigen::Vector2d, 3> t;
+      for (int k = 0; k < 3; ++k) {
+        const std::complex<double> uv = param.uv[param.corner[f][k]];
+        t[k] = Eigen::Vector2d(uv.real(), uv.imag());
+      }
+      scene.corner_uv.push_back(t);
+    }
+    for (const auto& eh : mesh.edges())
+      if (integration.cut.seam[eh.idx()]) scene.seams.emplace_back(eh.v0().idx(), eh.v1().idx());
+  }
+  return scene;
+}
+
+namespace {
+
+// A line-by-line reader of the small text formats ipvf writes, with line numbers in messages.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path), in_(path) {}
+  bool ok() const { return static_cast<bool>(in_); }
+  // The next line that is neither empty nor a comment.
+  bool Next(std::istringstream* fields) {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++number_;
+      const size_t start = line.find_first_not_of(" \t\r");
+      if (start == std::string::npos || line[start] == '#') continue;
+      fields->clear();
+      fields->str(line);
+      return true;
+    }
+    return false;
+  }
+  std::string Where() const { return path_ + ":" + std::to_string(number_) + ": "; }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  int number_ = 0;
+};
+
+bool ReadParamObj(const std::string& path, RenderScene* scene, std::string* error) {
+  LineReader reader(path);
+  if (!reader.ok()) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  std::vector<Eigen::Vector2d> uv;
+  std::vector<std::array<int, 3>> face_uv;
+  std::istringstream fields;
+  while (reader.Next(&fields)) {
+    std::string tag;
+    fields >> tag;
+    if (tag == "v") {
+      Eigen::Vector3d p;
+      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
+        *error = reader.Where() + "a vertex needs 3 finite numbers";
+        return false;
+      }
+      scene->vertices.push_back(p);
+    } else if (tag == "vt") {
+      Eigen::Vector2d t;
+      if (!(fields >> t.x() >> t.y()) || !t.allFinite()) {
+        *error = reader.Where() + "a texture coordinate needs 2 finite numbers";
+        return false;
+      }
+      uv.push_back(t);
+    } else if (tag == "f") {
+      std::vector<std::string> corners;
+      for (std::string corner; fields >> corner;) corners.push_back(corner);
+      if (corners.size() != 3) {
+        *error = reader.Where() + "ipvf's param.obj has triangles only";
+        return false;
+      }
+      std::array<int, 3> f{}, ft{};
+      for (int k = 0; k < 3; ++k) {
+        const std::string& corner = corners[k];
+        const size_t slash = corner.find('/');
+        f[k] = std::atoi(corner.c_str()) - 1;
+        ft[k] = slash == std::string::npos ? -1 : std::atoi(corner.c_str() + slash + 1) - 1;
+        if (f[k] < 0 || f[k] >= static_cast<int>(scene->vertices.size()) || ft[k] < 0 ||
+            ft[k] >= static_cast<int>(uv.size())) {
+          *error = reader.Where() + "face corner '" + corner +
+                   "' needs a vertex and a texture coordinate defined above";
+          return false;
+        }
+      }
+      scene->faces.push_back(f);
+      face_uv.push_back(ft);
+    }
+  }
+  if (scene->faces.empty()) {
+    *error = path + ": no faces";
+    return false;
+  }
+  for (const auto& ft : face_uv) scene->corner_uv.push_back({uv[ft[0]], uv[ft[1]], uv[ft[2]]});
+  return true;
+}
+
+bool ReadSings(const std::string& path, int num_vertices, RenderScene* scene, std::string* error) {
+  LineReader reader(path);
+  std::istringstream fields;
+  int n = 0, count = 0;
+  if (!reader.ok() || !reader.Next(&fields) || !(fields >> n >> count) || count < 0) {
+    *error = path + ": expected a first line 'N #S'";
+    return false;
+  }
+  for (int i = 0; i < count; ++i) {
+    int v = 0, index = 0;
+    if (!reader.Next(&fields) || !(fields >> v >> index)) {
+      *error = reader.Where() + "expected 'vertex index' (singularity " + std::to_string(i + 1) +
+               " of " + std::to_string(count) + ")";
+      return false;
+    }
+    if (v < 0 || v >= num_vertices) {
+      *error = reader.Where() + "vertex " + std::to_string(v) + " is out of range";
+      return false;
+    }
+    scene->singularities.emplace_back(v, index);
+  }
+  return true;
+}
+
+bool ReadSeams(const std::string& path, int num_vertices, RenderScene* scene, std::string* error) {
+  LineReader reader(path);
+  std::istringstream fields;
+  while (reader.Next(&fields)) {
+    int a = 0, b = 0;
+    if (!(fields >> a >> b) || a < 0 || b < 0 || a >= num_vertices || b >= num_vertices) {
+      *error = reader.Where() + "expected two vertex ids 'v0 v1' in range";
+      return false;
+    }
+    scene->seams.emplace_back(a, b);
+  }
+  return true;
+}
+
+}  // namespace
+
+bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path,
+                            RenderScene* scene, std::string* error) {
+  namespace fs = std::filesystem;
+  *scene = RenderScene();
+  const fs::path d(dir);
+  const bool has_param = fs::exists(d / "param.obj");
+  if (!mesh_path.empty()) {
+    TriMesh mesh;
+    if (!ReadTriMesh(mesh_path, &mesh, error)) return false;
+    *scene = SceneFromMesh(mesh);
+    if (has_param) {
+      RenderScene param;
+      if (!ReadParamObj((d / "param.obj").string(), &param, error)) return false;
+      if (param.faces != scene->faces) {
+        *error = (d / "param.obj").string() + ": its faces are not those of " + mesh_path;
+        return false;
+      }
+      scene->corner_uv = std::move(param.corner_uv);
+    }
+  } else if (has_param) {
+    if (!ReadParamObj((d / "param.obj").string(), scene, error)) return false;
+  } else {
+    *error = dir + ": no param.obj (give the mesh with --mesh)";
+    return false;
+  }
+  const int nv = static_cast<int>(scene->vertices.size());
+  const int nf = static_cast<int>(scene->faces.size());
+  if (fs::exists(d / "field.rawfield")) {
+    const std::string path = (d / "field.rawfield").string();
+    RawField raw;
+    if (!ReadRawField(path, &raw, error)) return false;
+    if (static_cast<int>(raw.vectors.size()) != nf || raw.n < 2) {
+      *error = path + ": " + std::to_string(raw.vectors.size()) + " faces of " +
+               std::to_string(raw.n) + " vectors; the mesh has " + std::to_string(nf) +
+               " faces and a frame needs 2 vectors";
+      return false;
+    }
+    for (const auto& v : raw.vectors) scene->frame.push_back({v[0], v[1]});
+  }
+  if (fs::exists(d / "singularities.sings") &&
+      !ReadSings((d / "singularities.sings").string(), nv, scene, error))
+    return false;
+  if (fs::exists(d / "seams.txt") && !ReadSeams((d / "seams.txt").string(), nv, scene, error))
+    return false;
+  return true;
+}
+
+}  // namespace ipvf
