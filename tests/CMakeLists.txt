@@ -28,6 +28,7 @@ add_executable(ipvf_tests
   end_to_end_test.cc
   batch_test.cc
   render_test.cc
+  integer_grid_map_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE

@@ -45,6 +45,9 @@ DEFINE_string(init_field_convention, "gradient",
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");
 DEFINE_bool(quiet, false, "No progress lines.");
+DEFINE_double(quad_size, 0.0,
+              "Integer-grid map (igm.obj): quad edge length in mean edge lengths (0: none).");
+DEFINE_int64(target_quads, 0, "Integer-grid map (igm.obj) with about this many quads (0: none).");
 DEFINE_bool(render, false,
             "Also write pictures (field.png, param.png, uv.png, uv.svg, thumbnail.png; "
             "OSMesa, no display needed).");
@@ -183,6 +186,14 @@ int main(int argc, char** argv) {
   std::string error;
   if (!ipvf::MakeRenderOptions(FLAGS_render_size, FLAGS_render_view, &render, &error))
     return Fail(error);
+  if (!(FLAGS_quad_size >= 0.0) || !std::isfinite(FLAGS_quad_size))
+    return Fail("--quad_size must be >= 0 (got " + std::to_string(FLAGS_quad_size) + ")");
+  if (FLAGS_target_quads < 0)
+    return Fail("--target_quads must be >= 0 (got " + std::to_string(FLAGS_target_quads) + ")");
+  const bool integer_grid = FLAGS_quad_size > 0.0 || FLAGS_target_quads > 0;
+  ipvf::IntegerGridOptions grid;
+  grid.quad_size = FLAGS_quad_size;
+  grid.target_quads = FLAGS_target_quads;
   const ipvf::SolverOptions options = OptionsFromFlags();
   if (!options.IsValid(&error)) return Fail("--" + error);
 
@@ -234,6 +245,9 @@ int main(int argc, char** argv) {
   stopping.poisson_error = FLAGS_stop_poisson_error;
   ipvf::SolveField(options, stopping, &state, progress);
 
+  std::string grid_error;
+  if (integer_grid && state.integration.ok && !ipvf::ComputeIntegerGrid(grid, &state, &grid_error))
+    std::fprintf(stderr, "ipvf: %s\n", grid_error.c_str());
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto flags = EffectiveFlags();
@@ -250,6 +264,10 @@ int main(int argc, char** argv) {
                                         ipvf::FormatSings(integration.singularities), &error) &&
               ipvf::WriteFileAtomically(dir + "seams.txt",
                                         ipvf::FormatSeams(state.mesh, integration.cut), &error);
+  if (written && state.has_integer_grid)
+    written = ipvf::WriteFileAtomically(
+        dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
+        &error);
   written = written && ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) &&
             ipvf::WriteFileAtomically(dir + "report.json",
                                       ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
@@ -285,6 +303,17 @@ int main(int argc, char** argv) {
         integration.singularities.vertex.size(), integration.cut.length);
   else
     std::fprintf(stderr, "ipvf: %s\n", integration.error.c_str());
+  if (state.has_integer_grid) {
+    const ipvf::IntegerGridMap& g = state.integer_grid;
+    std::printf(
+        "ipvf: integer-grid map: %.3g quads per unit length, %d translations and %d singular "
+        "copies rounded in %d solves (%.2fs, %d left non-integer); corner change mean %.3f max "
+        "%.3f quads; flipped faces %d -> %d\n",
+        g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
+        g.not_integer, g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
+        g.rounded_measures.flipped_faces);
+    pictures = ", igm.obj" + pictures;
+  }
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
       "report.json, run.flags%s)\n",

@@ -17,11 +17,14 @@ using LinearTerm = std::pair<int, Complex>;  // variable, coefficient
 // ever refer to free variables).
 class Eliminator {
  public:
-  explicit Eliminator(int num_variables, int first_translation)
+  // Variables [first_translation, constant) are translations, preferred as pivots; the
+  // variable `constant` stands for the number 1 and is never eliminated.
+  Eliminator(int num_variables, int first_translation, int constant)
       : expr_(num_variables),
         eliminated_(num_variables, false),
         users_(num_variables),
-        first_translation_(first_translation) {}
+        first_translation_(first_translation),
+        constant_(constant) {}
 
   void AddConstraint(const std::vector<LinearTerm>& row) {
     std::vector<LinearTerm> acc;
@@ -38,11 +41,16 @@ class Eliminator {
     for (const auto& t : acc)
       if (std::abs(t.second) > 1e-12 * std::max(1.0, largest)) kept.push_back(t);
     if (kept.empty()) return;  // implied by earlier constraints
+    if (kept.size() == 1 && kept[0].first == constant_) {
+      inconsistent_ = true;  // 0 = c != 0
+      return;
+    }
     // Pivot: a translation if the row has one (they exist only to be eliminated), else the
     // copy with the largest coefficient.
     int pivot = -1;
     double best = -1.0;
     for (const auto& [w, c] : kept) {
+      if (w == constant_) continue;
       const double score = std::abs(c) + (w >= first_translation_ ? 1e6 : 0.0);
       if (score > best) {
         best = score;
@@ -63,6 +71,7 @@ class Eliminator {
   }
 
   bool eliminated(int var) const { return eliminated_[var]; }
+  bool inconsistent() const { return inconsistent_; }
   const std::vector<LinearTerm>& expression(int var) const { return expr_[var]; }
 
  private:
@@ -97,17 +106,14 @@ class Eliminator {
   std::vector<bool> eliminated_;
   std::vector<std::vector<int>> users_;
   int first_translation_;
+  int constant_;
+  bool inconsistent_ = false;
 };
-
-Complex PowI(int k) {
-  static const Complex powers[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
-  return powers[((k % 4) + 4) % 4];
-}
 
 }  // namespace
 
 IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
-                                 const FrameField& field) {
+                                 const FrameField& field, const IntegrationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   IntegrationResult result;
   result.matchings = ComputeMatchings(mesh, geometry, field);
@@ -196,8 +202,8 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   }
   param.combed = FrameField(num_faces);
   for (int f = 0; f < num_faces; ++f)
-    param.combed.set(f, FrameVector(field, f, param.rotation[f]),
-                     FrameVector(field, f, (param.rotation[f] + 1) % 4));
+    param.combed.set(f, options.scale * FrameVector(field, f, param.rotation[f]),
+                     options.scale * FrameVector(field, f, (param.rotation[f] + 1) % 4));
 
   // ---- Seam constraints, eliminated exactly. ----
   for (const auto& eh : mesh.edges()) {
@@ -219,17 +225,43 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     param.seams.push_back(s);
   }
   const int num_translations = static_cast<int>(param.seams.size());
-  Eliminator eliminator(num_copies + num_translations, num_copies);
+  const int one = num_copies + num_translations;  // the constant 1 of fixed values
+  Eliminator eliminator(one + 1, num_copies, one);
   for (int i = 0; i < num_translations; ++i) {
     const SeamEdge& s = param.seams[i];
     const Complex R = PowI(s.shift);
     for (int j = 0; j < 2; ++j)  // psi_g - R psi_f - t = 0
       eliminator.AddConstraint({{s.g_side[j], 1.0}, {s.f_side[j], -R}, {num_copies + i, -1.0}});
   }
+  for (const auto& [i, value] : options.fixed_translations) {
+    if (i < 0 || i >= num_translations) {
+      result.error = "integration: fixed translation " + std::to_string(i) + " out of range";
+      return result;
+    }
+    eliminator.AddConstraint({{num_copies + i, 1.0}, {one, -value}});
+  }
+  for (const auto& [c, value] : options.fixed_vertices) {
+    if (c < 0 || c >= num_copies) {
+      result.error = "integration: fixed vertex " + std::to_string(c) + " out of range";
+      return result;
+    }
+    eliminator.AddConstraint({{c, 1.0}, {one, -value}});
+  }
+  if (eliminator.inconsistent()) {
+    result.error = "integration: the fixed values contradict the seam constraints";
+    return result;
+  }
 
   // ---- Unknowns: free copies, less one fixed copy per component (the translation gauge). ----
   std::vector<bool> fixed(num_copies, false);
   std::vector<bool> component_fixed(component_seed.size(), false);
+  {
+    std::vector<int> component_of_copy(num_copies, -1);
+    for (int f = 0; f < num_faces; ++f)
+      for (int j = 0; j < 3; ++j) component_of_copy[param.corner[f][j]] = component[f];
+    for (const auto& fixed_vertex : options.fixed_vertices)
+      component_fixed[component_of_copy[fixed_vertex.first]] = true;
+  }
   for (int f = 0; f < num_faces; ++f) {
     if (component_fixed[component[f]]) continue;
     for (int j = 0; j < 3 && !component_fixed[component[f]]; ++j) {
@@ -243,13 +275,17 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   int num_unknowns = 0;
   for (int c = 0; c < num_copies; ++c)
     if (!eliminator.eliminated(c) && !fixed[c]) column[c] = num_unknowns++;
-  auto expression = [&](int c) {
+  // The unknowns a copy depends on, and its constant part (from fixed values).
+  auto expression = [&](int c, Complex* constant) {
     std::vector<LinearTerm> e;
+    *constant = 0.0;
     if (!eliminator.eliminated(c)) {
       if (column[c] >= 0) e.emplace_back(c, 1.0);
     } else {
-      for (const auto& t : eliminator.expression(c))
+      for (const auto& t : eliminator.expression(c)) {
+        if (t.first == one) *constant += t.second;
         if (t.first < num_copies && column[t.first] >= 0) e.push_back(t);
+      }
     }
     return e;
   };
@@ -277,10 +313,18 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     const double w = std::sqrt(area);
     cols.clear();
     rows.clear();
+    double fixed_part[4] = {0.0, 0.0, 0.0, 0.0};  // rows of A times the fixed values
     for (int j = 0; j < 3; ++j) {
       // Hat-function gradient: i (p_{j+2} - p_{j+1}) / (2A), the opposite edge turned by +pi/2.
       const Complex G = Complex(0.0, 1.0) * (p[(j + 2) % 3] - p[(j + 1) % 3]) / (2.0 * area);
-      for (const auto& [m, a] : expression(param.corner[f][j])) {
+      Complex constant;
+      const std::vector<LinearTerm> terms = expression(param.corner[f][j], &constant);
+      if (constant != 0.0) {
+        const double gr = w * G.real(), gi = w * G.imag();
+        fixed_part[0] += gr * constant.real(), fixed_part[1] += gi * constant.real();
+        fixed_part[2] += gr * constant.imag(), fixed_part[3] += gi * constant.imag();
+      }
+      for (const auto& [m, a] : terms) {
         const double gr = w * G.real(), gi = w * G.imag();
         // Column u of copy m, then column v: the four rows (grad u)_x, (grad u)_y, (grad v)_x,
         // (grad v)_y of psi = u + i v times a.
@@ -301,7 +345,8 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
       }
     }
     const Complex alpha = param.combed.alpha(f), beta = param.combed.beta(f);
-    const double bf[4] = {w * alpha.real(), w * alpha.imag(), w * beta.real(), w * beta.imag()};
+    const double bf[4] = {w * alpha.real() - fixed_part[0], w * alpha.imag() - fixed_part[1],
+                          w * beta.real() - fixed_part[2], w * beta.imag() - fixed_part[3]};
     const size_t k = cols.size();
     for (size_t a = 0; a < k; ++a) {
       const double* ra = rows.data() + 4 * a;
@@ -339,9 +384,12 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   }
   result.factorization_seconds = lap();
   param.uv.assign(num_copies, Complex(0.0, 0.0));
-  for (int c = 0; c < num_copies; ++c)
-    for (const auto& [m, a] : expression(c))
+  for (int c = 0; c < num_copies; ++c) {
+    Complex constant;
+    for (const auto& [m, a] : expression(c, &constant))
       param.uv[c] += a * Complex(y[2 * column[m]], y[2 * column[m] + 1]);
+    param.uv[c] += constant;
+  }
   result.ok = true;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

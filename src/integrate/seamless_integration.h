@@ -11,13 +11,15 @@
 // least-squares solve of
 //   min sum_f A_f ( |grad u - alpha~_f|^2 + |grad v - beta~_f|^2 ),
 // with one cut-mesh vertex fixed per component, by sparse Cholesky (CHOLMOD).
-// Integer translations and rotations of the seams are the quad issue's business.
+// Integer translations and singular vertices (the integer-grid map) are imposed through
+// IntegrationOptions by src/quad/integer_grid_map.*.
 #ifndef IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
 #define IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
 
 #include <array>
 #include <complex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "field/frame_field.h"
@@ -27,6 +29,12 @@
 #include "mesh/tri_mesh.h"
 
 namespace ipvf {
+
+// i^k, the rotation of a seam transition psi_g = i^k psi_f + t.
+inline std::complex<double> PowI(int k) {
+  static const std::complex<double> powers[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  return powers[((k % 4) + 4) % 4];
+}
 
 struct SeamEdge {
   int interior_edge = -1;     // index into MeshGeometry::interior_edges
@@ -60,8 +68,20 @@ struct IntegrationResult {
          factorization_seconds = 0.0;
 };
 
+// Extra equalities for the integer-grid map (src/quad/integer_grid_map.*): fixed values of seam
+// translations (index into Parameterization::seams, value of t in psi_g = i^k psi_f + t) and of
+// cut-mesh vertices, and a scale of the field (the parameterization scales with it). Indices
+// are those of an earlier IntegrateField on the same mesh and field (they are deterministic).
+// With fixed vertices, a component that has one gets no extra gauge vertex at 0.
+struct IntegrationOptions {
+  double scale = 1.0;
+  std::vector<std::pair<int, std::complex<double>>> fixed_translations;
+  std::vector<std::pair<int, std::complex<double>>> fixed_vertices;
+};
+
 IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
-                                 const FrameField& field);
+                                 const FrameField& field,
+                                 const IntegrationOptions& options = IntegrationOptions());
 
 }  // namespace ipvf
 

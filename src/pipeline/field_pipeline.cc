@@ -159,3 +159,15 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
 }
 
 }  // namespace ipvf
+
+namespace ipvf {
+
+bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error) {
+  const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
+  state->integer_grid = ComputeIntegerGridMap(state->mesh, state->geometry, field, options);
+  state->has_integer_grid = state->integer_grid.ok;
+  if (!state->integer_grid.ok) *error = state->integer_grid.error;
+  return state->integer_grid.ok;
+}
+
+}  // namespace ipvf

@@ -15,6 +15,7 @@
 #include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
+#include "quad/integer_grid_map.h"
 #include "solve/problem_builder.h"
 #include "solve/staged_solver.h"
 
@@ -74,6 +75,9 @@ struct FieldState {
   IntegrationResult integration;
   ParamMeasures measures;
   bool stopping_test_met = false;
+  // The integer-grid map of the returned field (ComputeIntegerGrid; quad issue), when asked.
+  bool has_integer_grid = false;
+  IntegerGridMap integer_grid;
 };
 
 // Reads and validates every input and computes the initial field. On failure: false and one
@@ -81,6 +85,10 @@ struct FieldState {
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error);
 
 FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
+
+// The integer-grid map of the returned field (the last stage's, or the initial field's) into
+// state->integer_grid; false with a message when it fails.
+bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error);
 
 // Runs the staged solver from state->initial_field, integrating after every stage for the
 // stopping test; `progress` gets one line per stage. Leaves the integration of the returned

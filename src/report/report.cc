@@ -162,6 +162,25 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                       {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
                       {"comb_mismatches", ir.param.comb_mismatches},
                       {"seconds", ir.seconds}};
+  if (state.has_integer_grid) {
+    // The integer-grid map (quad issue): scale, what was rounded, and Fig. 12's measure.
+    const IntegerGridMap& g = state.integer_grid;
+    j["integer_grid"] = {{"scale", g.scale},
+                         {"quads_per_length", g.quads_per_length},
+                         {"integer_translations", g.integer_translations},
+                         {"integer_vertices", g.integer_vertices},
+                         {"solves", g.solves},
+                         {"not_integer", g.not_integer},
+                         {"max_integer_residual", g.max_integer_residual},
+                         {"corner_change_mean", g.corner_change_mean},
+                         {"corner_change_max", g.corner_change_max},
+                         {"flipped_faces_before", g.seamless_measures.flipped_faces},
+                         {"flipped_faces_after", g.rounded_measures.flipped_faces},
+                         {"poisson_mean_after", g.rounded_measures.poisson_mean},
+                         {"poisson_max_after", g.rounded_measures.poisson_max},
+                         {"seam_mismatch_after", g.rounded_measures.seam_mismatch},
+                         {"seconds", g.seconds}};
+  }
   // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
   // is one piece of the surface; the solve treats all at once (their terms do not interact).
   if (ir.ok && m.face_poisson_error.size() == state.component_of_face.size()) {

@@ -1,0 +1,65 @@
+// Integer-grid map (quad issue, item 1; paper §6 "Integer rounding", Fig. 12): the seamless
+// parameterization of an integrable field, scaled to a global quad size, with every seam
+// translation t (psi_g = i^k psi_f + t) and every singular vertex's (u, v) made integer by
+// greedy rounding with a re-solve after each batch of fixed values (Bommes et al. 2009, §5).
+//
+// Departure from Bommes et al.: they fix one variable per re-solve (with a local Gauss-Seidel
+// update in between); we fix the batch of the `batch_fraction` of the remaining variables that
+// are nearest to an integer, and re-solve the whole Poisson system (seamless_integration)
+// exactly after every batch, so the number of CHOLMOD solves grows like log(#variables).
+// The authors of the paper used MIQ's rounding on their fields and did not ship it.
+#ifndef IPVF_QUAD_INTEGER_GRID_MAP_H_
+#define IPVF_QUAD_INTEGER_GRID_MAP_H_
+
+#include <string>
+
+#include "field/frame_field.h"
+#include "integrate/param_measures.h"
+#include "integrate/seamless_integration.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf {
+
+struct IntegerGridOptions {
+  // The quad edge length, in mean edge lengths of the mesh; or, when target_quads > 0, the
+  // scale that gives about that many quads (UV area / 1).
+  double quad_size = 4.0;
+  long target_quads = 0;
+  double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
+};
+
+struct IntegerGridMap {
+  bool ok = false;
+  std::string error;
+  double scale = 0.0;             // multiplies the field: one UV unit = one quad edge
+  double quads_per_length = 0.0;  // grid lines per unit of 3D length (1 / quad edge length)
+  IntegrationResult seamless;     // scaled, before rounding
+  IntegrationResult rounded;      // the integer-grid map
+  ParamMeasures seamless_measures, rounded_measures;
+  int integer_translations = 0;  // seam arcs (one translation each) made integer
+  int integer_vertices = 0;      // cut-mesh copies of singular vertices made integer
+  int solves = 0;
+  // Quantities left non-integer because earlier fixes made an integer value impossible:
+  // a singular vertex at the end of a seam arc with rotation i^k satisfies
+  // psi = i^k psi + t, so psi is in Z[i] only if t is in (1 - i^k) Z[i] (the Gaussian
+  // integers with an even coordinate sum for k = 1, 3); when the other arcs at a cut-graph
+  // junction have fixed t first, psi can end at a half-integer point. Measured: 2 of 20
+  // quantities on bumpy, 2 of 143 on spot (quad_size 2). Greedy rounding does not backtrack.
+  int not_integer = 0;
+  // Largest distance of a rounded quantity from the nearest integer point after the last
+  // solve (0 up to round-off when the map is an integer-grid map).
+  double max_integer_residual = 0.0;
+  // Fig. 12: per face corner, |(u, v) after - (u, v) before| in quad edges, mean and max,
+  // after removing the mean change of each connected component (a translated grid is the
+  // same grid).
+  double corner_change_mean = 0.0, corner_change_max = 0.0;
+  double seconds = 0.0;
+};
+
+IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
+                                     const FrameField& field, const IntegerGridOptions& options);
+
+}  // namespace ipvf
+
+#endif  // IPVF_QUAD_INTEGER_GRID_MAP_H_

@@ -1,0 +1,123 @@
+// The integer-grid map (quad issue, item 1): seam translations and singular vertices become
+// integer, checked from the written UVs (not from the rounding's own bookkeeping).
+#include "quad/integer_grid_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "noisy_torus_problem.h"
+#include "pipeline/field_pipeline.h"
+#include "solve/staged_solver.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+
+double Fraction(Complex z) {
+  return std::abs(z - Complex(std::round(z.real()), std::round(z.imag())));
+}
+
+// The largest distance from Z[i] of every seam edge's translation, at both endpoints.
+double WorstTranslation(const Parameterization& p) {
+  double worst = 0.0;
+  for (const SeamEdge& s : p.seams)
+    for (int j = 0; j < 2; ++j)
+      worst = std::max(worst, Fraction(p.uv[s.g_side[j]] - PowI(s.shift) * p.uv[s.f_side[j]]));
+  return worst;
+}
+
+TEST(IntegerGridMapTest, PlanarPatchIsAnExactScaledGrid) {
+  const TriMesh mesh = test::MakeGridMesh(8, 8, [](double, double) { return 0.0; });
+  MeshGeometry geometry;
+  std::string error;
+  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
+  const FrameField field = test::GradientField(
+      mesh, geometry, [](const Eigen::Vector3d& q) { return q.x(); },
+      [](const Eigen::Vector3d& q) { return q.y(); });
+  IntegerGridOptions options;
+  options.quad_size = 2.0;  // two mean edge lengths per quad
+  const IntegerGridMap igm = ComputeIntegerGridMap(mesh, geometry, field, options);
+  ASSERT_TRUE(igm.ok) << igm.error;
+  EXPECT_EQ(igm.integer_translations, 0);
+  EXPECT_EQ(igm.integer_vertices, 0);
+  EXPECT_NEAR(igm.scale, 1.0 / (2.0 * geometry.mean_edge_length), 1e-12);
+  EXPECT_NEAR(igm.quads_per_length, igm.scale, 1e-12);  // |grad u| = |grad v| = 1
+  // uv = scale * (x, y) up to the translation of the gauge vertex, which sits at 0.
+  const Parameterization& p = igm.rounded.param;
+  const Complex t =
+      p.uv[0] - igm.scale * Complex(mesh.point(mesh.vertex_handle(p.vertex_of[0]))[0],
+                                    mesh.point(mesh.vertex_handle(p.vertex_of[0]))[1]);
+  for (size_t c = 0; c < p.uv.size(); ++c) {
+    const auto& q = mesh.point(mesh.vertex_handle(p.vertex_of[c]));
+    EXPECT_NEAR(std::abs(p.uv[c] - igm.scale * Complex(q[0], q[1]) - t), 0.0, 1e-12);
+  }
+  EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
+  EXPECT_LT(igm.corner_change_max, 1e-12);
+}
+
+TEST(IntegerGridMapTest, TorusTranslationsBecomeIntegers) {
+  test::NoisyTorusProblem problem;
+  SolverOptions options;
+  options.max_iterations = 150;
+  const SolveReport report = StagedSolver(options).Solve(problem.geometry, {}, &problem.field);
+  ASSERT_TRUE(report.ok) << report.error;
+  IntegerGridOptions grid;
+  grid.target_quads = 300;
+  const IntegerGridMap igm =
+      ComputeIntegerGridMap(problem.mesh, problem.geometry, problem.field, grid);
+  ASSERT_TRUE(igm.ok) << igm.error;
+  ASSERT_GT(igm.seamless.param.seams.size(), 0u);
+  // Before rounding the translations are generic; after, every one is in Z[i].
+  EXPECT_GT(WorstTranslation(igm.seamless.param), 1e-3);
+  EXPECT_LT(WorstTranslation(igm.rounded.param), 1e-9);
+  EXPECT_LT(igm.max_integer_residual, 1e-9);
+  // Still seamless (seam mismatch up to translation), and the UV area is about 300 quads.
+  EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
+  double uv_area = 0.0;
+  const Parameterization& p = igm.seamless.param;
+  for (const auto& c : p.corner) {
+    const Complex a = p.uv[c[1]] - p.uv[c[0]], b = p.uv[c[2]] - p.uv[c[0]];
+    uv_area += 0.5 * std::abs(a.real() * b.imag() - a.imag() * b.real());
+  }
+  EXPECT_NEAR(uv_area, 300.0, 1e-6 * 300.0);
+  EXPECT_GT(igm.solves, 2);
+  // Rounding moves the corners by less than a quad on a smooth torus.
+  EXPECT_LT(igm.corner_change_mean, 0.5);
+  EXPECT_GT(igm.corner_change_mean, 0.0);
+}
+
+TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
+  // The bundled sample, solved as ipvf does (it has one singularity and a boundary).
+  FieldInputs inputs;
+  inputs.mesh_path = std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.obj";
+  inputs.constraints_path = std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.constraints";
+  FieldState state;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, &state, &error)) << error;
+  SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
+  ASSERT_TRUE(state.solve.ok) << state.solve.error;
+  IntegerGridOptions grid;
+  grid.quad_size = 3.0;
+  const IntegerGridMap igm = ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+  ASSERT_TRUE(igm.ok) << igm.error;
+  ASSERT_FALSE(igm.seamless.singularities.vertex.empty());
+  EXPECT_GT(igm.integer_vertices, 0);
+  const Parameterization& p = igm.rounded.param;
+  std::vector<bool> singular(state.mesh.n_vertices(), false);
+  for (int v : igm.rounded.singularities.vertex) singular[v] = true;
+  int checked = 0;
+  for (size_t c = 0; c < p.uv.size(); ++c)
+    if (singular[p.vertex_of[c]]) {
+      EXPECT_LT(Fraction(p.uv[c]), 1e-9) << "copy " << c;
+      ++checked;
+    }
+  EXPECT_EQ(checked, igm.integer_vertices);
+  EXPECT_LT(WorstTranslation(p), 1e-9);
+  EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
+}
+
+}  // namespace
+}  // namespace ipvf
