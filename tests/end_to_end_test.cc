@@ -2,12 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "test_meshes.h"
 
@@ -87,6 +89,51 @@ TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   EXPECT_LT(after, before / 100.0) << before << " -> " << after;
   for (const auto& s : report["stages"])
     EXPECT_LT(s["energy_end"]["total"].get<double>(), s["energy_start"]["total"].get<double>());
+}
+
+TEST(EndToEndTest, QuadSizeWritesTheIntegerGridMap) {
+  const std::string out = testing::TempDir() + "/e2e_igm";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(RunIpvf(SampleArgs() + " --quad_size=3 --output_dir=" + out, &log), 0) << log;
+  const auto report = ReadJson(out + "/report.json");
+  const auto& g = report["integer_grid"];
+  EXPECT_LT(g["max_integer_residual"].get<double>(), 1e-9);
+  EXPECT_EQ(g["not_integer"].get<int>(), 0);
+  EXPECT_EQ(g["flipped_faces_after"].get<int>(), 0);
+  EXPECT_GT(g["quads_per_length"].get<double>(), 0.0);
+  // igm.obj: the same mesh and corners as param.obj, the singular vertex at an integer point.
+  std::ifstream sings(out + "/singularities.sings");
+  int n = 0, count = 0, singular = -1, index = 0;
+  sings >> n >> count >> singular >> index;
+  ASSERT_EQ(count, 1);
+  std::ifstream obj(out + "/igm.obj");
+  std::vector<std::pair<double, double>> vt;
+  int faces = 0, singular_corners = 0;
+  for (std::string line; std::getline(obj, line);) {
+    std::istringstream ls(line);
+    std::string tag;
+    ls >> tag;
+    if (tag == "vt") {
+      double u, v;
+      ls >> u >> v;
+      vt.emplace_back(u, v);
+    }
+    if (tag != "f") continue;
+    ++faces;
+    for (std::string corner; ls >> corner;) {
+      if (std::stoi(corner) - 1 != singular) continue;
+      const auto& [u, v] = vt.at(std::stoi(corner.substr(corner.find('/') + 1)) - 1);
+      EXPECT_NEAR(u, std::round(u), 1e-9);
+      EXPECT_NEAR(v, std::round(v), 1e-9);
+      ++singular_corners;
+    }
+  }
+  EXPECT_EQ(faces, 4288);
+  EXPECT_GE(singular_corners, 3);
+  EXPECT_EQ(RunIpvf(SampleArgs() + " --quad_size=-1 --output_dir=" + out + "/bad", &log), 1);
+  EXPECT_NE(log.find("--quad_size must be >= 0"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out + "/bad"));
 }
 
 TEST(EndToEndTest, UnmetStoppingTestExitsWithThreeAndSaysSo) {

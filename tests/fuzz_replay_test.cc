@@ -17,6 +17,7 @@
 
 #include "field/constraints.h"
 #include "fuzz/fuzz_targets.h"
+#include "render/render_scene.h"
 
 namespace ipvf {
 namespace {
@@ -108,7 +109,8 @@ TEST_P(FuzzReplayTest, RandomMutationsOfTheSeedsRunCleanly) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplayTest,
-                         ::testing::Values("constraints", "rawfield", "ffield", "dmat", "mesh"));
+                         ::testing::Values("constraints", "rawfield", "ffield", "dmat", "mesh",
+                                           "result"));
 
 TEST(FuzzSeedsTest, ValidSeedsAreAcceptedByTheReaders) {
   const fs::path dir = fs::path(IPVF_SOURCE_DIR) / "tests/fuzz/corpus";
@@ -117,6 +119,16 @@ TEST(FuzzSeedsTest, ValidSeedsAreAcceptedByTheReaders) {
   EXPECT_TRUE(ParseConstraintsText((dir / "constraints/seed_full").string(), &raw, &error))
       << error;
   EXPECT_EQ(raw.size(), 7u);
+  // The result seeds are valid folders for ipvf_render's readers.
+  const fs::path folder = fs::path(testing::TempDir()) / "fuzz_seed_result";
+  fs::create_directories(folder);
+  std::ifstream in(dir / "result/seed_param_obj", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(folder / "param.obj", std::ios::binary) << bytes.substr(1);
+  RenderScene scene;
+  EXPECT_TRUE(ReadSceneFromResultDir(folder.string(), "", &scene, &error)) << error;
+  EXPECT_EQ(scene.faces.size(), 32u);
+  EXPECT_EQ(scene.corner_uv.size(), 32u);
 }
 
 }  // namespace

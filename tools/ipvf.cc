@@ -272,13 +272,13 @@ int main(int argc, char** argv) {
             ipvf::WriteFileAtomically(dir + "report.json",
                                       ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
   if (!written) return Fail(error);
-  std::string pictures;
+  std::string extra_files;  // ", igm.obj", ", field.png", ... for the last line
   if (FLAGS_render) {
     const auto render_start = std::chrono::steady_clock::now();
     std::vector<std::string> files;
     if (!ipvf::RenderResults(ipvf::SceneFromState(state), render, FLAGS_output_dir, &files, &error))
       return Fail(error);
-    for (const std::string& f : files) pictures += ", " + f;
+    for (const std::string& f : files) extra_files += ", " + f;
     if (!FLAGS_quiet)
       std::printf(
           "ipvf: pictures in %.2fs\n",
@@ -312,12 +312,12 @@ int main(int argc, char** argv) {
         g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
         g.not_integer, g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
         g.rounded_measures.flipped_faces);
-    pictures = ", igm.obj" + pictures;
+    extra_files = ", igm.obj" + extra_files;
   }
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
       "report.json, run.flags%s)\n",
-      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str(), pictures.c_str());
+      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str(), extra_files.c_str());
   if (!state.solve.ok || !integration.ok) {
     if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;

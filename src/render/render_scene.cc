@@ -1,5 +1,6 @@
 #include "render/render_scene.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -91,6 +92,15 @@ class LineReader {
   int number_ = 0;
 };
 
+// A 1-based OBJ index as 0-based, or -1 when it is not a number in [1, 2^31).
+int Index(const char* text) {
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text, &end, 10);
+  if (end == text || errno != 0 || value < 1 || value > 2147483647L) return -1;
+  return static_cast<int>(value - 1);
+}
+
 bool ReadParamObj(const std::string& path, RenderScene* scene, std::string* error) {
   LineReader reader(path);
   if (!reader.ok()) {
@@ -128,8 +138,8 @@ bool ReadParamObj(const std::string& path, RenderScene* scene, std::string* erro
       for (int k = 0; k < 3; ++k) {
         const std::string& corner = corners[k];
         const size_t slash = corner.find('/');
-        f[k] = std::atoi(corner.c_str()) - 1;
-        ft[k] = slash == std::string::npos ? -1 : std::atoi(corner.c_str() + slash + 1) - 1;
+        f[k] = Index(corner.c_str());
+        ft[k] = slash == std::string::npos ? -1 : Index(corner.c_str() + slash + 1);
         if (f[k] < 0 || f[k] >= static_cast<int>(scene->vertices.size()) || ft[k] < 0 ||
             ft[k] >= static_cast<int>(uv.size())) {
           *error = reader.Where() + "face corner '" + corner +

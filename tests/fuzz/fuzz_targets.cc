@@ -1,5 +1,6 @@
 #include "fuzz_targets.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "field/field_io.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
+#include "render/render_scene.h"
 
 namespace ipvf::fuzz {
 namespace {
@@ -39,10 +41,14 @@ const FixedMesh& Mesh() {
   return *m;
 }
 
-// One scratch file per process (libFuzzer may run several jobs).
-std::string Scratch(const uint8_t* data, size_t size, const char* extension) {
+// One scratch path per process and extension (libFuzzer may run several jobs).
+std::string ScratchPath(const char* extension) {
   const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
-  const std::string path = dir + "/ipvf_fuzz_" + std::to_string(getpid()) + extension;
+  return dir + "/ipvf_fuzz_" + std::to_string(getpid()) + extension;
+}
+
+std::string Scratch(const uint8_t* data, size_t size, const char* extension) {
+  const std::string path = ScratchPath(extension);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
@@ -110,12 +116,49 @@ int FuzzMesh(const uint8_t* data, size_t size) {
   return 0;
 }
 
+int FuzzResult(const uint8_t* data, size_t size) {
+  // A result folder as ipvf_render reads it. The first byte picks the fuzzed file: param.obj
+  // alone, or a valid param.obj of the fixed mesh with the rest as singularities.sings or as
+  // seams.txt.
+  if (size == 0) return 0;
+  const std::string dir = ScratchPath("_result.d");
+  ::mkdir(dir.c_str(), 0700);
+  for (const char* name : {"/param.obj", "/singularities.sings", "/seams.txt"})
+    std::remove((dir + name).c_str());
+  const char* fuzzed = data[0] % 3 == 0   ? "/param.obj"
+                       : data[0] % 3 == 1 ? "/singularities.sings"
+                                          : "/seams.txt";
+  if (data[0] % 3 != 0) {
+    std::ofstream obj(dir + "/param.obj");
+    const TriMesh& mesh = Mesh().mesh;
+    for (const auto& vh : mesh.vertices())
+      obj << "v " << mesh.point(vh)[0] << " " << mesh.point(vh)[1] << " " << mesh.point(vh)[2]
+          << "\n";
+    for (const auto& vh : mesh.vertices())
+      obj << "vt " << mesh.point(vh)[0] << " " << mesh.point(vh)[1] << "\n";
+    for (const auto& fh : mesh.faces()) {
+      obj << "f";
+      for (const auto& vh : fh.vertices()) obj << " " << vh.idx() + 1 << "/" << vh.idx() + 1;
+      obj << "\n";
+    }
+  }
+  {
+    std::ofstream out(dir + fuzzed, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+  }
+  RenderScene scene;
+  std::string error;
+  if (ReadSceneFromResultDir(dir, "", &scene, &error)) FlippedFaces(scene);
+  return 0;
+}
+
 Target TargetByName(const std::string& name) {
   if (name == "constraints") return FuzzConstraints;
   if (name == "rawfield") return FuzzRawField;
   if (name == "ffield") return FuzzFfield;
   if (name == "dmat") return FuzzDmat;
   if (name == "mesh") return FuzzMesh;
+  if (name == "result") return FuzzResult;
   return nullptr;
 }
 
