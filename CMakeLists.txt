@@ -90,6 +90,7 @@ add_library(ipvf_core STATIC
   src/integrate/param_measures.cc
   src/integrate/param_io.cc
   src/quad/integer_grid_map.cc
+  src/quad/quad_extraction.cc
   src/util/atomic_file.cc
   src/util/blas_threads.cc
 )

@@ -29,6 +29,7 @@ add_executable(ipvf_tests
   batch_test.cc
   render_test.cc
   integer_grid_map_test.cc
+  quad_extraction_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "test_meshes.h"
@@ -17,7 +18,11 @@ class ConstraintsTest : public testing::Test {
     ASSERT_TRUE(ComputeMeshGeometry(mesh_, &geometry_, &error));
   }
   std::string Write(const std::string& content) {
-    const std::string path = testing::TempDir() + "/c.constraints";
+    // One folder per test: ctest runs the tests of this fixture in parallel processes.
+    const std::string dir = testing::TempDir() + "/constraints_" +
+                            testing::UnitTest::GetInstance()->current_test_info()->name();
+    std::filesystem::create_directories(dir);
+    const std::string path = dir + "/c.constraints";
     std::ofstream(path) << content;
     return path;
   }

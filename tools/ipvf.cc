@@ -265,9 +265,11 @@ int main(int argc, char** argv) {
               ipvf::WriteFileAtomically(dir + "seams.txt",
                                         ipvf::FormatSeams(state.mesh, integration.cut), &error);
   if (written && state.has_integer_grid)
-    written = ipvf::WriteFileAtomically(
-        dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
-        &error);
+    written =
+        ipvf::WriteFileAtomically(
+            dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
+            &error) &&
+        ipvf::WriteFileAtomically(dir + "quads.obj", ipvf::FormatQuadObj(state.quads), &error);
   written = written && ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) &&
             ipvf::WriteFileAtomically(dir + "report.json",
                                       ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
@@ -312,7 +314,14 @@ int main(int argc, char** argv) {
         g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
         g.not_integer, g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
         g.rounded_measures.flipped_faces);
-    extra_files = ", igm.obj" + extra_files;
+    const ipvf::QuadExtractionReport& q = state.quad_report;
+    std::printf(
+        "ipvf: quads: %d quads, %d vertices (%d irregular), %d non-quad faces, %d open and %d "
+        "unmatched iso-lines, %d non-manifold edges: %s (%.2fs)\n",
+        q.quads, q.vertices, q.irregular_vertices, q.non_quad_faces, q.open_lines,
+        q.unmatched_lines, q.non_manifold_edges,
+        q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
+    extra_files = ", igm.obj, quads.obj" + extra_files;
   }
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "

@@ -166,8 +166,12 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
   const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
   state->integer_grid = ComputeIntegerGridMap(state->mesh, state->geometry, field, options);
   state->has_integer_grid = state->integer_grid.ok;
-  if (!state->integer_grid.ok) *error = state->integer_grid.error;
-  return state->integer_grid.ok;
+  if (!state->integer_grid.ok) {
+    *error = state->integer_grid.error;
+    return false;
+  }
+  state->quad_report = ExtractQuads(state->mesh, state->integer_grid.rounded.param, &state->quads);
+  return true;
 }
 
 }  // namespace ipvf

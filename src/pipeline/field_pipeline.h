@@ -16,6 +16,7 @@
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "quad/integer_grid_map.h"
+#include "quad/quad_extraction.h"
 #include "solve/problem_builder.h"
 #include "solve/staged_solver.h"
 
@@ -78,6 +79,9 @@ struct FieldState {
   // The integer-grid map of the returned field (ComputeIntegerGrid; quad issue), when asked.
   bool has_integer_grid = false;
   IntegerGridMap integer_grid;
+  // The quad mesh extracted from it (ComputeIntegerGrid does both).
+  QuadMesh quads;
+  QuadExtractionReport quad_report;
 };
 
 // Reads and validates every input and computes the initial field. On failure: false and one
@@ -87,7 +91,8 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
 FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
 
 // The integer-grid map of the returned field (the last stage's, or the initial field's) into
-// state->integer_grid; false with a message when it fails.
+// state->integer_grid, and the quad mesh extracted from it into state->quads; false with a
+// message when the map fails.
 bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error);
 
 // Runs the staged solver from state->initial_field, integrating after every stage for the

@@ -180,6 +180,29 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                          {"poisson_max_after", g.rounded_measures.poisson_max},
                          {"seam_mismatch_after", g.rounded_measures.seam_mismatch},
                          {"seconds", g.seconds}};
+    const QuadExtractionReport& q = state.quad_report;
+    int singular_valence_mismatch = 0;  // quad vertices on singularities with valence != 4 - index
+    for (size_t k = 0; k < g.rounded.singularities.vertex.size(); ++k) {
+      const int v = g.rounded.singularities.vertex[k], index = g.rounded.singularities.index[k];
+      bool found = false;
+      for (size_t i = 0; i < state.quads.mesh_vertex.size(); ++i)
+        if (state.quads.mesh_vertex[i] == v) {
+          found = true;
+          singular_valence_mismatch += state.quads.valence[i] != 4 - index;
+        }
+      singular_valence_mismatch += !found;
+    }
+    j["quads"] = {{"pure_quad_mesh", q.IsPureQuadMesh()},
+                  {"vertices", q.vertices},
+                  {"quads", q.quads},
+                  {"non_quad_faces", q.non_quad_faces},
+                  {"open_lines", q.open_lines},
+                  {"unmatched_lines", q.unmatched_lines},
+                  {"non_manifold_edges", q.non_manifold_edges},
+                  {"irregular_vertices", q.irregular_vertices},
+                  {"singularities", g.rounded.singularities.vertex.size()},
+                  {"singular_valence_mismatch", singular_valence_mismatch},
+                  {"seconds", q.seconds}};
   }
   // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
   // is one piece of the surface; the solve treats all at once (their terms do not interact).

@@ -1,0 +1,390 @@
+#include "quad/quad_extraction.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <map>
+#include <tuple>
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+
+// Distances below kEps (UV units; a quad edge is 1) count as zero.
+constexpr double kEps = 1e-9;
+
+double Cross(Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); }
+double Dot(Complex a, Complex b) { return a.real() * b.real() + a.imag() * b.imag(); }
+
+struct Transition {
+  Complex rotation{1.0, 0.0}, translation{0.0, 0.0};
+  Complex Apply(Complex z) const { return rotation * z + translation; }
+};
+
+struct Face {
+  std::array<int, 3> vertex{};
+  std::array<Complex, 3> uv;
+  std::array<int, 3> neighbour{-1, -1, -1};  // across edge k = (corner k, corner k + 1)
+  std::array<int, 3> neighbour_edge{};       // that edge's index in the neighbour
+  std::array<Transition, 3> to_neighbour;    // this face's chart -> the neighbour's
+  std::array<int, 3> mesh_edge{};
+};
+
+// Where a point of a face's closed triangle lies.
+struct Location {
+  bool inside = false;
+  int kind = 2;  // 0 at corner `local`, 1 on edge `local`, 2 in the interior
+  int local = -1;
+};
+
+Location Locate(const Face& f, Complex z) {
+  Location loc;
+  int zeros = 0, zero_edges[3];
+  for (int k = 0; k < 3; ++k) {
+    const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
+    const double s = Cross(e, z - f.uv[k]) / std::abs(e);
+    if (s < -kEps) return loc;
+    if (s <= kEps) zero_edges[zeros++] = k;
+  }
+  loc.inside = true;
+  if (zeros == 1) {
+    loc.kind = 1;
+    loc.local = zero_edges[0];
+  } else if (zeros == 2) {
+    // Edges c - 1 and c meet at corner c.
+    const int a = zero_edges[0], b = zero_edges[1];
+    loc.kind = 0;
+    loc.local = (a + 1) % 3 == b ? b : a;
+  } else if (zeros == 3) {
+    loc.inside = false;  // a degenerate UV triangle: no integer point is taken from it
+  }
+  return loc;
+}
+
+using Key = std::tuple<int, long long, long long, long long>;
+
+struct Ray {
+  int face = -1;
+  Complex start, direction;  // in the chart of `face`
+  int target = -1, twin = -1;
+  int end_face = -1;
+  Complex end_direction;
+};
+
+struct QuadVertex {
+  Eigen::Vector3d position;
+  int mesh_vertex = -1;
+  int face = -1;
+  Complex point;
+  Location location;
+  std::vector<Ray> rays;  // counter-clockwise
+};
+
+const Complex kDirections[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+
+double AngleFrom(Complex from, Complex d) {
+  double a = std::arg(d / from);
+  if (a < -1e-12) a += 2.0 * M_PI;
+  return std::max(a, 0.0);
+}
+
+// Directions of the half-open sector from e1 counter-clockwise to e2 (the perturbed direction,
+// turned infinitesimally counter-clockwise, lies strictly inside), in angular order.
+std::vector<Complex> SectorDirections(Complex e1, Complex e2, bool half_plane) {
+  std::vector<Complex> out;
+  for (const Complex& d : kDirections) {
+    const double a = Cross(e1, d) / std::abs(e1);
+    const bool after_e1 = a > kEps || (std::abs(a) <= kEps && Dot(e1, d) > 0.0);
+    const bool before_e2 = half_plane || Cross(d, e2) / std::abs(e2) > kEps;
+    if (after_e1 && before_e2) out.push_back(d);
+  }
+  std::sort(out.begin(), out.end(),
+            [&](Complex a, Complex b) { return AngleFrom(e1, a) < AngleFrom(e1, b); });
+  return out;
+}
+
+}  // namespace
+
+QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
+                                  QuadMesh* quads) {
+  const auto start = std::chrono::steady_clock::now();
+  QuadExtractionReport report;
+  *quads = QuadMesh();
+  const int nf = static_cast<int>(mesh.n_faces());
+
+  // ---- Faces, their UV triangles and the transitions to their neighbours. ----
+  std::vector<Face> faces(nf);
+  for (const auto& fh : mesh.faces()) {
+    Face& f = faces[fh.idx()];
+    int j = 0;
+    for (const auto& vh : fh.vertices()) f.vertex[j++] = vh.idx();
+    // Coordinates within 1e-6 of an integer are snapped to it: the iso-lines are axis-aligned,
+    // so a mesh vertex on one (common next to singularities, where the map follows mesh
+    // edges) then gives exact zeros in every predicate instead of near-zeros of either sign.
+    for (int k = 0; k < 3; ++k) {
+      const Complex z = igm.uv[igm.corner[fh.idx()][k]];
+      auto snap = [](double x) { return std::abs(x - std::round(x)) < 1e-6 ? std::round(x) : x; };
+      f.uv[k] = Complex(snap(z.real()), snap(z.imag()));
+    }
+  }
+  for (const auto& fh : mesh.faces()) {
+    Face& f = faces[fh.idx()];
+    for (const auto& h : fh.halfedges()) {
+      const int a = h.from().idx(), b = h.to().idx();
+      int k = 0;
+      while (k < 3 && !(f.vertex[k] == a && f.vertex[(k + 1) % 3] == b)) ++k;
+      if (k == 3) continue;
+      f.mesh_edge[k] = h.edge().idx();
+      if (!h.opp().face().is_valid()) continue;
+      const int g = h.opp().face().idx();
+      const Face& n = faces[g];
+      int ia = 0, ib = 0;
+      for (int i = 0; i < 3; ++i) {
+        if (n.vertex[i] == a) ia = i;
+        if (n.vertex[i] == b) ib = i;
+      }
+      f.neighbour[k] = g;
+      f.neighbour_edge[k] = ib;  // in g the edge runs b -> a, from corner ib
+      Complex r = (n.uv[ib] - n.uv[ia]) / (f.uv[(k + 1) % 3] - f.uv[k]);
+      // Snap to the nearest unit and the translation to the nearest Gaussian integer (an
+      // integer-grid map has exactly those); a non-integer map keeps its values.
+      r = std::abs(r.real()) >= std::abs(r.imag()) ? Complex(r.real() > 0 ? 1 : -1, 0)
+                                                   : Complex(0, r.imag() > 0 ? 1 : -1);
+      Complex t = n.uv[ia] - r * f.uv[k];
+      const Complex rounded(std::round(t.real()), std::round(t.imag()));
+      if (std::abs(t - rounded) < 1e-6) t = rounded;
+      f.to_neighbour[k] = {r, t};
+    }
+  }
+
+  // ---- Quad vertices: the integer points of every closed UV triangle, one per place. ----
+  std::vector<QuadVertex> vertices;
+  std::map<Key, int> index;
+  auto key_of = [&](int fi, Complex z, const Location& loc) -> Key {
+    const Face& f = faces[fi];
+    if (loc.kind == 0) return {0, f.vertex[loc.local], 0, 0};
+    if (loc.kind == 1) {
+      const int k = loc.local, a = f.vertex[k], b = f.vertex[(k + 1) % 3];
+      const Complex pa = f.uv[k], pb = f.uv[(k + 1) % 3];
+      const double lambda =
+          a < b ? std::abs(z - pa) / std::abs(pb - pa) : std::abs(z - pb) / std::abs(pa - pb);
+      return {1, f.mesh_edge[k], std::llround(lambda * 1e6), 0};
+    }
+    return {2, fi, std::llround(z.real()), std::llround(z.imag())};
+  };
+  auto position = [&](int fi, Complex z) {
+    const Face& f = faces[fi];
+    const double area = Cross(f.uv[1] - f.uv[0], f.uv[2] - f.uv[0]);
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double w = Cross(f.uv[(k + 2) % 3] - f.uv[(k + 1) % 3], z - f.uv[(k + 1) % 3]) / area;
+      const auto& x = mesh.point(mesh.vertex_handle(f.vertex[k]));
+      p += w * Eigen::Vector3d(x[0], x[1], x[2]);
+    }
+    return p;
+  };
+  for (int fi = 0; fi < nf; ++fi) {
+    const Face& f = faces[fi];
+    double lo_u = f.uv[0].real(), hi_u = lo_u, lo_v = f.uv[0].imag(), hi_v = lo_v;
+    for (const Complex& p : f.uv) {
+      lo_u = std::min(lo_u, p.real()), hi_u = std::max(hi_u, p.real());
+      lo_v = std::min(lo_v, p.imag()), hi_v = std::max(hi_v, p.imag());
+    }
+    if (!(Cross(f.uv[1] - f.uv[0], f.uv[2] - f.uv[0]) > 0.0)) continue;  // flipped: no points
+    for (double u = std::ceil(lo_u - kEps); u <= hi_u + kEps; u += 1.0)
+      for (double v = std::ceil(lo_v - kEps); v <= hi_v + kEps; v += 1.0) {
+        const Complex z(u, v);
+        const Location loc = Locate(f, z);
+        if (!loc.inside) continue;
+        const auto [it, inserted] =
+            index.emplace(key_of(fi, z, loc), static_cast<int>(vertices.size()));
+        if (!inserted) continue;
+        QuadVertex qv;
+        qv.face = fi;
+        qv.point = z;
+        qv.location = loc;
+        qv.position = position(fi, z);
+        if (loc.kind == 0) qv.mesh_vertex = f.vertex[loc.local];
+        vertices.push_back(qv);
+      }
+  }
+
+  // ---- The iso-lines leaving every quad vertex, counter-clockwise. ----
+  for (QuadVertex& qv : vertices) {
+    const Face& f = faces[qv.face];
+    if (qv.location.kind == 2) {
+      for (const Complex& d : kDirections) qv.rays.push_back({qv.face, qv.point, d});
+    } else if (qv.location.kind == 1) {
+      const int k = qv.location.local;
+      const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
+      for (const Complex& d : SectorDirections(e, -e, true))
+        qv.rays.push_back({qv.face, qv.point, d});
+      if (f.neighbour[k] >= 0) {
+        const Face& g = faces[f.neighbour[k]];
+        const int kk = f.neighbour_edge[k];
+        const Complex eg = g.uv[(kk + 1) % 3] - g.uv[kk];
+        const Complex z = f.to_neighbour[k].Apply(qv.point);
+        for (const Complex& d : SectorDirections(eg, -eg, true))
+          qv.rays.push_back({f.neighbour[k], z, d});
+      }
+    } else {
+      const auto vh = mesh.vertex_handle(qv.mesh_vertex);
+      const auto first = mesh.halfedge_handle(vh);
+      auto h = OpenMesh::make_smart(first, &mesh);
+      do {
+        if (h.face().is_valid()) {
+          const int gi = h.face().idx();
+          const Face& g = faces[gi];
+          int j = 0;
+          while (g.vertex[j] != qv.mesh_vertex) ++j;
+          const Complex e1 = g.uv[(j + 1) % 3] - g.uv[j], e2 = g.uv[(j + 2) % 3] - g.uv[j];
+          if (Cross(e1, e2) > 0.0)
+            for (const Complex& d : SectorDirections(e1, e2, false))
+              qv.rays.push_back({gi, g.uv[j], d});
+        }
+        h = h.prev().opp();  // counter-clockwise
+      } while (h != first);
+    }
+  }
+
+  // ---- Trace every iso-line to the next integer point. ----
+  const int max_steps = 4 * nf + 16;
+  for (QuadVertex& qv : vertices)
+    for (Ray& ray : qv.rays) {
+      int fi = ray.face;
+      Complex q = ray.start, d = ray.direction, target = ray.start + ray.direction;
+      double kappa = -HUGE_VAL;  // perturbation order of the last edge crossed at q
+      for (int step = 0; step < max_steps; ++step) {
+        const Face& f = faces[fi];
+        const Location loc = Locate(f, target);
+        if (loc.inside) {
+          const auto it = index.find(key_of(fi, target, loc));
+          if (it != index.end()) {
+            ray.target = it->second;
+            ray.end_face = fi;
+            ray.end_direction = d;
+          }
+          break;
+        }
+        // The exit edge of the line moved infinitesimally to its left: the smallest crossing
+        // parameter s, ties (through a mesh vertex) broken by the perturbation's order kappa.
+        int exit = -1;
+        double best_s = HUGE_VAL, best_kappa = HUGE_VAL;
+        for (int k = 0; k < 3; ++k) {
+          const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
+          const double len = std::abs(e);
+          const double c = Cross(e, d) / len;
+          if (c >= -1e-12) continue;  // not leaving through this edge
+          const double s = (Cross(e, q - f.uv[k]) / len) / -c;
+          const double kap = (Dot(e, d) / len) / -c;
+          if (s < -1e-7) continue;
+          const bool here = s <= kEps;
+          if (here && kap <= kappa + 1e-12) continue;  // crossed already
+          const double s_eff = here ? 0.0 : s;
+          if (s_eff < best_s - kEps || (std::abs(s_eff - best_s) <= kEps && kap < best_kappa)) {
+            exit = k;
+            best_s = s_eff;
+            best_kappa = kap;
+          }
+        }
+        if (exit < 0 || f.neighbour[exit] < 0) break;  // lost, or reached a boundary
+        const Transition& t = f.to_neighbour[exit];
+        q = t.Apply(q + best_s * d);
+        target = t.Apply(target);
+        d = t.rotation * d;
+        kappa = best_kappa;
+        fi = f.neighbour[exit];
+      }
+      if (ray.target < 0) ++report.open_lines;
+    }
+
+  // ---- Pair every line with its reverse. ----
+  auto find_ray = [&](int vi, int fi, Complex d) {
+    const QuadVertex& qv = vertices[vi];
+    for (size_t r = 0; r < qv.rays.size(); ++r)
+      if (qv.rays[r].face == fi && std::abs(qv.rays[r].direction - d) < 1e-9)
+        return static_cast<int>(r);
+    return -1;
+  };
+  for (QuadVertex& qv : vertices)
+    for (Ray& ray : qv.rays) {
+      if (ray.target < 0) continue;
+      const Complex back = -ray.end_direction;
+      int twin = find_ray(ray.target, ray.end_face, back);
+      const Face& f = faces[ray.end_face];
+      // A line that arrived along an edge leaves backwards, moved to its own left, into the
+      // face on the other side of that edge.
+      for (int k = 0; k < 3 && twin < 0; ++k)
+        if (f.neighbour[k] >= 0)
+          twin = find_ray(ray.target, f.neighbour[k], f.to_neighbour[k].rotation * back);
+      ray.twin = twin;
+      if (twin < 0) ++report.unmatched_lines;
+    }
+
+  // ---- Faces: from a line a -> b, turn to the line before the reverse one at b. ----
+  std::vector<std::vector<bool>> used(vertices.size());
+  for (size_t v = 0; v < vertices.size(); ++v) used[v].assign(vertices[v].rays.size(), false);
+  std::map<std::pair<int, int>, int> edge_use;
+  for (size_t v0 = 0; v0 < vertices.size(); ++v0)
+    for (size_t r0 = 0; r0 < vertices[v0].rays.size(); ++r0) {
+      if (used[v0][r0]) continue;
+      std::vector<int> cycle;
+      int v = static_cast<int>(v0), r = static_cast<int>(r0);
+      bool closed = false;
+      for (int guard = 0; guard < 64; ++guard) {
+        if (used[v][r]) break;
+        used[v][r] = true;
+        cycle.push_back(v);
+        const Ray& ray = vertices[v].rays[r];
+        if (ray.target < 0 || ray.twin < 0) break;
+        const int next_v = ray.target;
+        const int k = static_cast<int>(vertices[next_v].rays.size());
+        const int next_r = (ray.twin + k - 1) % k;
+        ++edge_use[std::minmax(v, next_v)];
+        v = next_v;
+        r = next_r;
+        if (v == static_cast<int>(v0) && r == static_cast<int>(r0)) {
+          closed = true;
+          break;
+        }
+      }
+      if (closed && cycle.size() == 4) {
+        quads->faces.push_back(cycle);
+        ++report.quads;
+      } else {
+        ++report.non_quad_faces;
+        if (closed) quads->faces.push_back(cycle);
+      }
+    }
+  for (const auto& [edge, count] : edge_use) report.non_manifold_edges += count > 2;
+  for (const QuadVertex& qv : vertices) {
+    quads->vertices.push_back(qv.position);
+    quads->valence.push_back(static_cast<int>(qv.rays.size()));
+    quads->mesh_vertex.push_back(qv.mesh_vertex);
+    report.irregular_vertices += qv.rays.size() != 4;
+  }
+  report.vertices = static_cast<int>(vertices.size());
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+std::string FormatQuadObj(const QuadMesh& quads) {
+  std::string out = "# ipvf quad mesh\n";
+  char line[128];
+  for (const Eigen::Vector3d& p : quads.vertices) {
+    std::snprintf(line, sizeof(line), "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+    out += line;
+  }
+  for (const auto& f : quads.faces) {
+    out += 'f';
+    for (int v : f) out += ' ' + std::to_string(v + 1);
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace ipvf
