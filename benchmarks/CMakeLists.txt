@@ -6,3 +6,7 @@ ipvf_warnings(factorization_floor)
 add_executable(subdivide_mesh subdivide_mesh.cc)
 target_link_libraries(subdivide_mesh PRIVATE ipvf_core gflags)
 ipvf_warnings(subdivide_mesh)
+
+add_executable(hausdorff hausdorff.cc)
+target_link_libraries(hausdorff PRIVATE ipvf_core gflags)
+ipvf_warnings(hausdorff)

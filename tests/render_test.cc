@@ -147,6 +147,40 @@ TEST(RenderTest, AHiddenFlippedFaceStillShowsRed) {
   EXPECT_GT(RedPixels(image_after), red_before);
 }
 
+TEST(RenderTest, QuadWireframeIsDrawnOverTheSurface) {
+  RenderScene scene = Patch();
+  SurfaceRenderer renderer;
+  Image bare, wired;
+  std::string error;
+  scene.frame.clear();  // the field view without glyphs is the quad view without the wires
+  ASSERT_TRUE(
+      renderer.Render(scene, SurfaceStyle::kField, {{0, 0, -1}, "front"}, 200, &bare, &error));
+  EXPECT_FALSE(
+      renderer.Render(scene, SurfaceStyle::kQuads, {{0, 0, -1}, "front"}, 200, &wired, &error));
+  EXPECT_EQ(error, "render: no quad mesh to show");
+  // A 4 x 4 grid of quads over the unit square, slightly above the z = 0.1 sin(x + y) patch.
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i)
+      scene.quad_vertices.emplace_back(i / 4.0, j / 4.0, 0.1 * std::sin((i + j) / 4.0));
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) {
+      const int a = 5 * j + i;
+      scene.quad_faces.push_back({a, a + 1, a + 6, a + 5});
+    }
+  ASSERT_TRUE(
+      renderer.Render(scene, SurfaceStyle::kQuads, {{0, 0, -1}, "front"}, 200, &wired, &error))
+      << error;
+  auto dark = [](const Image& im) {
+    int n = 0;
+    for (int y = 0; y < im.height * 3 / 4; ++y)  // above the legend
+      for (int x = 0; x < im.width; ++x) n += im.at(x, y)[0] < 60 && im.at(x, y)[2] < 70;
+    return n;
+  };
+  EXPECT_EQ(dark(bare), 0);
+  EXPECT_GT(dark(wired), 500);  // 10 lines across a ~200-pixel patch
+  EXPECT_EQ(RedPixels(wired), 0);
+}
+
 TEST(RenderTest, ErrorsAreOneLine) {
   SurfaceRenderer renderer;
   Image image;

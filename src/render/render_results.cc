@@ -80,6 +80,7 @@ bool RenderResults(const RenderScene& scene, const RenderOptions& options, const
   };
   std::vector<std::pair<SurfaceStyle, std::string>> styles = {{SurfaceStyle::kField, "field.png"}};
   if (has_param) styles.push_back({SurfaceStyle::kParam, "param.png"});
+  if (!scene.quad_faces.empty()) styles.push_back({SurfaceStyle::kQuads, "quads.png"});
   for (const auto& [style, name] : styles) {
     std::vector<Image> panels;
     for (const SurfaceView& view : views) {

@@ -61,6 +61,10 @@ RenderScene SceneFromState(const FieldState& state) {
     for (const auto& eh : mesh.edges())
       if (integration.cut.seam[eh.idx()]) scene.seams.emplace_back(eh.v0().idx(), eh.v1().idx());
   }
+  if (state.has_integer_grid) {
+    scene.quad_vertices = state.quads.vertices;
+    scene.quad_faces = state.quads.faces;
+  }
   return scene;
 }
 
@@ -197,6 +201,43 @@ bool ReadSeams(const std::string& path, int num_vertices, RenderScene* scene, st
   return true;
 }
 
+bool ReadQuadObj(const std::string& path, RenderScene* scene, std::string* error) {
+  LineReader reader(path);
+  if (!reader.ok()) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  std::istringstream fields;
+  while (reader.Next(&fields)) {
+    std::string tag;
+    fields >> tag;
+    if (tag == "v") {
+      Eigen::Vector3d p;
+      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
+        *error = reader.Where() + "a vertex needs 3 finite numbers";
+        return false;
+      }
+      scene->quad_vertices.push_back(p);
+    } else if (tag == "f") {
+      std::vector<int> face;
+      for (std::string corner; fields >> corner;) {
+        const int v = Index(corner.c_str());
+        if (v < 0 || v >= static_cast<int>(scene->quad_vertices.size())) {
+          *error = reader.Where() + "face corner '" + corner + "' needs a vertex defined above";
+          return false;
+        }
+        face.push_back(v);
+      }
+      if (face.size() < 3) {
+        *error = reader.Where() + "a face needs at least 3 corners";
+        return false;
+      }
+      scene->quad_faces.push_back(face);
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path,
@@ -242,6 +283,8 @@ bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path
       !ReadSings((d / "singularities.sings").string(), nv, scene, error))
     return false;
   if (fs::exists(d / "seams.txt") && !ReadSeams((d / "seams.txt").string(), nv, scene, error))
+    return false;
+  if (fs::exists(d / "quads.obj") && !ReadQuadObj((d / "quads.obj").string(), scene, error))
     return false;
   return true;
 }

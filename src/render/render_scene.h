@@ -28,6 +28,9 @@ struct RenderScene {
   std::vector<std::array<Eigen::Vector2d, 3>> corner_uv;
   // Seam edges as vertex pairs.
   std::vector<std::pair<int, int>> seams;
+  // The quad mesh (quads.obj), drawn as a wireframe over the surface; empty: none.
+  std::vector<Eigen::Vector3d> quad_vertices;
+  std::vector<std::vector<int>> quad_faces;
 };
 
 // Per face: the parameterization reverses the face (signed UV area <= 0, the definition of
@@ -39,8 +42,8 @@ RenderScene SceneFromMesh(const TriMesh& mesh);
 RenderScene SceneFromState(const FieldState& state);
 
 // Reads DIR/param.obj (or `mesh_path` when given: any mesh ipvf reads), and, when present,
-// DIR/field.rawfield, DIR/singularities.sings and DIR/seams.txt. False with a one-line
-// message naming the file on any defect.
+// DIR/field.rawfield, DIR/singularities.sings, DIR/seams.txt and DIR/quads.obj. False with a
+// one-line message naming the file on any defect.
 bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path,
                             RenderScene* scene, std::string* error);
 

@@ -136,6 +136,10 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     *error = "render: no parameterization to show";
     return false;
   }
+  if (style == SurfaceStyle::kQuads && scene.quad_faces.empty()) {
+    *error = "render: no quad mesh to show";
+    return false;
+  }
   if (!(view.direction.norm() > 0.0) || !view.direction.allFinite()) {
     *error = "render: the view direction must be a non-zero vector";
     return false;
@@ -333,6 +337,21 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
       glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
     }
   }
+  if (style == SurfaceStyle::kQuads) {
+    // Every face's edges (shared edges twice), lifted towards the camera.
+    std::vector<float> lines;
+    const double lift = 3e-3 * r;
+    for (const auto& f : scene.quad_faces)
+      for (size_t k = 0; k < f.size(); ++k)
+        for (int v : {f[k], f[(k + 1) % f.size()]}) {
+          const Eigen::Vector3d q = scene.quad_vertices[v] - cam.center + lift * cam.back;
+          for (int i = 0; i < 3; ++i) lines.push_back(static_cast<float>(q[i]));
+        }
+    glLineWidth(1.3f * kSupersample);
+    glColor3f(0.1f, 0.1f, 0.12f);
+    glVertexPointer(3, GL_FLOAT, 0, lines.data());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
+  }
   glDisableClientState(GL_VERTEX_ARRAY);
   glFinish();
   std::vector<float> depth(static_cast<size_t>(pixels) * pixels);
@@ -401,6 +420,12 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     std::snprintf(line, sizeof(line),
                   "%zu singularities (%d visible): index > 0 orange, < 0 purple",
                   scene.singularities.size(), shown_singularities);
+    legend.push_back(line);
+  } else if (style == SurfaceStyle::kQuads) {
+    int quads = 0;
+    for (const auto& f : scene.quad_faces) quads += f.size() == 4;
+    std::snprintf(line, sizeof(line), "%s: %d quads, %zu other faces", view.label.c_str(), quads,
+                  scene.quad_faces.size() - quads);
     legend.push_back(line);
   } else {
     std::snprintf(line, sizeof(line), "%s: u lines blue, v lines green, cell %.3g",

@@ -22,6 +22,8 @@ enum class SurfaceStyle {
   // of u (blue) and v (green); flipped faces red, each also circled in red, drawn over the
   // surface even where it is hidden, so a picture shows red if and only if a face is flipped.
   kParam,
+  // (quads) the flat-shaded mesh with the quad mesh's edges drawn over it, dark.
+  kQuads,
 };
 
 struct SurfaceView {

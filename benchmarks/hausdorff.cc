@@ -1,0 +1,102 @@
+// Hausdorff distance between two meshes (quad issue acceptance: quads.obj against the input),
+// sampled at every vertex, edge midpoint and face centroid of each mesh, each sample's distance
+// to the closest triangle of the other (brute force; polygons are fan-triangulated by ipvf's
+// reader). Prints one markdown row: max A->B, max B->A, Hausdorff, and Hausdorff / bounding-box
+// diagonal of A.
+//   hausdorff --a=input.obj --b=out/quads.obj
+#include <gflags/gflags.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "mesh/tri_mesh.h"
+
+DEFINE_string(a, "", "First mesh (the input).");
+DEFINE_string(b, "", "Second mesh (e.g. quads.obj).");
+
+namespace {
+
+using Vec = Eigen::Vector3d;
+using Tri = std::array<Vec, 3>;
+
+// Ericson, Real-Time Collision Detection, 5.1.5: the closest point of triangle abc to p.
+Vec ClosestPoint(const Vec& p, const Tri& t) {
+  const Vec &a = t[0], &b = t[1], &c = t[2];
+  const Vec ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
+  const Vec cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+std::vector<Tri> Triangles(const ipvf::TriMesh& mesh) {
+  std::vector<Tri> out;
+  for (const auto& fh : mesh.faces()) {
+    Tri t;
+    int k = 0;
+    for (const auto& vh : fh.vertices()) {
+      const auto& p = mesh.point(vh);
+      t[k++] = Vec(p[0], p[1], p[2]);
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<Vec> Samples(const std::vector<Tri>& tris) {
+  std::vector<Vec> s;
+  for (const Tri& t : tris) {
+    s.push_back(t[0]);
+    s.push_back((t[0] + t[1] + t[2]) / 3.0);
+    for (int k = 0; k < 3; ++k) s.push_back(0.5 * (t[k] + t[(k + 1) % 3]));
+  }
+  return s;
+}
+
+double MaxDistance(const std::vector<Vec>& samples, const std::vector<Tri>& tris) {
+  double worst = 0.0;
+  for (const Vec& p : samples) {
+    double best = HUGE_VAL;
+    for (const Tri& t : tris) best = std::min(best, (ClosestPoint(p, t) - p).squaredNorm());
+    worst = std::max(worst, best);
+  }
+  return std::sqrt(worst);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  ipvf::TriMesh a, b;
+  std::string error;
+  std::vector<std::string> warnings;
+  if (!ipvf::ReadTriMesh(FLAGS_a, &a, &error, &warnings) ||
+      !ipvf::ReadTriMesh(FLAGS_b, &b, &error, &warnings)) {
+    std::fprintf(stderr, "hausdorff: %s\n", error.c_str());
+    return 1;
+  }
+  const std::vector<Tri> ta = Triangles(a), tb = Triangles(b);
+  Vec lo = ta[0][0], hi = lo;
+  for (const Tri& t : ta)
+    for (const Vec& p : t) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double ab = MaxDistance(Samples(ta), tb), ba = MaxDistance(Samples(tb), ta);
+  const double h = std::max(ab, ba);
+  std::printf("| %.4g | %.4g | %.4g | %.4f |\n", ab, ba, h, h / (hi - lo).norm());
+  return 0;
+}
