@@ -118,17 +118,18 @@ int FuzzMesh(const uint8_t* data, size_t size) {
 
 int FuzzResult(const uint8_t* data, size_t size) {
   // A result folder as ipvf_render reads it. The first byte picks the fuzzed file: param.obj
-  // alone, or a valid param.obj of the fixed mesh with the rest as singularities.sings or as
-  // seams.txt.
+  // alone, or a valid param.obj of the fixed mesh with the rest as singularities.sings,
+  // seams.txt or quads.obj.
   if (size == 0) return 0;
   const std::string dir = ScratchPath("_result.d");
   ::mkdir(dir.c_str(), 0700);
   for (const char* name : {"/param.obj", "/singularities.sings", "/seams.txt"})
     std::remove((dir + name).c_str());
-  const char* fuzzed = data[0] % 3 == 0   ? "/param.obj"
-                       : data[0] % 3 == 1 ? "/singularities.sings"
-                                          : "/seams.txt";
-  if (data[0] % 3 != 0) {
+  static const char* const kFiles[4] = {"/param.obj", "/singularities.sings", "/seams.txt",
+                                        "/quads.obj"};
+  const char* fuzzed = kFiles[data[0] % 4];
+  std::remove((dir + "/quads.obj").c_str());
+  if (data[0] % 4 != 0) {
     std::ofstream obj(dir + "/param.obj");
     const TriMesh& mesh = Mesh().mesh;
     for (const auto& vh : mesh.vertices())

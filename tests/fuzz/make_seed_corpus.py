@@ -69,9 +69,11 @@ for name in sorted(os.listdir(bad)):
     if name.endswith(".obj") or name.endswith(".off"):
         data = open(os.path.join(bad, name), "rb").read()
         write("mesh", "bad_" + name.replace(".", "_"), (b"\x01" if name.endswith(".off") else b"\x00") + data)
-# result (ipvf_render's readers): first byte 0 = param.obj, 1 = singularities.sings, 2 = seams.txt
+# result (ipvf_render's readers): first byte 0 = param.obj, 1 = singularities.sings, 2 = seams.txt,
+# 3 = quads.obj
 param = "".join("v %s\n" % fmt(p) for p in pts) + "".join("vt %.6f %.6f\n" % p[:2] for p in pts) + \
         "".join("f %d/%d %d/%d %d/%d\n" % (t[0] + 1, t[0] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1) for t in faces)
 write("result", "param_obj", b"\x00" + param.encode())
 write("result", "sings", b"\x01" + b"4 2\n6 1\n12 -1\n")
 write("result", "seams", b"\x02" + b"0 1\n1 2\n6 7\n")
+write("result", "quads", b"\x03" + b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n")
