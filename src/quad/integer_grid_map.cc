@@ -77,9 +77,9 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   }
   out.quads_per_length = out.scale * g;
 
-  IntegrationOptions io;
-  io.scale = out.scale;
-  out.seamless = IntegrateField(mesh, geometry, field, io);
+  IntegrationOptions base;
+  base.scale = out.scale;
+  out.seamless = IntegrateField(mesh, geometry, field, base);
   ++out.solves;
   if (!out.seamless.ok) {
     out.error = out.seamless.error;
@@ -115,65 +115,95 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   // an integer singular vertex makes that translation integer, while an integer t first may
   // force the vertex to a half-integer point; the translations left afterwards are those of
   // arcs between boundaries or around handles, which nothing else constrains.
-  IntegrationResult current = out.seamless;
-  std::vector<bool> done(candidates.size(), false);
-  for (int phase = 0; phase < 2; ++phase) {
-    const bool translations = phase == 1;
-    size_t remaining = 0;
-    for (size_t k = 0; k < candidates.size(); ++k)
-      remaining += !done[k] && candidates[k].translation == translations;
-    while (remaining > 0) {
-      std::vector<std::pair<double, size_t>> order;
+  // One greedy pass; candidates marked in `first` are fixed before all others of their phase.
+  // Returns false on a solver error (out.error set); *failed gets the candidates left
+  // non-integer.
+  auto greedy = [&](const std::vector<bool>& first, IntegrationResult* result,
+                    std::vector<bool>* failed) {
+    IntegrationOptions io = base;
+    IntegrationResult current = out.seamless;
+    failed->assign(candidates.size(), false);
+    std::vector<bool> done(candidates.size(), false);
+    for (int phase = 0; phase < 2; ++phase) {
+      const bool translations = phase == 1;
+      size_t remaining = 0;
       for (size_t k = 0; k < candidates.size(); ++k)
-        if (!done[k] && candidates[k].translation == translations)
-          order.emplace_back(Fraction(Value(current.param, candidates[k])), k);
-      std::sort(order.begin(), order.end());
-      size_t batch = std::max<size_t>(
-          1,
-          static_cast<size_t>(std::ceil(options.batch_fraction * static_cast<double>(remaining))));
-      // Values already integer (implied by earlier fixes, e.g. the other copies of a
-      // singular vertex) are fixed with the batch at no cost.
-      while (batch < order.size() && order[batch].first < 1e-9) ++batch;
-      const IntegrationOptions before = io;
-      for (size_t b = 0; b < batch; ++b) {
-        const Candidate& c = candidates[order[b].second];
-        const Complex value = RoundGaussian(Value(current.param, c));
-        (c.translation ? io.fixed_translations : io.fixed_vertices).emplace_back(c.index, value);
-        done[order[b].second] = true;
-      }
-      remaining -= batch;
-      IntegrationResult next = IntegrateField(mesh, geometry, field, io);
-      ++out.solves;
-      if (!next.ok && batch > 1) {
-        // A contradiction inside the batch: fix its members one at a time instead, and leave
-        // out any whose integer value the earlier ones make impossible.
-        io = before;
+        remaining += !done[k] && candidates[k].translation == translations;
+      while (remaining > 0) {
+        std::vector<std::pair<double, size_t>> order;
+        for (size_t k = 0; k < candidates.size(); ++k)
+          if (!done[k] && candidates[k].translation == translations)
+            order.emplace_back(
+                Fraction(Value(current.param, candidates[k])) - (first[k] ? 10.0 : 0.0), k);
+        std::sort(order.begin(), order.end());
+        size_t batch =
+            std::max<size_t>(1, static_cast<size_t>(std::ceil(options.batch_fraction *
+                                                              static_cast<double>(remaining))));
+        // Values already integer (implied by earlier fixes, e.g. the other copies of a
+        // singular vertex) are fixed with the batch at no cost.
+        while (batch < order.size() && std::abs(order[batch].first) < 1e-9) ++batch;
+        const IntegrationOptions before = io;
         for (size_t b = 0; b < batch; ++b) {
           const Candidate& c = candidates[order[b].second];
-          IntegrationOptions trial = io;
-          (c.translation ? trial.fixed_translations : trial.fixed_vertices)
-              .emplace_back(c.index, RoundGaussian(Value(current.param, c)));
-          next = IntegrateField(mesh, geometry, field, trial);
-          ++out.solves;
-          if (next.ok)
-            io = trial, current = next;
-          else
-            ++out.not_integer;
+          const Complex value = RoundGaussian(Value(current.param, c));
+          (c.translation ? io.fixed_translations : io.fixed_vertices).emplace_back(c.index, value);
+          done[order[b].second] = true;
         }
-        next = IntegrateField(mesh, geometry, field, io);
+        remaining -= batch;
+        IntegrationResult next = IntegrateField(mesh, geometry, field, io);
         ++out.solves;
-      } else if (!next.ok) {
-        io = before;
-        ++out.not_integer;
-        next = IntegrateField(mesh, geometry, field, io);
-        ++out.solves;
+        if (!next.ok && batch > 1) {
+          // A contradiction inside the batch: fix its members one at a time instead, and leave
+          // out any whose integer value the earlier ones make impossible.
+          io = before;
+          for (size_t b = 0; b < batch; ++b) {
+            const Candidate& c = candidates[order[b].second];
+            IntegrationOptions trial = io;
+            (c.translation ? trial.fixed_translations : trial.fixed_vertices)
+                .emplace_back(c.index, RoundGaussian(Value(current.param, c)));
+            next = IntegrateField(mesh, geometry, field, trial);
+            ++out.solves;
+            if (next.ok)
+              io = trial, current = next;
+            else
+              (*failed)[order[b].second] = true;
+          }
+          next = IntegrateField(mesh, geometry, field, io);
+          ++out.solves;
+        } else if (!next.ok) {
+          io = before;
+          (*failed)[order[0].second] = true;
+          next = IntegrateField(mesh, geometry, field, io);
+          ++out.solves;
+        }
+        if (!next.ok) {
+          out.error = next.error;
+          return false;
+        }
+        current = std::move(next);
       }
-      if (!next.ok) {
-        out.error = next.error;
-        return out;
-      }
-      current = std::move(next);
     }
+    *result = std::move(current);
+    return true;
+  };
+
+  // Up to four passes: a candidate left non-integer goes first in the next pass (its value
+  // is then free when it is fixed); the pass with the fewest non-integer quantities is kept.
+  std::vector<bool> first(candidates.size(), false), failed;
+  IntegrationResult current;
+  out.not_integer = -1;
+  for (int pass = 0; pass < 4; ++pass) {
+    IntegrationResult result;
+    if (!greedy(first, &result, &failed)) return out;
+    const int left = static_cast<int>(std::count(failed.begin(), failed.end(), true));
+    if (out.not_integer < 0 || left < out.not_integer) {
+      out.not_integer = left;
+      current = std::move(result);
+    }
+    if (left == 0) break;
+    for (size_t k = 0; k < failed.size(); ++k)
+      if (failed[k]) first[k] = true;
+    ++out.passes;
   }
   out.rounded = std::move(current);
   for (const Candidate& c : candidates)

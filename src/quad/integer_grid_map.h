@@ -40,12 +40,14 @@ struct IntegerGridMap {
   int integer_translations = 0;  // seam arcs (one translation each) made integer
   int integer_vertices = 0;      // cut-mesh copies of singular vertices made integer
   int solves = 0;
+  int passes = 0;  // extra greedy passes run because quantities were left non-integer
   // Quantities left non-integer because earlier fixes made an integer value impossible:
   // a singular vertex at the end of a seam arc with rotation i^k satisfies
   // psi = i^k psi + t, so psi is in Z[i] only if t is in (1 - i^k) Z[i] (the Gaussian
   // integers with an even coordinate sum for k = 1, 3); when the other arcs at a cut-graph
-  // junction have fixed t first, psi can end at a half-integer point. Measured: 2 of 20
-  // quantities on bumpy, 2 of 143 on spot (quad_size 2). Greedy rounding does not backtrack.
+  // junction have fixed t first, psi can end at a half-integer point. The rounding then runs
+  // again (up to 4 passes) with the quantities left non-integer fixed first, and keeps the
+  // best pass; it does not search further.
   int not_integer = 0;
   // Largest distance of a rounded quantity from the nearest integer point after the last
   // solve (0 up to round-off when the map is an integer-grid map).
