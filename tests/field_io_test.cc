@@ -49,6 +49,26 @@ TEST_F(FieldIoTest, RawFieldRoundTrip) {
   }
 }
 
+TEST_F(FieldIoTest, RoundTripOfLongAndShortVectors) {
+  // |beta| cos(angle) > |alpha|: by dot product, -beta looks more opposite to alpha than
+  // -alpha does (ipvf once failed to read its own field of horsers.off for this).
+  FrameField field(geometry_.num_faces());
+  for (int f = 0; f < geometry_.num_faces(); ++f) {
+    const std::complex<double> a = std::polar(0.5, 0.3 * f);
+    field.set(f, f % 2 ? a : a * 1.7, a * std::complex<double>(f % 2 ? 1.5 : 0.2, 0.8));
+  }
+  const std::string path = WriteTemp("long_short.rawfield", FormatRawField(field, geometry_));
+  RawField raw;
+  FrameField back;
+  std::string error;
+  ASSERT_TRUE(ReadRawField(path, &raw, &error)) << error;
+  ASSERT_TRUE(RawFieldToFrameField(raw, geometry_, path, &back, &error)) << error;
+  for (int f = 0; f < field.num_faces(); ++f) {
+    EXPECT_NEAR(std::abs(back.alpha(f) - field.alpha(f)), 0.0, 1e-14) << f;
+    EXPECT_NEAR(std::abs(back.beta(f) - field.beta(f)), 0.0, 1e-14) << f;
+  }
+}
+
 TEST_F(FieldIoTest, UnorderedVectorsGiveTheSameFrameUpToItsSymmetry) {
   // Shuffle the 4 vectors per face: the frame {a, b, -a, -b} must be recovered as a set with
   // counter-clockwise order.

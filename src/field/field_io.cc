@@ -238,7 +238,12 @@ bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
       // -alpha: the vector most opposite to c[0]; beta: of the other two, the one left of alpha.
       int opp = 1;
       for (int k = 2; k < 4; ++k)
-        if (std::real(c[k] * std::conj(c[0])) < std::real(c[opp] * std::conj(c[0]))) opp = k;
+        // By angle, not by dot product: with |beta| > |alpha|, -beta has a more negative dot
+        // product with alpha than -alpha has (found when ipvf could not read its own
+        // field.rawfield of horsers.off).
+        if (std::real(c[k] * std::conj(c[0])) / std::abs(c[k]) <
+            std::real(c[opp] * std::conj(c[0])) / std::abs(c[opp]))
+          opp = k;
       int rest[2], m = 0;
       for (int k = 1; k < 4; ++k)
         if (k != opp) rest[m++] = k;
