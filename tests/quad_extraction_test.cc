@@ -63,20 +63,31 @@ int EulerCharacteristic(const QuadMesh& q) {
          static_cast<int>(q.faces.size());
 }
 
-TEST(QuadExtractionTest, TorusGivesAPureRegularGrid) {
-  const TriMesh mesh = test::MakeTorusMesh(2.0, 0.8, 48, 20);
+// The torus of both tests below: u = a theta / 2 pi, v = b phi / 2 pi, rounded to about
+// target_quads quads, and the quad mesh extracted from it.
+struct AngleTorus {
+  AngleTorus(double a, double b, long target_quads) : mesh(test::MakeTorusMesh(2.0, 0.8, 48, 20)) {
+    std::string error;
+    EXPECT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
+    IntegerGridOptions grid;
+    grid.target_quads = target_quads;
+    igm = ComputeIntegerGridMap(mesh, geometry, AngleField(mesh, geometry, a, b), grid);
+    if (igm.ok) report = ExtractQuads(mesh, igm.rounded.param, &quads);
+  }
+  TriMesh mesh;
   MeshGeometry geometry;
-  std::string error;
-  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
-  const FrameField field = AngleField(mesh, geometry, 12.0, 5.0);
-  IntegerGridOptions grid;
-  grid.target_quads = 60;  // 12 x 5: the map is already an integer-grid map at scale 1
-  const IntegerGridMap igm = ComputeIntegerGridMap(mesh, geometry, field, grid);
-  ASSERT_TRUE(igm.ok) << igm.error;
-  EXPECT_TRUE(igm.seamless.singularities.vertex.empty());
-  EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
+  IntegerGridMap igm;
   QuadMesh quads;
-  const QuadExtractionReport r = ExtractQuads(mesh, igm.rounded.param, &quads);
+  QuadExtractionReport report;
+};
+
+TEST(QuadExtractionTest, TorusGivesAPureRegularGrid) {
+  // 12 x 5: the map is already an integer-grid map at scale 1.
+  const AngleTorus t(12.0, 5.0, 60);
+  ASSERT_TRUE(t.igm.ok) << t.igm.error;
+  EXPECT_TRUE(t.igm.seamless.singularities.vertex.empty());
+  EXPECT_EQ(t.igm.rounded_measures.flipped_faces, 0);
+  const QuadExtractionReport& r = t.report;
   EXPECT_EQ(r.open_lines, 0);
   EXPECT_EQ(r.unmatched_lines, 0);
   EXPECT_EQ(r.non_quad_faces, 0);
@@ -89,21 +100,13 @@ TEST(QuadExtractionTest, TorusGivesAPureRegularGrid) {
 TEST(QuadExtractionTest, TorusOffTheMeshVertices) {
   // The same torus with a field whose grid lines miss the mesh vertices: 11 x 5 quads around,
   // rounded from 10.6 x 4.7.
-  const TriMesh mesh = test::MakeTorusMesh(2.0, 0.8, 48, 20);
-  MeshGeometry geometry;
-  std::string error;
-  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
-  const FrameField field = AngleField(mesh, geometry, 10.6, 4.7);
-  IntegerGridOptions grid;
-  grid.target_quads = 50;  // about 10.6 x 4.7
-  const IntegerGridMap igm = ComputeIntegerGridMap(mesh, geometry, field, grid);
-  ASSERT_TRUE(igm.ok) << igm.error;
-  ASSERT_EQ(igm.rounded_measures.flipped_faces, 0);
-  QuadMesh quads;
-  const QuadExtractionReport r = ExtractQuads(mesh, igm.rounded.param, &quads);
+  const AngleTorus t(10.6, 4.7, 50);
+  ASSERT_TRUE(t.igm.ok) << t.igm.error;
+  ASSERT_EQ(t.igm.rounded_measures.flipped_faces, 0);
+  const QuadExtractionReport& r = t.report;
   EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " " << r.open_lines;
   EXPECT_EQ(r.irregular_vertices, 0);
-  EXPECT_EQ(EulerCharacteristic(quads), 0);
+  EXPECT_EQ(EulerCharacteristic(t.quads), 0);
   EXPECT_EQ(r.quads, r.vertices);
   EXPECT_GE(r.quads, 40);
 }

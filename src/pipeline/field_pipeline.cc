@@ -164,7 +164,10 @@ namespace ipvf {
 
 bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error) {
   const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
-  state->integer_grid = ComputeIntegerGridMap(state->mesh, state->geometry, field, options);
+  // state->integration is the integration of this field (SolveField leaves it there).
+  state->integer_grid =
+      ComputeIntegerGridMap(state->mesh, state->geometry, field, options,
+                            state->integration.ok ? &state->integration : nullptr);
   state->has_integer_grid = state->integer_grid.ok;
   if (!state->integer_grid.ok) {
     *error = state->integer_grid.error;

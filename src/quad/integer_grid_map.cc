@@ -40,7 +40,8 @@ Complex Value(const Parameterization& p, const Candidate& c) {
 }  // namespace
 
 IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
-                                     const FrameField& field, const IntegerGridOptions& options) {
+                                     const FrameField& field, const IntegerGridOptions& options,
+                                     const IntegrationResult* unscaled) {
   const auto start = std::chrono::steady_clock::now();
   IntegerGridMap out;
   if (!(options.batch_fraction > 0.0 && options.batch_fraction <= 1.0)) {
@@ -48,8 +49,12 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     return out;
   }
   // Scale from the unscaled parameterization: g = UV length per unit of 3D length (RMS).
-  const IntegrationResult unit = IntegrateField(mesh, geometry, field);
-  ++out.solves;
+  IntegrationResult computed;
+  if (!unscaled) {
+    computed = IntegrateField(mesh, geometry, field);
+    ++out.solves;
+  }
+  const IntegrationResult& unit = unscaled ? *unscaled : computed;
   if (!unit.ok) {
     out.error = unit.error;
     return out;
@@ -77,14 +82,15 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   }
   out.quads_per_length = out.scale * g;
 
+  // The scaled seamless map is the unit one times the scale: the least-squares problem is
+  // linear in the field, its seam equalities are homogeneous and its gauge vertex sits at 0.
   IntegrationOptions base;
   base.scale = out.scale;
-  out.seamless = IntegrateField(mesh, geometry, field, base);
-  ++out.solves;
-  if (!out.seamless.ok) {
-    out.error = out.seamless.error;
-    return out;
-  }
+  out.seamless = unit;
+  for (Complex& z : out.seamless.param.uv) z *= out.scale;
+  FrameField& combed = out.seamless.param.combed;
+  for (int f = 0; f < combed.num_faces(); ++f)
+    combed.set(f, out.scale * combed.alpha(f), out.scale * combed.beta(f));
   const Parameterization& p0 = out.seamless.param;
 
   // Candidates: one seam edge per cut arc, every copy of every singular vertex.

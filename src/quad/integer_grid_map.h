@@ -59,8 +59,11 @@ struct IntegerGridMap {
   double seconds = 0.0;
 };
 
+// `unscaled`, when given, is IntegrateField(mesh, geometry, field) already computed (the
+// pipeline has it); otherwise it is computed here.
 IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
-                                     const FrameField& field, const IntegerGridOptions& options);
+                                     const FrameField& field, const IntegerGridOptions& options,
+                                     const IntegrationResult* unscaled = nullptr);
 
 }  // namespace ipvf
 

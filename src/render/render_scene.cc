@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "field/field_io.h"
+#include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
 
 namespace ipvf {
@@ -201,39 +202,26 @@ bool ReadSeams(const std::string& path, int num_vertices, RenderScene* scene, st
   return true;
 }
 
+// quads.obj through the project's OBJ parser (indices, /vt/vn, syntax errors with the line).
 bool ReadQuadObj(const std::string& path, RenderScene* scene, std::string* error) {
-  LineReader reader(path);
-  if (!reader.ok()) {
-    *error = path + ": cannot open";
-    return false;
-  }
-  std::istringstream fields;
-  while (reader.Next(&fields)) {
-    std::string tag;
-    fields >> tag;
-    if (tag == "v") {
-      Eigen::Vector3d p;
-      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
-        *error = reader.Where() + "a vertex needs 3 finite numbers";
-        return false;
-      }
-      scene->quad_vertices.push_back(p);
-    } else if (tag == "f") {
-      std::vector<int> face;
-      for (std::string corner; fields >> corner;) {
-        const int v = Index(corner.c_str());
-        if (v < 0 || v >= static_cast<int>(scene->quad_vertices.size())) {
-          *error = reader.Where() + "face corner '" + corner + "' needs a vertex defined above";
-          return false;
-        }
-        face.push_back(v);
-      }
-      if (face.size() < 3) {
-        *error = reader.Where() + "a face needs at least 3 corners";
-        return false;
-      }
-      scene->quad_faces.push_back(face);
+  PolygonSoup soup;
+  if (!ReadObj(path, &soup, error)) return false;
+  for (size_t v = 0; v < soup.points.size(); ++v) {
+    const Eigen::Vector3d p(soup.points[v][0], soup.points[v][1], soup.points[v][2]);
+    if (!p.allFinite()) {
+      *error =
+          path + ":" + std::to_string(soup.point_line[v]) + ": a vertex needs 3 finite numbers";
+      return false;
     }
+    scene->quad_vertices.push_back(p);
+  }
+  for (size_t f = 0; f < soup.polygons.size(); ++f) {
+    if (soup.polygons[f].size() < 3) {
+      *error =
+          path + ":" + std::to_string(soup.polygon_line[f]) + ": a face needs at least 3 corners";
+      return false;
+    }
+    scene->quad_faces.push_back(soup.polygons[f]);
   }
   return true;
 }
