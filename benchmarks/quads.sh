@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 sizes=$1
 shift
 out=$(mktemp -d)
-echo "| mesh | faces | quad size | quads | non-quad faces | open lines | irregular vertices | singularities | valence ≠ 4 − index | Hausdorff / diagonal | corner change mean | flips after rounding | not integer | pure quad mesh | rounding + extraction s |"
+echo "| mesh | faces | quad size | quads | non-quad faces (at the boundary) | open lines | irregular vertices | singularities | valence ≠ 4 − index | Hausdorff / diagonal | corner change mean | flips after rounding | not integer | pure quad mesh | rounding + extraction s |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|"
 for mesh in "$@"; do
   name=$(basename "${mesh%.*}")
@@ -28,7 +28,7 @@ g, q = r.get("integer_grid"), r.get("quads")
 if g is None or q is None:
     print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | failed |" + " |" * 11)
     sys.exit(0)
-print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | {q['quads']} | {q['non_quad_faces']} | "
+print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | {q['quads']} | {q['non_quad_faces']} ({q.get('non_quad_boundary_faces', 0)}) | "
       f"{q['open_lines']} | {q['irregular_vertices']} | {q['singularities']} | {q['singular_valence_mismatch']} | "
       f"{sys.argv[4].strip()} | {g['corner_change_mean']:.3f} | {g['flipped_faces_after']} | {g['not_integer']} | "
       f"{'yes' if q['pure_quad_mesh'] else 'no'} | {g['seconds'] + q['seconds']:.2f} |")

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 
 #include "pipeline/field_pipeline.h"
@@ -81,6 +83,108 @@ struct AngleTorus {
   QuadExtractionReport report;
 };
 
+// The unit square as a grid of 8 x 8 cells (test::MakeGridMesh) with the map uv = f(x, y): one
+// chart, no seams.
+struct PlanarPatch {
+  explicit PlanarPatch(const std::function<Complex(Complex)>& f)
+      : mesh(test::MakeGridMesh(8, 8, [](double, double) { return 0.0; })) {
+    for (const auto& vh : mesh.vertices()) {
+      const auto& x = mesh.point(vh);
+      param.vertex_of.push_back(vh.idx());
+      param.uv.push_back(f(Complex(x[0], x[1])));
+    }
+    for (const auto& fh : mesh.faces()) {
+      std::array<int, 3> c{};
+      int j = 0;
+      for (const auto& vh : fh.vertices()) c[j++] = vh.idx();
+      param.corner.push_back(c);
+    }
+    report = ExtractQuads(mesh, param, &quads);
+  }
+  TriMesh mesh;
+  Parameterization param;
+  QuadMesh quads;
+  QuadExtractionReport report;
+};
+
+TEST(QuadExtractionTest, PlanarPatchOnTheGridIsAnExactGrid) {
+  // uv = 4 (x, y): the boundary runs on iso-lines, every other mesh vertex is an integer point.
+  const PlanarPatch p([](Complex z) { return 4.0 * z; });
+  const QuadExtractionReport& r = p.report;
+  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads";
+  EXPECT_EQ(r.quads, 16);
+  EXPECT_EQ(r.vertices, 25);
+  EXPECT_EQ(r.boundary_vertices, 16);
+  EXPECT_EQ(r.boundary_crossings, 0);
+  EXPECT_EQ(r.irregular_vertices, 0);
+  EXPECT_EQ(r.non_manifold_edges, 0);
+  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+  // The vertices are the points (i, j) / 4, corners valence 2, other boundary ones 3.
+  int corners = 0;
+  for (size_t v = 0; v < p.quads.vertices.size(); ++v) {
+    const Eigen::Vector3d& x = p.quads.vertices[v];
+    EXPECT_NEAR(4 * x.x(), std::round(4 * x.x()), 1e-12);
+    EXPECT_NEAR(4 * x.y(), std::round(4 * x.y()), 1e-12);
+    const bool on_x = x.x() < 1e-12 || x.x() > 1 - 1e-12, on_y = x.y() < 1e-12 || x.y() > 1 - 1e-12;
+    corners += on_x && on_y;
+    EXPECT_EQ(p.quads.valence[v], on_x && on_y ? 2 : (on_x || on_y ? 3 : 4));
+  }
+  EXPECT_EQ(corners, 4);
+}
+
+TEST(QuadExtractionTest, PlanarPatchOffTheGridEndsAtBoundaryCrossings) {
+  // uv = 4 (x, y) + 0.3 (1 + i): the iso-lines u, v = 1..4 cross the boundary at 16 points and
+  // the square's corners (no integer points) are kept as vertices: 5 x 5 quads, 36 vertices.
+  const PlanarPatch p([](Complex z) { return 4.0 * z + Complex(0.3, 0.3); });
+  const QuadExtractionReport& r = p.report;
+  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads";
+  EXPECT_EQ(r.open_lines, 0);
+  EXPECT_EQ(r.unmatched_lines, 0);
+  EXPECT_EQ(r.non_manifold_edges, 0);
+  EXPECT_EQ(r.vertices, 36);
+  EXPECT_EQ(r.boundary_vertices, 20);
+  EXPECT_EQ(r.boundary_crossings, 16);
+  EXPECT_EQ(r.quads, 25);
+  EXPECT_EQ(r.non_quad_faces, 0);
+  EXPECT_EQ(r.irregular_vertices, 0);
+  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+  // The crossings sit on the boundary at (k - 0.3) / 4.
+  for (size_t v = 0; v < p.quads.vertices.size(); ++v) {
+    if (!p.quads.on_boundary[v] || p.quads.valence[v] == 2) continue;
+    const Eigen::Vector3d& x = p.quads.vertices[v];
+    const double t = std::min(x.x(), 1 - x.x()) < 1e-12 ? x.y() : x.x();
+    EXPECT_NEAR(4 * t + 0.3, std::round(4 * t + 0.3), 1e-12) << x.transpose();
+    EXPECT_EQ(p.quads.valence[v], 3);
+  }
+}
+
+TEST(QuadExtractionTest, RotatedPlanarPatchIsADiskWithPolygonsOnlyAtTheBoundary) {
+  // A grid at 0.3 rad to the square: every boundary face is cut by the boundary.
+  const Complex rotation = std::polar(5.0, 0.3);
+  const PlanarPatch p([&](Complex z) { return rotation * z + Complex(0.1, 0.2); });
+  const QuadExtractionReport& r = p.report;
+  EXPECT_EQ(r.open_lines, 0);
+  EXPECT_EQ(r.unmatched_lines, 0);
+  EXPECT_EQ(r.non_manifold_edges, 0);
+  EXPECT_EQ(r.boundary_loops_without_vertices, 0);
+  EXPECT_EQ(r.irregular_vertices, 0);
+  EXPECT_EQ(r.non_quad_faces, r.non_quad_boundary_faces);
+  EXPECT_GT(r.quads, 10);
+  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+  // Every interior quad is a unit square of the grid: side 1/5 in space.
+  int interior = 0;
+  for (const auto& f : p.quads.faces) {
+    bool boundary = false;
+    for (int v : f) boundary |= p.quads.on_boundary[v];
+    if (boundary) continue;
+    EXPECT_EQ(f.size(), 4u);
+    ++interior;
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR((p.quads.vertices[f[k]] - p.quads.vertices[f[(k + 1) % 4]]).norm(), 0.2, 1e-9);
+  }
+  EXPECT_GE(interior, 9);
+}
+
 TEST(QuadExtractionTest, TorusGivesAPureRegularGrid) {
   // 12 x 5: the map is already an integer-grid map at scale 1.
   const AngleTorus t(12.0, 5.0, 60);
@@ -111,35 +215,74 @@ TEST(QuadExtractionTest, TorusOffTheMeshVertices) {
   EXPECT_GE(r.quads, 40);
 }
 
+// The pipeline as `ipvf --quad_size / --target_quads` runs it (field, integration, rounding,
+// extraction) on a closed mesh file, with the checks every closed mesh must pass: no flip,
+// nothing left non-integer, a pure quad mesh with Euler characteristic `euler`, and the
+// irregular vertices exactly at the singularities, of valence 4 - index.
+void ExpectPureQuadMeshFromPipeline(const std::string& path, const IntegerGridOptions& grid,
+                                    int euler, FieldState* state) {
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, state, &error)) << error;
+  SolveField(SolverOptions(), StoppingTest(), state, nullptr);
+  ASSERT_TRUE(state->stopping_test_met);
+  ASSERT_TRUE(ComputeIntegerGrid(grid, state, &error)) << error;
+  ASSERT_EQ(state->integer_grid.not_integer, 0);
+  ASSERT_EQ(state->integer_grid.rounded_measures.flipped_faces, 0);
+  const QuadExtractionReport& r = state->quad_report;
+  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads, " << r.open_lines
+                                  << " open lines, " << r.unmatched_lines << " unmatched";
+  EXPECT_EQ(EulerCharacteristic(state->quads), euler);
+  EXPECT_EQ(r.boundary_vertices, 0);
+  const Singularities& s = state->integer_grid.rounded.singularities;
+  EXPECT_EQ(r.irregular_vertices, static_cast<int>(s.vertex.size()));
+  for (size_t k = 0; k < s.vertex.size(); ++k) {
+    int valence = -1;
+    for (size_t i = 0; i < state->quads.mesh_vertex.size(); ++i)
+      if (state->quads.mesh_vertex[i] == s.vertex[k]) valence = state->quads.valence[i];
+    EXPECT_EQ(valence, 4 - s.index[k]) << "singular vertex " << s.vertex[k];
+    EXPECT_TRUE(valence == 3 || valence == 5) << valence;
+  }
+}
+
 TEST(QuadExtractionTest, Genus0IrregularVerticesAreExactlyTheSingularities) {
   // bumpy.off (closed, genus 0): its integer-grid map at quad size 4 has no flip and every
   // rounded quantity integer (benchmarks/README.md).
   IPVF_REQUIRE_SHARED_MESH(path, "bumpy.off");
-  FieldInputs inputs;
-  inputs.mesh_path = path;
-  FieldState state;
-  std::string error;
-  ASSERT_TRUE(PrepareField(inputs, &state, &error)) << error;
-  SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
-  ASSERT_TRUE(state.stopping_test_met);
   IntegerGridOptions grid;
   grid.quad_size = 4.0;
-  ASSERT_TRUE(ComputeIntegerGrid(grid, &state, &error)) << error;
-  ASSERT_EQ(state.integer_grid.not_integer, 0);
-  ASSERT_EQ(state.integer_grid.rounded_measures.flipped_faces, 0);
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, 2, &state));
+}
+
+TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
+  // The two-holed slab (test::MakeTwoHoledSlabMesh): field, integration, rounding and
+  // extraction as `ipvf --target_quads` runs them. The field's singularities are the 24 cube
+  // corners (index +1/4 at the 8 outer ones, -1/4 at the 16 of the holes), and they must be
+  // the only irregular vertices of the quad mesh.
+  const TriMesh slab = test::MakeTwoHoledSlabMesh(4);
+  ASSERT_EQ(static_cast<int>(slab.n_vertices()) - static_cast<int>(slab.n_edges()) +
+                static_cast<int>(slab.n_faces()),
+            -2);
+  const std::string path = ::testing::TempDir() + "/ipvf_two_holed_slab.obj";
+  ASSERT_TRUE(OpenMesh::IO::write_mesh(slab, path, OpenMesh::IO::Options::Default, 17));
+  IntegerGridOptions grid;
+  grid.target_quads = 200;
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, -2, &state));
   const QuadExtractionReport& r = state.quad_report;
-  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads, " << r.open_lines
-                                  << " open lines";
-  EXPECT_EQ(EulerCharacteristic(state.quads), 2);
   const Singularities& s = state.integer_grid.rounded.singularities;
-  EXPECT_EQ(r.irregular_vertices, static_cast<int>(s.vertex.size()));
-  for (size_t k = 0; k < s.vertex.size(); ++k) {
-    int valence = -1;
-    for (size_t i = 0; i < state.quads.mesh_vertex.size(); ++i)
-      if (state.quads.mesh_vertex[i] == s.vertex[k]) valence = state.quads.valence[i];
-    EXPECT_EQ(valence, 4 - s.index[k]) << "singular vertex " << s.vertex[k];
-    EXPECT_TRUE(valence == 3 || valence == 5) << valence;
+  int index_sum = 0;
+  for (int i : s.index) index_sum += i;
+  EXPECT_EQ(index_sum, 4 * (2 - 2 * 2));  // Poincare-Hopf in quarter turns: 4 chi
+  EXPECT_EQ(s.vertex.size(), 24u);
+  for (int v : s.vertex) {
+    const auto& x = state.mesh.point(state.mesh.vertex_handle(v));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(x[k], std::round(x[k]), 1e-12) << "vertex " << v;
   }
+  std::printf("two-holed slab: %d quads, %d vertices, %d irregular, %zu singularities\n", r.quads,
+              r.vertices, r.irregular_vertices, s.vertex.size());
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #include "test_meshes.h"
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -48,6 +50,54 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
       const auto s = v[((i + 1) % nu) * nv + (j + 1) % nv], t = v[i * nv + (j + 1) % nv];
       mesh.add_face(p, q, s);
       mesh.add_face(p, s, t);
+    }
+  return mesh;
+}
+
+TriMesh MakeTwoHoledSlabMesh(int n) {
+  constexpr int kX = 5, kY = 3;
+  auto solid = [](int x, int y, int z) {
+    return x >= 0 && x < kX && y >= 0 && y < kY && z == 0 && !(y == 1 && (x == 1 || x == 3));
+  };
+  TriMesh mesh;
+  std::map<std::array<int, 3>, TriMesh::VertexHandle> vertex;  // at integer points / n
+  auto at = [&](const std::array<int, 3>& p) {
+    auto it = vertex.find(p);
+    if (it == vertex.end())
+      it = vertex
+               .emplace(p, mesh.add_vertex(TriMesh::Point(double(p[0]) / n, double(p[1]) / n,
+                                                          double(p[2]) / n)))
+               .first;
+    return it->second;
+  };
+  for (int x = 0; x < kX; ++x)
+    for (int y = 0; y < kY; ++y) {
+      if (!solid(x, y, 0)) continue;
+      const int cube[3] = {x, y, 0};
+      for (int a = 0; a < 3; ++a)
+        for (int side = 0; side < 2; ++side) {
+          int next[3] = {x, y, 0};
+          next[a] += side ? 1 : -1;
+          if (solid(next[0], next[1], next[2])) continue;
+          // Tangent axes b, c with (b, c, outward normal) right-handed.
+          int b = (a + 1) % 3, c = (a + 2) % 3;
+          if (!side) std::swap(b, c);
+          for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+              auto corner = [&](int di, int dj) {
+                std::array<int, 3> p{};
+                for (int k = 0; k < 3; ++k) p[k] = cube[k] * n;
+                p[a] += side * n;
+                p[b] += i + di;
+                p[c] += j + dj;
+                return at(p);
+              };
+              const auto p00 = corner(0, 0), p10 = corner(1, 0), p11 = corner(1, 1),
+                         p01 = corner(0, 1);
+              mesh.add_face(p00, p10, p11);
+              mesh.add_face(p00, p11, p01);
+            }
+        }
     }
   return mesh;
 }

@@ -20,6 +20,11 @@ namespace ipvf::test {
 TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>& height);
 // A closed torus with major radius R, minor radius r, nu x nv quads split into triangles.
 TriMesh MakeTorusMesh(double R, double r, int nu, int nv);
+// A closed genus-2 polycube: the surface of a 5 x 3 x 1 slab of unit cubes with the cubes
+// (1, 1, 0) and (3, 1, 0) removed (two square holes), every cube face split into n x n squares
+// of two triangles. Its 8 outer corners have 3 faces (index +1/4), the 16 corners of the holes
+// 5 (index -1/4).
+TriMesh MakeTwoHoledSlabMesh(int n);
 
 // Gradients of piecewise-linear functions u, v (values per vertex) as a frame field:
 // alpha_f = grad u, beta_f = grad v in each face's local frame.

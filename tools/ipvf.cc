@@ -316,10 +316,11 @@ int main(int argc, char** argv) {
         g.rounded_measures.flipped_faces);
     const ipvf::QuadExtractionReport& q = state.quad_report;
     std::printf(
-        "ipvf: quads: %d quads, %d vertices (%d irregular), %d non-quad faces, %d open and %d "
-        "unmatched iso-lines, %d non-manifold edges: %s (%.2fs)\n",
-        q.quads, q.vertices, q.irregular_vertices, q.non_quad_faces, q.open_lines,
-        q.unmatched_lines, q.non_manifold_edges,
+        "ipvf: quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
+        "non-quad faces (%d at the boundary), %d open and %d unmatched iso-lines, %d "
+        "non-manifold edges: %s (%.2fs)\n",
+        q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
+        q.non_quad_boundary_faces, q.open_lines, q.unmatched_lines, q.non_manifold_edges,
         q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
     extra_files = ", igm.obj, quads.obj" + extra_files;
   }

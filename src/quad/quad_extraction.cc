@@ -67,13 +67,30 @@ Location Locate(const Face& f, Complex z) {
 
 using Key = std::tuple<int, long long, long long, long long>;
 
+// twin of a ray that runs along the boundary (interior on its left): its reverse would lie
+// outside the mesh, so the face walk at its target turns to the last ray there.
+constexpr int kBoundaryTwin = -2;
+
 struct Ray {
   int face = -1;
   Complex start, direction;  // in the chart of `face`
   int target = -1, twin = -1;
   int end_face = -1;
   Complex end_direction;
+  // The line has run along boundary edges (on them, interior to its left) since it started.
+  bool along_boundary = false;
+  // Where the line left the mesh through a boundary edge (exit_face < 0: it did not).
+  int exit_face = -1, exit_edge = -1;
+  Complex exit_point, exit_direction;
 };
+
+Ray MakeRay(int face, Complex start, Complex direction) {
+  Ray ray;
+  ray.face = face;
+  ray.start = start;
+  ray.direction = direction;
+  return ray;
+}
 
 struct QuadVertex {
   Eigen::Vector3d position;
@@ -81,8 +98,27 @@ struct QuadVertex {
   int face = -1;
   Complex point;
   Location location;
-  std::vector<Ray> rays;  // counter-clockwise
+  // On the boundary: the rays then run counter-clockwise from the forward boundary direction
+  // (interior on the left), which is included, to the backward one, which is not.
+  bool boundary = false;
+  int boundary_from = -1;   // the mesh vertex that starts the boundary edge it lies on
+  double edge_param = 0.0;  // position along that edge (interior on the left), 0 at its start
+  std::vector<Ray> rays;    // counter-clockwise
 };
+
+// Whether the line from q in direction d runs on a boundary edge of f, forwards (the
+// interior on its left).
+bool RunsAlongBoundary(const Face& f, Complex q, Complex d) {
+  for (int k = 0; k < 3; ++k) {
+    if (f.neighbour[k] >= 0) continue;
+    const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
+    const double len = std::abs(e);
+    if (std::abs(Cross(e, q - f.uv[k])) / len <= kEps && std::abs(Cross(e, d)) / len < 1e-9 &&
+        Dot(e, d) > 0.0)
+      return true;
+  }
+  return false;
+}
 
 const Complex kDirections[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
 
@@ -208,32 +244,86 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         qv.point = z;
         qv.location = loc;
         qv.position = position(fi, z);
-        if (loc.kind == 0) qv.mesh_vertex = f.vertex[loc.local];
+        if (loc.kind == 0) {
+          qv.mesh_vertex = f.vertex[loc.local];
+          if (mesh.is_boundary(mesh.vertex_handle(qv.mesh_vertex))) {
+            qv.boundary = true;
+            qv.boundary_from = qv.mesh_vertex;
+          }
+        } else if (loc.kind == 1 && f.neighbour[loc.local] < 0) {
+          const int k = loc.local;
+          qv.boundary = true;
+          qv.boundary_from = f.vertex[k];
+          qv.edge_param = std::abs(z - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
+        }
         vertices.push_back(qv);
       }
   }
+  // Sharp boundary corners (interior angle below 135 degrees) are vertices too, with no
+  // iso-line of their own: the boundary of the quad mesh then keeps the corner instead of
+  // cutting it off.
+  const int num_grid_vertices = static_cast<int>(vertices.size());
+  std::vector<int> corner_vertex(mesh.n_vertices(), -1);
+  for (const auto& vh : mesh.vertices()) {
+    if (!mesh.is_boundary(vh)) continue;
+    double angle = 0.0;
+    int face = -1;
+    for (const auto& h : mesh.voh_range(vh)) {
+      if (!h.face().is_valid()) continue;
+      const auto& o = mesh.point(vh);
+      const auto a = mesh.point(h.to()) - o, b = mesh.point(h.next().to()) - o;
+      angle += std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
+      face = h.face().idx();
+    }
+    if (face < 0 || angle > 0.75 * M_PI) continue;
+    const Key key{0, vh.idx(), 0, 0};
+    const auto it = index.find(key);
+    if (it != index.end()) {
+      corner_vertex[vh.idx()] = it->second;
+      continue;
+    }
+    const Face& f = faces[face];
+    int j = 0;
+    while (f.vertex[j] != vh.idx()) ++j;
+    QuadVertex qv;
+    qv.face = face;
+    qv.point = f.uv[j];
+    qv.location = {true, 0, j};
+    qv.position = position(face, f.uv[j]);
+    qv.mesh_vertex = vh.idx();
+    qv.boundary = true;
+    qv.boundary_from = vh.idx();
+    corner_vertex[vh.idx()] = static_cast<int>(vertices.size());
+    index.emplace(key, static_cast<int>(vertices.size()));
+    vertices.push_back(qv);
+  }
 
-  // ---- The iso-lines leaving every quad vertex, counter-clockwise. ----
-  for (QuadVertex& qv : vertices) {
+  // ---- The iso-lines leaving every integer point, counter-clockwise. ----
+  for (int vi = 0; vi < num_grid_vertices; ++vi) {
+    QuadVertex& qv = vertices[vi];
     const Face& f = faces[qv.face];
     if (qv.location.kind == 2) {
-      for (const Complex& d : kDirections) qv.rays.push_back({qv.face, qv.point, d});
+      for (const Complex& d : kDirections) qv.rays.push_back(MakeRay(qv.face, qv.point, d));
     } else if (qv.location.kind == 1) {
       const int k = qv.location.local;
       const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
       for (const Complex& d : SectorDirections(e, -e, true))
-        qv.rays.push_back({qv.face, qv.point, d});
+        qv.rays.push_back(MakeRay(qv.face, qv.point, d));
       if (f.neighbour[k] >= 0) {
         const Face& g = faces[f.neighbour[k]];
         const int kk = f.neighbour_edge[k];
         const Complex eg = g.uv[(kk + 1) % 3] - g.uv[kk];
         const Complex z = f.to_neighbour[k].Apply(qv.point);
         for (const Complex& d : SectorDirections(eg, -eg, true))
-          qv.rays.push_back({f.neighbour[k], z, d});
+          qv.rays.push_back(MakeRay(f.neighbour[k], z, d));
       }
     } else {
       const auto vh = mesh.vertex_handle(qv.mesh_vertex);
-      const auto first = mesh.halfedge_handle(vh);
+      // At a boundary vertex, start after the outgoing boundary halfedge: the first face is
+      // then the one whose edge leaves the vertex forwards along the boundary.
+      auto first = mesh.halfedge_handle(vh);
+      for (const auto& out : mesh.voh_range(vh))
+        if (!out.face().is_valid()) first = out;
       auto h = OpenMesh::make_smart(first, &mesh);
       do {
         if (h.face().is_valid()) {
@@ -244,24 +334,27 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
           const Complex e1 = g.uv[(j + 1) % 3] - g.uv[j], e2 = g.uv[(j + 2) % 3] - g.uv[j];
           if (Cross(e1, e2) > 0.0)
             for (const Complex& d : SectorDirections(e1, e2, false))
-              qv.rays.push_back({gi, g.uv[j], d});
+              qv.rays.push_back(MakeRay(gi, g.uv[j], d));
         }
         h = h.prev().opp();  // counter-clockwise
       } while (h != first);
     }
   }
 
-  // ---- Trace every iso-line to the next integer point. ----
+  // ---- Trace every iso-line to the next integer point, or to the boundary. ----
   const int max_steps = 4 * nf + 16;
   for (QuadVertex& qv : vertices)
     for (Ray& ray : qv.rays) {
       int fi = ray.face;
       Complex q = ray.start, d = ray.direction, target = ray.start + ray.direction;
       double kappa = -HUGE_VAL;  // perturbation order of the last edge crossed at q
+      ray.along_boundary = qv.boundary && RunsAlongBoundary(faces[fi], q, d);
       for (int step = 0; step < max_steps; ++step) {
         const Face& f = faces[fi];
         const Location loc = Locate(f, target);
         if (loc.inside) {
+          if (ray.along_boundary && std::abs(target - q) > kEps && !RunsAlongBoundary(f, q, d))
+            ray.along_boundary = false;
           const auto it = index.find(key_of(fi, target, loc));
           if (it != index.end()) {
             ray.target = it->second;
@@ -291,7 +384,16 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
             best_kappa = kap;
           }
         }
-        if (exit < 0 || f.neighbour[exit] < 0) break;  // lost, or reached a boundary
+        if (exit < 0) break;  // lost
+        if (ray.along_boundary && best_s > kEps && !RunsAlongBoundary(f, q, d))
+          ray.along_boundary = false;
+        if (f.neighbour[exit] < 0) {  // leaves the mesh: a vertex on the boundary, below
+          ray.exit_face = fi;
+          ray.exit_edge = exit;
+          ray.exit_point = q + best_s * d;
+          ray.exit_direction = d;
+          break;
+        }
         const Transition& t = f.to_neighbour[exit];
         q = t.Apply(q + best_s * d);
         target = t.Apply(target);
@@ -299,8 +401,63 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         kappa = best_kappa;
         fi = f.neighbour[exit];
       }
-      if (ray.target < 0) ++report.open_lines;
+      if (ray.target < 0 && ray.exit_face < 0) ++report.open_lines;
     }
+
+  // ---- Boundary vertices where lines leave the mesh, each with the reverse line. ----
+  // A line that left along the boundary (it ran on a boundary edge and the boundary turned
+  // left) has no reverse inside the mesh: it is a boundary edge of the quad mesh.
+  {
+    std::map<Key, int> crossing;
+    const size_t n = vertices.size();
+    for (size_t v = 0; v < n; ++v)
+      for (size_t r = 0; r < vertices[v].rays.size(); ++r) {
+        const Ray ray = vertices[v].rays[r];
+        if (ray.exit_face < 0) continue;
+        const Face& f = faces[ray.exit_face];
+        const int k = ray.exit_edge;
+        const double lambda =
+            std::abs(ray.exit_point - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
+        // A line through a corner ends at the corner's vertex.
+        int at_corner = -1;
+        if (lambda < 1e-9) at_corner = corner_vertex[f.vertex[k]];
+        if (lambda > 1.0 - 1e-9) at_corner = corner_vertex[f.vertex[(k + 1) % 3]];
+        const Key key = at_corner >= 0 ? Key{0, vertices[at_corner].mesh_vertex, 0, 0}
+                                       : Key{3, f.mesh_edge[k], std::llround(lambda * 1e9), 0};
+        auto [it, inserted] =
+            crossing.emplace(key, at_corner >= 0 ? at_corner : static_cast<int>(vertices.size()));
+        if (inserted && at_corner < 0) {
+          QuadVertex c;
+          c.face = ray.exit_face;
+          c.point = ray.exit_point;
+          c.position = position(ray.exit_face, ray.exit_point);
+          c.boundary = true;
+          c.boundary_from = f.vertex[k];
+          c.edge_param = lambda;
+          vertices.push_back(c);
+          ++report.boundary_crossings;
+        }
+        Ray& out = vertices[v].rays[r];
+        out.target = it->second;
+        out.end_face = ray.exit_face;
+        out.end_direction = ray.exit_direction;
+        if (ray.along_boundary) {
+          out.twin = kBoundaryTwin;
+          continue;
+        }
+        QuadVertex& c = vertices[it->second];
+        Ray back;
+        back.face = ray.exit_face;
+        back.start = ray.exit_point;
+        back.direction = -ray.exit_direction;
+        back.target = static_cast<int>(v);
+        back.twin = static_cast<int>(r);
+        back.end_face = ray.face;
+        back.end_direction = -ray.direction;
+        out.twin = static_cast<int>(c.rays.size());
+        c.rays.push_back(back);
+      }
+  }
 
   // ---- Pair every line with its reverse. ----
   auto find_ray = [&](int vi, int fi, Complex d) {
@@ -312,7 +469,7 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
   };
   for (QuadVertex& qv : vertices)
     for (Ray& ray : qv.rays) {
-      if (ray.target < 0) continue;
+      if (ray.target < 0 || ray.twin != -1) continue;  // open, or paired at a crossing
       const Complex back = -ray.end_direction;
       int twin = find_ray(ray.target, ray.end_face, back);
       const Face& f = faces[ray.end_face];
@@ -321,9 +478,58 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       for (int k = 0; k < 3 && twin < 0; ++k)
         if (f.neighbour[k] >= 0)
           twin = find_ray(ray.target, f.neighbour[k], f.to_neighbour[k].rotation * back);
+      if (twin < 0 && ray.along_boundary && vertices[ray.target].boundary) twin = kBoundaryTwin;
       ray.twin = twin;
-      if (twin < 0) ++report.unmatched_lines;
+      if (twin == -1) ++report.unmatched_lines;
     }
+
+  // ---- The boundary of the quad mesh: consecutive boundary vertices along each loop. ----
+  // Where no line runs along the boundary from one to the next, a chain edge joins them; it
+  // is the first ray (the forward boundary direction) of its start.
+  {
+    std::vector<std::vector<std::pair<double, int>>> on_edge(mesh.n_vertices());
+    for (size_t v = 0; v < vertices.size(); ++v)
+      if (vertices[v].boundary)
+        on_edge[vertices[v].boundary_from].push_back({vertices[v].edge_param, static_cast<int>(v)});
+    std::vector<bool> seen(mesh.n_vertices(), false);
+    std::vector<int> shift(vertices.size(), 0);
+    for (const auto& start : mesh.halfedges()) {
+      if (start.face().is_valid() || seen[start.to().idx()]) continue;
+      // start is a boundary halfedge; its opposite runs from start.to() with the interior on
+      // its left. Walk the loop that way, collecting the boundary vertices in order.
+      std::vector<int> loop;
+      auto h = start;
+      do {
+        const int a = h.to().idx();
+        seen[a] = true;
+        auto& list = on_edge[a];
+        std::sort(list.begin(), list.end());
+        for (const auto& [t, v] : list) loop.push_back(v);
+        h = h.prev();
+      } while (h != start);
+      if (loop.empty()) {
+        ++report.boundary_loops_without_vertices;
+        continue;
+      }
+      for (size_t i = 0; i < loop.size(); ++i) {
+        const int p = loop[i], q = loop[(i + 1) % loop.size()];
+        bool joined = false;
+        for (const Ray& ray : vertices[p].rays)
+          joined |= ray.along_boundary && ray.target == q && ray.twin == kBoundaryTwin;
+        if (joined) continue;
+        Ray chain;
+        chain.face = vertices[p].face;
+        chain.start = vertices[p].point;
+        chain.target = q;
+        chain.twin = kBoundaryTwin;
+        vertices[p].rays.insert(vertices[p].rays.begin(), chain);
+        ++shift[p];
+      }
+    }
+    for (QuadVertex& qv : vertices)
+      for (Ray& ray : qv.rays)
+        if (ray.twin >= 0) ray.twin += shift[ray.target];
+  }
 
   // ---- Faces: from a line a -> b, turn to the line before the reverse one at b. ----
   std::vector<std::vector<bool>> used(vertices.size());
@@ -334,16 +540,19 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       if (used[v0][r0]) continue;
       std::vector<int> cycle;
       int v = static_cast<int>(v0), r = static_cast<int>(r0);
-      bool closed = false;
-      for (int guard = 0; guard < 64; ++guard) {
+      bool closed = false, on_boundary = false;
+      for (int guard = 0; guard < 256; ++guard) {
         if (used[v][r]) break;
         used[v][r] = true;
         cycle.push_back(v);
         const Ray& ray = vertices[v].rays[r];
-        if (ray.target < 0 || ray.twin < 0) break;
+        if (ray.target < 0 || ray.twin == -1) break;
+        on_boundary |= ray.twin == kBoundaryTwin;
         const int next_v = ray.target;
         const int k = static_cast<int>(vertices[next_v].rays.size());
-        const int next_r = (ray.twin + k - 1) % k;
+        // A boundary edge's reverse would be the backward boundary direction at its target,
+        // after the last ray there.
+        const int next_r = ray.twin == kBoundaryTwin ? k - 1 : (ray.twin + k - 1) % k;
         ++edge_use[std::minmax(v, next_v)];
         v = next_v;
         r = next_r;
@@ -357,15 +566,26 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         ++report.quads;
       } else {
         ++report.non_quad_faces;
-        if (closed) quads->faces.push_back(cycle);
+        report.non_quad_boundary_faces += on_boundary;
+        // A cycle that visits a vertex twice (around a dangling or lost line) is no polygon
+        // an OBJ reader takes: counted, not written.
+        std::vector<int> sorted = cycle;
+        std::sort(sorted.begin(), sorted.end());
+        const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+        report.degenerate_faces += closed && repeats;
+        if (closed && !repeats) quads->faces.push_back(cycle);
       }
     }
   for (const auto& [edge, count] : edge_use) report.non_manifold_edges += count > 2;
   for (const QuadVertex& qv : vertices) {
     quads->vertices.push_back(qv.position);
-    quads->valence.push_back(static_cast<int>(qv.rays.size()));
+    // At a boundary vertex the incoming boundary edge is not one of its rays.
+    const int valence = static_cast<int>(qv.rays.size()) + (qv.boundary ? 1 : 0);
+    quads->valence.push_back(valence);
     quads->mesh_vertex.push_back(qv.mesh_vertex);
-    report.irregular_vertices += qv.rays.size() != 4;
+    quads->on_boundary.push_back(qv.boundary);
+    report.boundary_vertices += qv.boundary;
+    report.irregular_vertices += !qv.boundary && valence != 4;
   }
   report.vertices = static_cast<int>(vertices.size());
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

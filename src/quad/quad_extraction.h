@@ -6,10 +6,17 @@
 // iso-lines through mesh vertices or along edges) are resolved by one symbolic perturbation:
 // every traced line is moved infinitesimally to its left.
 //
-// Everything that goes wrong is counted, not hidden: lines that leave the mesh (boundaries),
-// lines whose reverse is not found, faces that are not quads, edges used by more than two
-// faces. The result is a pure quad mesh only when all of those are 0, which needs an
-// integer-grid map without flips and with every rounded quantity integer.
+// Boundaries: a line that leaves the mesh ends at a boundary vertex placed where it crosses
+// the boundary, and consecutive boundary vertices along every boundary loop are joined by a
+// boundary edge (a traced line when the boundary runs on an iso-line, as in an exact planar
+// grid). Faces along a boundary that the iso-lines do not cut into quads are polygons; they
+// are counted as non-quad faces (and separately as boundary faces), never hidden.
+//
+// Everything that goes wrong is counted, not hidden: lines lost inside the mesh, lines whose
+// reverse is not found, faces that are not quads, edges used by more than two faces. The
+// result is a pure quad mesh only when all of those are 0, which needs an integer-grid map
+// without flips and with every rounded quantity integer (and, with boundaries, a boundary
+// that follows the iso-lines).
 #ifndef IPVF_QUAD_QUAD_EXTRACTION_H_
 #define IPVF_QUAD_QUAD_EXTRACTION_H_
 
@@ -24,22 +31,30 @@ namespace ipvf {
 
 struct QuadMesh {
   std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::vector<int>> faces;  // counter-clockwise; quads when extraction succeeds
-  std::vector<int> valence;             // traced iso-lines per vertex
-  std::vector<int> mesh_vertex;         // the input vertex a quad vertex sits on, or -1
+  // Counter-clockwise; quads when extraction succeeds. Only closed cycles without a repeated
+  // vertex are kept: every face is a simple polygon.
+  std::vector<std::vector<int>> faces;
+  std::vector<int> valence;       // quad edges per vertex
+  std::vector<int> mesh_vertex;   // the input vertex a quad vertex sits on, or -1
+  std::vector<bool> on_boundary;  // on the input mesh's boundary
 };
 
 struct QuadExtractionReport {
   int vertices = 0, quads = 0;
-  int non_quad_faces = 0;      // faces with other than 4 corners
-  int open_lines = 0;          // iso-lines that reached a boundary (or gave up)
-  int unmatched_lines = 0;     // traced lines whose reverse line was not found
-  int non_manifold_edges = 0;  // quad edges used by more than two faces, or twice one way
-  int irregular_vertices = 0;  // valence != 4
+  int non_quad_faces = 0;           // faces with other than 4 corners (boundary ones included)
+  int non_quad_boundary_faces = 0;  // of those, the ones with a boundary edge
+  int degenerate_faces = 0;         // of those, closed cycles that repeat a vertex (not written)
+  int open_lines = 0;               // iso-lines lost inside the mesh (gave up tracing)
+  int unmatched_lines = 0;          // traced lines whose reverse line was not found
+  int non_manifold_edges = 0;       // quad edges used by more than two faces
+  int irregular_vertices = 0;       // interior vertices of valence != 4
+  int boundary_vertices = 0;        // on the mesh boundary (regular: valence 3; corners 2)
+  int boundary_crossings = 0;       // of those, where an iso-line leaves the mesh
+  int boundary_loops_without_vertices = 0;  // boundary loops no iso-line reaches
   double seconds = 0.0;
   bool IsPureQuadMesh() const {
     return non_quad_faces == 0 && open_lines == 0 && unmatched_lines == 0 &&
-           non_manifold_edges == 0;
+           non_manifold_edges == 0 && boundary_loops_without_vertices == 0;
   }
 };
 
