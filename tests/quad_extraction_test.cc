@@ -256,6 +256,43 @@ TEST(QuadExtractionTest, Genus0IrregularVerticesAreExactlyTheSingularities) {
   ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, 2, &state));
 }
 
+// The singularities of a polycube slab's field: at the cube corners (integer coordinates),
+// `convex` of index +1 and `concave` of index -1 (quarter turns).
+void ExpectSingularitiesAtCubeCorners(const FieldState& state, int convex, int concave) {
+  const Singularities& s = state.integer_grid.rounded.singularities;
+  int plus = 0, minus = 0;
+  for (size_t k = 0; k < s.vertex.size(); ++k) {
+    const auto& x = state.mesh.point(state.mesh.vertex_handle(s.vertex[k]));
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(x[c], std::round(x[c]), 1e-12) << s.vertex[k];
+    plus += s.index[k] == 1;
+    minus += s.index[k] == -1;
+  }
+  EXPECT_EQ(plus, convex);
+  EXPECT_EQ(minus, concave);
+  EXPECT_EQ(static_cast<int>(s.vertex.size()), convex + concave);
+}
+
+// Writes a test mesh where PrepareField reads it.
+std::string WriteTestMesh(const TriMesh& mesh, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".obj";
+  EXPECT_TRUE(OpenMesh::IO::write_mesh(mesh, path, OpenMesh::IO::Options::Default, 17));
+  return path;
+}
+
+TEST(QuadExtractionTest, Genus0PolycubeThroughThePipeline) {
+  // The L of three cubes (test::MakeLSlabMesh), from the repository alone: valence 3 at the
+  // 10 convex corners, 5 at the 2 concave ones.
+  const TriMesh l = test::MakeLSlabMesh(4);
+  IntegerGridOptions grid;
+  grid.target_quads = 100;
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(
+      ExpectPureQuadMeshFromPipeline(WriteTestMesh(l, "ipvf_l_slab"), grid, 2, &state));
+  ExpectSingularitiesAtCubeCorners(state, 10, 2);
+  std::printf("L slab: %d quads, %d vertices, %d irregular\n", state.quad_report.quads,
+              state.quad_report.vertices, state.quad_report.irregular_vertices);
+}
+
 TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
   // The two-holed slab (test::MakeTwoHoledSlabMesh): field, integration, rounding and
   // extraction as `ipvf --target_quads` runs them. The field's singularities are the 24 cube
@@ -265,22 +302,14 @@ TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
   ASSERT_EQ(static_cast<int>(slab.n_vertices()) - static_cast<int>(slab.n_edges()) +
                 static_cast<int>(slab.n_faces()),
             -2);
-  const std::string path = ::testing::TempDir() + "/ipvf_two_holed_slab.obj";
-  ASSERT_TRUE(OpenMesh::IO::write_mesh(slab, path, OpenMesh::IO::Options::Default, 17));
   IntegerGridOptions grid;
   grid.target_quads = 200;
   FieldState state;
-  ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, -2, &state));
+  ASSERT_NO_FATAL_FAILURE(
+      ExpectPureQuadMeshFromPipeline(WriteTestMesh(slab, "ipvf_two_holed_slab"), grid, -2, &state));
+  ExpectSingularitiesAtCubeCorners(state, 8, 16);
   const QuadExtractionReport& r = state.quad_report;
   const Singularities& s = state.integer_grid.rounded.singularities;
-  int index_sum = 0;
-  for (int i : s.index) index_sum += i;
-  EXPECT_EQ(index_sum, 4 * (2 - 2 * 2));  // Poincare-Hopf in quarter turns: 4 chi
-  EXPECT_EQ(s.vertex.size(), 24u);
-  for (int v : s.vertex) {
-    const auto& x = state.mesh.point(state.mesh.vertex_handle(v));
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(x[k], std::round(x[k]), 1e-12) << "vertex " << v;
-  }
   std::printf("two-holed slab: %d quads, %d vertices, %d irregular, %zu singularities\n", r.quads,
               r.vertices, r.irregular_vertices, s.vertex.size());
 }

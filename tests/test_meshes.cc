@@ -54,10 +54,9 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
   return mesh;
 }
 
-TriMesh MakeTwoHoledSlabMesh(int n) {
-  constexpr int kX = 5, kY = 3;
-  auto solid = [](int x, int y, int z) {
-    return x >= 0 && x < kX && y >= 0 && y < kY && z == 0 && !(y == 1 && (x == 1 || x == 3));
+TriMesh MakePolycubeSlabMesh(int kX, int kY, const std::function<bool(int, int)>& in, int n) {
+  auto solid = [&](int x, int y, int z) {
+    return x >= 0 && x < kX && y >= 0 && y < kY && z == 0 && in(x, y);
   };
   TriMesh mesh;
   std::map<std::array<int, 3>, TriMesh::VertexHandle> vertex;  // at integer points / n
@@ -100,6 +99,16 @@ TriMesh MakeTwoHoledSlabMesh(int n) {
         }
     }
   return mesh;
+}
+
+TriMesh MakeTwoHoledSlabMesh(int n) {
+  return MakePolycubeSlabMesh(
+      5, 3, [](int x, int y) { return !(y == 1 && (x == 1 || x == 3)); }, n);
+}
+
+TriMesh MakeLSlabMesh(int n) {
+  return MakePolycubeSlabMesh(
+      2, 2, [](int x, int y) { return !(x == 1 && y == 1); }, n);
 }
 
 FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,

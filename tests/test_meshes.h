@@ -20,11 +20,15 @@ namespace ipvf::test {
 TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>& height);
 // A closed torus with major radius R, minor radius r, nu x nv quads split into triangles.
 TriMesh MakeTorusMesh(double R, double r, int nu, int nv);
-// A closed genus-2 polycube: the surface of a 5 x 3 x 1 slab of unit cubes with the cubes
-// (1, 1, 0) and (3, 1, 0) removed (two square holes), every cube face split into n x n squares
-// of two triangles. Its 8 outer corners have 3 faces (index +1/4), the 16 corners of the holes
-// 5 (index -1/4).
+// The surface of a union of unit cubes (one layer, z in [0, 1]; solid(x, y) says which of the
+// cubes [x, x + 1] x [y, y + 1] are there), every cube face split into n x n squares of two
+// triangles. Convex corners have 3 faces (index +1/4), concave ones 5 (index -1/4).
+TriMesh MakePolycubeSlabMesh(int nx, int ny, const std::function<bool(int, int)>& solid, int n);
+// Genus 2: a 5 x 3 slab with the cubes (1, 1) and (3, 1) removed (two square holes); 8 convex
+// corners, 16 concave.
 TriMesh MakeTwoHoledSlabMesh(int n);
+// Genus 0: an L of three cubes (a 2 x 2 slab without (1, 1)); 10 convex corners, 2 concave.
+TriMesh MakeLSlabMesh(int n);
 
 // Gradients of piecewise-linear functions u, v (values per vertex) as a frame field:
 // alpha_f = grad u, beta_f = grad v in each face's local frame.
