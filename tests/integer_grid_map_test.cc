@@ -119,5 +119,27 @@ TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
   EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
 }
 
+TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
+  // horsers.off at quad size 1: rounding every quantity to its nearest integer gave 4 flipped
+  // faces (measured before the flip check); the flip check rounds some to another of their
+  // four integer neighbours and ends without a flip.
+  IPVF_REQUIRE_SHARED_MESH(path, "horsers.off");
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  FieldState state;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, &state, &error)) << error;
+  SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
+  ASSERT_TRUE(state.stopping_test_met);
+  IntegerGridOptions grid;
+  grid.quad_size = 1.0;
+  const IntegerGridMap igm = ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+  ASSERT_TRUE(igm.ok) << igm.error;
+  EXPECT_EQ(igm.seamless_measures.flipped_faces, 0);
+  EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
+  EXPECT_GT(igm.alternative_roundings, 0);
+  EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
+}
+
 }  // namespace
 }  // namespace ipvf

@@ -122,14 +122,28 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   // force the vertex to a half-integer point; the translations left afterwards are those of
   // arcs between boundaries or around handles, which nothing else constrains.
   // One greedy pass; candidates marked in `first` are fixed before all others of their phase.
-  // Returns false on a solver error (out.error set); *failed gets the candidates left
-  // non-integer.
+  // *failed gets the candidates left non-integer (no integer value of theirs has a solution
+  // once the earlier ones are fixed), *alternatives the count rounded to a farther point.
+  //
+  // Flips (the "keeping flips at zero where possible"): when a batch adds flipped
+  // faces, its members are fixed one at a time instead, each to the nearest of the four
+  // integer points around its value that adds no flip (nearest first; if all four add flips,
+  // the one with the fewest). A batch that contradicts earlier fixes (no solution) goes the
+  // same way, and a member with no feasible value is left non-integer.
+  auto flips = [&](const IntegrationResult& r) {
+    return MeasureParameterization(mesh, geometry, r.param).flipped_faces;
+  };
   auto greedy = [&](const std::vector<bool>& first, IntegrationResult* result,
-                    std::vector<bool>* failed) {
+                    std::vector<bool>* failed, int* alternatives) {
     IntegrationOptions io = base;
     IntegrationResult current = out.seamless;
+    int current_flips = flips(current);
     failed->assign(candidates.size(), false);
+    *alternatives = 0;
     std::vector<bool> done(candidates.size(), false);
+    auto fix = [](IntegrationOptions* o, const Candidate& c, Complex value) {
+      (c.translation ? o->fixed_translations : o->fixed_vertices).emplace_back(c.index, value);
+    };
     for (int phase = 0; phase < 2; ++phase) {
       const bool translations = phase == 1;
       size_t remaining = 0;
@@ -148,62 +162,89 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
         // Values already integer (implied by earlier fixes, e.g. the other copies of a
         // singular vertex) are fixed with the batch at no cost.
         while (batch < order.size() && std::abs(order[batch].first) < 1e-9) ++batch;
-        const IntegrationOptions before = io;
+        IntegrationOptions trial = io;
         for (size_t b = 0; b < batch; ++b) {
           const Candidate& c = candidates[order[b].second];
-          const Complex value = RoundGaussian(Value(current.param, c));
-          (c.translation ? io.fixed_translations : io.fixed_vertices).emplace_back(c.index, value);
+          fix(&trial, c, RoundGaussian(Value(current.param, c)));
           done[order[b].second] = true;
         }
         remaining -= batch;
-        IntegrationResult next = IntegrateField(mesh, geometry, field, io);
+        IntegrationResult next = IntegrateField(mesh, geometry, field, trial);
         ++out.solves;
-        if (!next.ok && batch > 1) {
-          // A contradiction inside the batch: fix its members one at a time instead, and leave
-          // out any whose integer value the earlier ones make impossible.
-          io = before;
-          for (size_t b = 0; b < batch; ++b) {
-            const Candidate& c = candidates[order[b].second];
-            IntegrationOptions trial = io;
-            (c.translation ? trial.fixed_translations : trial.fixed_vertices)
-                .emplace_back(c.index, RoundGaussian(Value(current.param, c)));
-            next = IntegrateField(mesh, geometry, field, trial);
-            ++out.solves;
-            if (next.ok)
-              io = trial, current = next;
-            else
-              (*failed)[order[b].second] = true;
+        const int next_flips = next.ok ? flips(next) : 0;
+        if (next.ok && next_flips <= current_flips) {
+          io = std::move(trial);
+          current = std::move(next);
+          current_flips = next_flips;
+          continue;
+        }
+        // One at a time, each to its best integer point.
+        for (size_t b = 0; b < batch; ++b) {
+          const Candidate& c = candidates[order[b].second];
+          const Complex z = Value(current.param, c);
+          std::vector<Complex> values;
+          if (Fraction(z) < 1e-9) {
+            values.push_back(RoundGaussian(z));
+          } else {
+            const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
+            for (int du = 0; du < 2; ++du)
+              for (int dv = 0; dv < 2; ++dv) values.emplace_back(u0 + du, v0 + dv);
+            std::sort(values.begin(), values.end(),
+                      [&](Complex x, Complex y) { return std::abs(x - z) < std::abs(y - z); });
           }
-          next = IntegrateField(mesh, geometry, field, io);
-          ++out.solves;
-        } else if (!next.ok) {
-          io = before;
-          (*failed)[order[0].second] = true;
-          next = IntegrateField(mesh, geometry, field, io);
-          ++out.solves;
+          bool found = false;
+          int best_flips = 0;
+          size_t best_value = 0;
+          IntegrationOptions best_io;
+          IntegrationResult best;
+          for (size_t i = 0; i < values.size(); ++i) {
+            IntegrationOptions o = io;
+            fix(&o, c, values[i]);
+            IntegrationResult r = IntegrateField(mesh, geometry, field, o);
+            ++out.solves;
+            if (!r.ok) continue;
+            const int f = flips(r);
+            if (!found || f < best_flips) {
+              found = true;
+              best_flips = f;
+              best_value = i;
+              best_io = std::move(o);
+              best = std::move(r);
+            }
+            if (best_flips <= current_flips) break;
+          }
+          if (!found) {
+            (*failed)[order[b].second] = true;
+            continue;
+          }
+          *alternatives += best_value > 0;
+          io = std::move(best_io);
+          current = std::move(best);
+          current_flips = best_flips;
         }
-        if (!next.ok) {
-          out.error = next.error;
-          return false;
-        }
-        current = std::move(next);
       }
     }
     *result = std::move(current);
-    return true;
   };
 
   // Up to four passes: a candidate left non-integer goes first in the next pass (its value
-  // is then free when it is fixed); the pass with the fewest non-integer quantities is kept.
+  // is then free when it is fixed); the pass with the fewest non-integer quantities, then the
+  // fewest flips, is kept.
   std::vector<bool> first(candidates.size(), false), failed;
   IntegrationResult current;
   out.not_integer = -1;
+  int best_flips = 0;
   for (int pass = 0; pass < 4; ++pass) {
     IntegrationResult result;
-    if (!greedy(first, &result, &failed)) return out;
+    int alternatives = 0;
+    greedy(first, &result, &failed, &alternatives);
     const int left = static_cast<int>(std::count(failed.begin(), failed.end(), true));
-    if (out.not_integer < 0 || left < out.not_integer) {
+    const int result_flips = flips(result);
+    if (out.not_integer < 0 || left < out.not_integer ||
+        (left == out.not_integer && result_flips < best_flips)) {
       out.not_integer = left;
+      best_flips = result_flips;
+      out.alternative_roundings = alternatives;
       current = std::move(result);
     }
     if (left == 0) break;

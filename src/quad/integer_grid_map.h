@@ -7,7 +7,10 @@
 // update in between); we fix the batch of the `batch_fraction` of the remaining variables that
 // are nearest to an integer, and re-solve the whole Poisson system (seamless_integration)
 // exactly after every batch, so the number of CHOLMOD solves grows like log(#variables).
-// The authors of the paper used MIQ's rounding on their fields and did not ship it.
+// A batch that adds flipped faces is redone one variable at a time, each rounded to the
+// nearest of its four integer neighbours that adds no flip (Bommes et al. round to the
+// nearest only and leave flips to the extraction). The authors of the paper used MIQ's
+// rounding on their fields and did not ship it.
 #ifndef IPVF_QUAD_INTEGER_GRID_MAP_H_
 #define IPVF_QUAD_INTEGER_GRID_MAP_H_
 
@@ -41,6 +44,9 @@ struct IntegerGridMap {
   int integer_vertices = 0;      // cut-mesh copies of singular vertices made integer
   int solves = 0;
   int passes = 0;  // extra greedy passes run because quantities were left non-integer
+  // Quantities rounded to another of the four integer points around them than the nearest,
+  // because the nearest added flipped faces.
+  int alternative_roundings = 0;
   // Quantities left non-integer because earlier fixes made an integer value impossible:
   // a singular vertex at the end of a seam arc with rotation i^k satisfies
   // psi = i^k psi + t, so psi is in Z[i] only if t is in (1 - i^k) Z[i] (the Gaussian
