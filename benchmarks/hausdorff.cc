@@ -1,17 +1,21 @@
 // Hausdorff distance between two meshes (quad issue acceptance: quads.obj against the input),
 // sampled at every vertex, edge midpoint and face centroid of each mesh, each sample's distance
-// to the closest triangle of the other (brute force; polygons are fan-triangulated by ipvf's
-// reader). Prints one markdown row: max A->B, max B->A, Hausdorff, and Hausdorff / bounding-box
-// diagonal of A.
+// to the closest triangle of the other (brute force; polygons are fan-triangulated). Prints one
+// markdown row: max A->B, max B->A, Hausdorff, and Hausdorff / bounding-box diagonal of A.
 //   hausdorff --a=input.obj --b=out/quads.obj
+// --a goes through ipvf's mesh reader (a valid input mesh); --b, when it is an OBJ, is read as
+// the polygons it holds, without the manifold checks: the distance is a geometric measure, and
+// a quad mesh with defects (duplicate faces, non-manifold vertices) still has one.
 #include <gflags/gflags.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_validation.h"
 #include "mesh/tri_mesh.h"
 
 DEFINE_string(a, "", "First mesh (the input).");
@@ -59,6 +63,31 @@ std::vector<Tri> Triangles(const ipvf::TriMesh& mesh) {
   return out;
 }
 
+// The polygons of an OBJ, fan-triangulated; false (with a message) on a syntax error, an index
+// out of range or a face with fewer than 3 corners.
+bool PolygonTriangles(const std::string& path, std::vector<Tri>* out, std::string* error) {
+  ipvf::PolygonSoup soup;
+  if (!ipvf::ReadObj(path, &soup, error)) return false;
+  const int n = static_cast<int>(soup.points.size());
+  for (size_t f = 0; f < soup.polygons.size(); ++f) {
+    const std::vector<int>& poly = soup.polygons[f];
+    bool ok = poly.size() >= 3;
+    for (int v : poly) ok &= v >= 0 && v < n;
+    if (!ok) {
+      *error = path + ": line " + std::to_string(soup.polygon_line[f]) + ": bad face";
+      return false;
+    }
+    auto at = [&](int v) { return Vec(soup.points[v][0], soup.points[v][1], soup.points[v][2]); };
+    for (size_t k = 1; k + 1 < poly.size(); ++k)
+      out->push_back({at(poly[0]), at(poly[k]), at(poly[k + 1])});
+  }
+  if (out->empty()) {
+    *error = path + ": no faces";
+    return false;
+  }
+  return true;
+}
+
 std::vector<Vec> Samples(const std::vector<Tri>& tris) {
   std::vector<Vec> s;
   for (const Tri& t : tris) {
@@ -86,12 +115,16 @@ int main(int argc, char** argv) {
   ipvf::TriMesh a, b;
   std::string error;
   std::vector<std::string> warnings;
+  std::vector<Tri> tb;
+  const bool b_is_obj = FLAGS_b.size() > 4 && FLAGS_b.compare(FLAGS_b.size() - 4, 4, ".obj") == 0;
   if (!ipvf::ReadTriMesh(FLAGS_a, &a, &error, &warnings) ||
-      !ipvf::ReadTriMesh(FLAGS_b, &b, &error, &warnings)) {
+      !(b_is_obj ? PolygonTriangles(FLAGS_b, &tb, &error)
+                 : ipvf::ReadTriMesh(FLAGS_b, &b, &error, &warnings))) {
     std::fprintf(stderr, "hausdorff: %s\n", error.c_str());
     return 1;
   }
-  const std::vector<Tri> ta = Triangles(a), tb = Triangles(b);
+  const std::vector<Tri> ta = Triangles(a);
+  if (!b_is_obj) tb = Triangles(b);
   Vec lo = ta[0][0], hi = lo;
   for (const Tri& t : ta)
     for (const Vec& p : t) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);

@@ -11,8 +11,8 @@ cd "$(dirname "$0")/.."
 sizes=$1
 shift
 out=$(mktemp -d)
-echo "| mesh | faces | quad size (edges) | quads per unit length | translations | singular copies | not integer | solves | corner change mean | corner change max | flips before | flips after | Poisson mean after | rounding s |"
-echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| mesh | faces | quad size (edges) | quads per unit length | translations | singular copies | not integer | not nearest | solves | corner change mean | corner change max | flips before | flips after | Poisson mean after | rounding s |"
+echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for mesh in "$@"; do
   name=$(basename "${mesh%.*}")
   ./build/ipvf --mesh="$mesh" --output_dir="$out/$name.field" --quiet >/dev/null 2>&1 || true
@@ -24,10 +24,10 @@ import json, sys
 r = json.load(open(sys.argv[1]))
 g = r.get("integer_grid")
 if g is None:
-    print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | failed | | | | | | | | | | |")
+    print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | failed | | | | | | | | | | | |")
     sys.exit(0)
 print(f"| {sys.argv[2]} | {r['mesh']['faces']} | {sys.argv[3]} | {g['quads_per_length']:.3g} | "
-      f"{g['integer_translations']} | {g['integer_vertices']} | {g['not_integer']} | {g['solves']} | "
+      f"{g['integer_translations']} | {g['integer_vertices']} | {g['not_integer']} | {g.get('alternative_roundings', 0)} | {g['solves']} | "
       f"{g['corner_change_mean']:.3f} | {g['corner_change_max']:.3f} | {g['flipped_faces_before']} | "
       f"{g['flipped_faces_after']} | {g['poisson_mean_after']:.2e} | {g['seconds']:.2f} |")
 PY
