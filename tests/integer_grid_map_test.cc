@@ -139,6 +139,14 @@ TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
   EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
   EXPECT_GT(igm.alternative_roundings, 0);
   EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
+  // Without the check, every quantity goes to its nearest integer, and flips remain.
+  grid.avoid_flips = false;
+  const IntegerGridMap nearest =
+      ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+  ASSERT_TRUE(nearest.ok) << nearest.error;
+  EXPECT_FALSE(nearest.avoid_flips);
+  EXPECT_EQ(nearest.alternative_roundings, 0);
+  EXPECT_GT(nearest.rounded_measures.flipped_faces, 0);
 }
 
 }  // namespace

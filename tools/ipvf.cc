@@ -309,10 +309,14 @@ int main(int argc, char** argv) {
     const ipvf::IntegerGridMap& g = state.integer_grid;
     std::printf(
         "ipvf: integer-grid map: %.3g quads per unit length, %d translations and %d singular "
-        "copies rounded in %d solves (%.2fs, %d left non-integer); corner change mean %.3f max "
+        "copies rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
         "%.3f quads; flipped faces %d -> %d\n",
         g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
-        g.not_integer, g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
+        g.not_integer,
+        g.roundings > 1 ? (g.avoid_flips ? ", rounded twice, the flip-checked one kept"
+                                         : ", rounded twice, the nearest one kept")
+                        : "",
+        g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
         g.rounded_measures.flipped_faces);
     const ipvf::QuadExtractionReport& q = state.quad_report;
     std::printf(

@@ -92,7 +92,9 @@ FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
 
 // The integer-grid map of the returned field (the last stage's, or the initial field's) into
 // state->integer_grid, and the quad mesh extracted from it into state->quads; false with a
-// message when the map fails.
+// message when the map fails. With options.avoid_flips, a quad mesh with defects away from
+// the boundary makes it round a second time to the nearest integers and keep the quad mesh
+// with fewer defects (IntegerGridMap::roundings, avoid_flips say which).
 bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error);
 
 // Runs the staged solver from state->initial_field, integrating after every stage for the

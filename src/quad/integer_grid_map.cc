@@ -131,7 +131,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   // the one with the fewest). A batch that contradicts earlier fixes (no solution) goes the
   // same way, and a member with no feasible value is left non-integer.
   auto flips = [&](const IntegrationResult& r) {
-    return MeasureParameterization(mesh, geometry, r.param).flipped_faces;
+    return options.avoid_flips ? MeasureParameterization(mesh, geometry, r.param).flipped_faces : 0;
   };
   auto greedy = [&](const std::vector<bool>& first, IntegrationResult* result,
                     std::vector<bool>* failed, int* alternatives) {
@@ -183,7 +183,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
           const Candidate& c = candidates[order[b].second];
           const Complex z = Value(current.param, c);
           std::vector<Complex> values;
-          if (Fraction(z) < 1e-9) {
+          if (Fraction(z) < 1e-9 || !options.avoid_flips) {
             values.push_back(RoundGaussian(z));
           } else {
             const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
@@ -239,7 +239,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     int alternatives = 0;
     greedy(first, &result, &failed, &alternatives);
     const int left = static_cast<int>(std::count(failed.begin(), failed.end(), true));
-    const int result_flips = flips(result);
+    const int result_flips = MeasureParameterization(mesh, geometry, result.param).flipped_faces;
     if (out.not_integer < 0 || left < out.not_integer ||
         (left == out.not_integer && result_flips < best_flips)) {
       out.not_integer = left;
@@ -280,6 +280,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
       ++corners;
     }
   out.corner_change_mean = corners ? sum / corners : 0.0;
+  out.avoid_flips = options.avoid_flips;
   out.ok = true;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -30,6 +30,9 @@ struct IntegerGridOptions {
   double quad_size = 4.0;
   long target_quads = 0;
   double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
+  // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its
+  // four integer neighbours that adds no flip; false: always the nearest (Bommes et al.).
+  bool avoid_flips = true;
 };
 
 struct IntegerGridMap {
@@ -43,6 +46,10 @@ struct IntegerGridMap {
   int integer_translations = 0;  // seam arcs (one translation each) made integer
   int integer_vertices = 0;      // cut-mesh copies of singular vertices made integer
   int solves = 0;
+  bool avoid_flips = true;  // the options' value this map was rounded with
+  // Roundings run for it (the pipeline's ComputeIntegerGrid tries the nearest rounding when
+  // the flip check leaves defects; `solves` and `seconds` then count both).
+  int roundings = 1;
   int passes = 0;  // extra greedy passes run because quantities were left non-integer
   // Quantities rounded to another of the four integer points around them than the nearest,
   // because the nearest added flipped faces.
