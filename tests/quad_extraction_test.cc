@@ -4,11 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 
+#include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
 #include "quad/integer_grid_map.h"
 #include "test_meshes.h"
@@ -244,6 +247,36 @@ void ExpectPureQuadMeshFromPipeline(const std::string& path, const IntegerGridOp
     EXPECT_EQ(valence, 4 - s.index[k]) << "singular vertex " << s.vertex[k];
     EXPECT_TRUE(valence == 3 || valence == 5) << valence;
   }
+}
+
+TEST(QuadExtractionTest, DefectsAreCountedAndOnlySimplePolygonsWritten) {
+  // The torus map before rounding (10.6 x 4.7 around: not an integer-grid map): the lines do
+  // not close up (33 quads, 58 walks that are no quad, none of them written), which must show
+  // in the counts, and quads.obj must still hold only simple polygons (3 or more distinct
+  // corners) that an OBJ reader takes.
+  const AngleTorus t(10.6, 4.7, 50);
+  ASSERT_TRUE(t.igm.ok) << t.igm.error;
+  QuadMesh quads;
+  const QuadExtractionReport r = ExtractQuads(t.mesh, t.igm.seamless.param, &quads);
+  EXPECT_FALSE(r.IsPureQuadMesh());
+  EXPECT_GT(r.non_quad_faces + r.unmatched_lines + r.open_lines, 0);
+  EXPECT_LE(r.degenerate_faces, r.non_quad_faces);
+  EXPECT_LE(static_cast<int>(quads.faces.size()), r.quads + r.non_quad_faces - r.degenerate_faces);
+  for (const auto& f : quads.faces) {
+    ASSERT_GE(f.size(), 3u);
+    std::vector<int> sorted = f;
+    std::sort(sorted.begin(), sorted.end());
+    EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end());
+  }
+  const std::string path = ::testing::TempDir() + "/ipvf_defective_quads.obj";
+  {
+    std::ofstream out(path);
+    out << FormatQuadObj(quads);
+  }
+  PolygonSoup soup;
+  std::string error;
+  ASSERT_TRUE(ReadObj(path, &soup, &error)) << error;
+  EXPECT_EQ(soup.polygons.size(), quads.faces.size());
 }
 
 TEST(QuadExtractionTest, Genus0IrregularVerticesAreExactlyTheSingularities) {

@@ -567,13 +567,15 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       } else {
         ++report.non_quad_faces;
         report.non_quad_boundary_faces += on_boundary;
-        // A cycle that visits a vertex twice (around a dangling or lost line) is no polygon
-        // an OBJ reader takes: counted, not written.
+        // A cycle that visits a vertex twice (around a dangling or lost line) or has fewer
+        // than 3 corners (two lines between the same two vertices) is no polygon an OBJ
+        // reader takes: counted, not written.
         std::vector<int> sorted = cycle;
         std::sort(sorted.begin(), sorted.end());
-        const bool repeats = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-        report.degenerate_faces += closed && repeats;
-        if (closed && !repeats) quads->faces.push_back(cycle);
+        const bool degenerate =
+            cycle.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+        report.degenerate_faces += closed && degenerate;
+        if (closed && !degenerate) quads->faces.push_back(cycle);
       }
     }
   for (const auto& [edge, count] : edge_use) report.non_manifold_edges += count > 2;

@@ -31,8 +31,8 @@ namespace ipvf {
 
 struct QuadMesh {
   std::vector<Eigen::Vector3d> vertices;
-  // Counter-clockwise; quads when extraction succeeds. Only closed cycles without a repeated
-  // vertex are kept: every face is a simple polygon.
+  // Counter-clockwise; quads when extraction succeeds. Only closed cycles of 3 or more
+  // distinct vertices are kept: every face is a simple polygon.
   std::vector<std::vector<int>> faces;
   std::vector<int> valence;       // quad edges per vertex
   std::vector<int> mesh_vertex;   // the input vertex a quad vertex sits on, or -1
@@ -43,13 +43,14 @@ struct QuadExtractionReport {
   int vertices = 0, quads = 0;
   int non_quad_faces = 0;           // faces with other than 4 corners (boundary ones included)
   int non_quad_boundary_faces = 0;  // of those, the ones with a boundary edge
-  int degenerate_faces = 0;         // of those, closed cycles that repeat a vertex (not written)
-  int open_lines = 0;               // iso-lines lost inside the mesh (gave up tracing)
-  int unmatched_lines = 0;          // traced lines whose reverse line was not found
-  int non_manifold_edges = 0;       // quad edges used by more than two faces
-  int irregular_vertices = 0;       // interior vertices of valence != 4
-  int boundary_vertices = 0;        // on the mesh boundary (regular: valence 3; corners 2)
-  int boundary_crossings = 0;       // of those, where an iso-line leaves the mesh
+  int degenerate_faces = 0;    // of those, closed cycles that repeat a vertex or have < 3 corners
+                               // (not written)
+  int open_lines = 0;          // iso-lines lost inside the mesh (gave up tracing)
+  int unmatched_lines = 0;     // traced lines whose reverse line was not found
+  int non_manifold_edges = 0;  // quad edges used by more than two faces
+  int irregular_vertices = 0;  // interior vertices of valence != 4
+  int boundary_vertices = 0;   // on the mesh boundary (regular: valence 3; corners 2)
+  int boundary_crossings = 0;  // of those, where an iso-line leaves the mesh
   int boundary_loops_without_vertices = 0;  // boundary loops no iso-line reaches
   double seconds = 0.0;
   bool IsPureQuadMesh() const {
