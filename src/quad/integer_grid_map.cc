@@ -133,6 +133,11 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   auto flips = [&](const IntegrationResult& r) {
     return options.avoid_flips ? MeasureParameterization(mesh, geometry, r.param).flipped_faces : 0;
   };
+  // The flip check costs up to 4 solves per quantity where batches add flips; on meshes where
+  // flips cannot be avoided that is most of them, in every pass (demosthenes at quad size 2,
+  // uncapped: over 12 minutes instead of 80 s). Its solves are capped at the number of
+  // quantities over the whole rounding; past that, batches are kept as they come.
+  long flip_budget = static_cast<long>(candidates.size());
   auto greedy = [&](const std::vector<bool>& first, IntegrationResult* result,
                     std::vector<bool>* failed, int* alternatives) {
     IntegrationOptions io = base;
@@ -171,7 +176,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
         remaining -= batch;
         IntegrationResult next = IntegrateField(mesh, geometry, field, trial);
         ++out.solves;
-        const int next_flips = next.ok ? flips(next) : 0;
+        const int next_flips = next.ok && flip_budget > 0 ? flips(next) : 0;
         if (next.ok && next_flips <= current_flips) {
           io = std::move(trial);
           current = std::move(next);
@@ -183,7 +188,8 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
           const Candidate& c = candidates[order[b].second];
           const Complex z = Value(current.param, c);
           std::vector<Complex> values;
-          if (Fraction(z) < 1e-9 || !options.avoid_flips) {
+          const bool check = options.avoid_flips && flip_budget > 0;
+          if (Fraction(z) < 1e-9 || !check) {
             values.push_back(RoundGaussian(z));
           } else {
             const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
@@ -202,8 +208,9 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
             fix(&o, c, values[i]);
             IntegrationResult r = IntegrateField(mesh, geometry, field, o);
             ++out.solves;
+            flip_budget -= check;
             if (!r.ok) continue;
-            const int f = flips(r);
+            const int f = check ? flips(r) : 0;
             if (!found || f < best_flips) {
               found = true;
               best_flips = f;
