@@ -175,8 +175,8 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
   }
   state->quad_report = ExtractQuads(state->mesh, state->integer_grid.rounded.param, &state->quads);
   // The flip check is greedy too: on some meshes it ends with more defects than rounding to
-  // the nearest integer (3holes at quad size 4: 60 non-quad faces against 13, benchmarks/
-  // README.md). When the quad mesh has defects away from the boundary, round again without
+  // the nearest integer (3holes at quad size 4: 60 non-quad faces against 13, measured at
+  // commit 7cbfde8). When the quad mesh has defects away from the boundary, round again without
   // it and keep the quad mesh with fewer defects; the seconds count both roundings.
   auto defects = [](const QuadExtractionReport& r, bool interior_only) {
     return r.non_quad_faces - (interior_only ? r.non_quad_boundary_faces : 0) + r.open_lines +
