@@ -63,18 +63,16 @@ std::vector<Tri> Triangles(const ipvf::TriMesh& mesh) {
   return out;
 }
 
-// The polygons of an OBJ, fan-triangulated; false (with a message) on a syntax error, an index
-// out of range or a face with fewer than 3 corners.
+// The polygons of an OBJ, fan-triangulated; false (with a message) on a syntax error or an
+// index out of range (both found by ReadObj) or a face with fewer than 3 corners.
 bool PolygonTriangles(const std::string& path, std::vector<Tri>* out, std::string* error) {
   ipvf::PolygonSoup soup;
   if (!ipvf::ReadObj(path, &soup, error)) return false;
-  const int n = static_cast<int>(soup.points.size());
   for (size_t f = 0; f < soup.polygons.size(); ++f) {
     const std::vector<int>& poly = soup.polygons[f];
-    bool ok = poly.size() >= 3;
-    for (int v : poly) ok &= v >= 0 && v < n;
-    if (!ok) {
-      *error = path + ": line " + std::to_string(soup.polygon_line[f]) + ": bad face";
+    if (poly.size() < 3) {
+      *error = path + ": line " + std::to_string(soup.polygon_line[f]) +
+               ": a face needs at least 3 corners";
       return false;
     }
     auto at = [&](int v) { return Vec(soup.points[v][0], soup.points[v][1], soup.points[v][2]); };

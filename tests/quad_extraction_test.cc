@@ -110,18 +110,27 @@ struct PlanarPatch {
   QuadExtractionReport report;
 };
 
+// A pure quad disk (V - E + F = 1) with these counts and nothing wrong.
+void ExpectPureDisk(const PlanarPatch& p, int quads, int vertices, int boundary_vertices,
+                    int boundary_crossings) {
+  const QuadExtractionReport& r = p.report;
+  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads";
+  EXPECT_EQ(r.open_lines, 0);
+  EXPECT_EQ(r.unmatched_lines, 0);
+  EXPECT_EQ(r.non_manifold_edges, 0);
+  EXPECT_EQ(r.non_quad_faces, 0);
+  EXPECT_EQ(r.irregular_vertices, 0);
+  EXPECT_EQ(r.quads, quads);
+  EXPECT_EQ(r.vertices, vertices);
+  EXPECT_EQ(r.boundary_vertices, boundary_vertices);
+  EXPECT_EQ(r.boundary_crossings, boundary_crossings);
+  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+}
+
 TEST(QuadExtractionTest, PlanarPatchOnTheGridIsAnExactGrid) {
   // uv = 4 (x, y): the boundary runs on iso-lines, every other mesh vertex is an integer point.
   const PlanarPatch p([](Complex z) { return 4.0 * z; });
-  const QuadExtractionReport& r = p.report;
-  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads";
-  EXPECT_EQ(r.quads, 16);
-  EXPECT_EQ(r.vertices, 25);
-  EXPECT_EQ(r.boundary_vertices, 16);
-  EXPECT_EQ(r.boundary_crossings, 0);
-  EXPECT_EQ(r.irregular_vertices, 0);
-  EXPECT_EQ(r.non_manifold_edges, 0);
-  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+  ExpectPureDisk(p, 16, 25, 16, 0);
   // The vertices are the points (i, j) / 4, corners valence 2, other boundary ones 3.
   int corners = 0;
   for (size_t v = 0; v < p.quads.vertices.size(); ++v) {
@@ -139,18 +148,7 @@ TEST(QuadExtractionTest, PlanarPatchOffTheGridEndsAtBoundaryCrossings) {
   // uv = 4 (x, y) + 0.3 (1 + i): the iso-lines u, v = 1..4 cross the boundary at 16 points and
   // the square's corners (no integer points) are kept as vertices: 5 x 5 quads, 36 vertices.
   const PlanarPatch p([](Complex z) { return 4.0 * z + Complex(0.3, 0.3); });
-  const QuadExtractionReport& r = p.report;
-  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads";
-  EXPECT_EQ(r.open_lines, 0);
-  EXPECT_EQ(r.unmatched_lines, 0);
-  EXPECT_EQ(r.non_manifold_edges, 0);
-  EXPECT_EQ(r.vertices, 36);
-  EXPECT_EQ(r.boundary_vertices, 20);
-  EXPECT_EQ(r.boundary_crossings, 16);
-  EXPECT_EQ(r.quads, 25);
-  EXPECT_EQ(r.non_quad_faces, 0);
-  EXPECT_EQ(r.irregular_vertices, 0);
-  EXPECT_EQ(EulerCharacteristic(p.quads), 1);
+  ExpectPureDisk(p, 25, 36, 20, 16);
   // The crossings sit on the boundary at (k - 0.3) / 4.
   for (size_t v = 0; v < p.quads.vertices.size(); ++v) {
     if (!p.quads.on_boundary[v] || p.quads.valence[v] == 2) continue;

@@ -175,14 +175,10 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
   }
   state->quad_report = ExtractQuads(state->mesh, state->integer_grid.rounded.param, &state->quads);
   // The flip check is greedy too: on some meshes it ends with more defects than rounding to
-  // the nearest integer (3holes at quad size 4: 60 non-quad faces against 13, measured at
-  // commit 7cbfde8). When the quad mesh has defects away from the boundary, round again without
-  // it and keep the quad mesh with fewer defects; the seconds count both roundings.
-  auto defects = [](const QuadExtractionReport& r, bool interior_only) {
-    return r.non_quad_faces - (interior_only ? r.non_quad_boundary_faces : 0) + r.open_lines +
-           r.unmatched_lines + r.non_manifold_edges;
-  };
-  if (options.avoid_flips && defects(state->quad_report, true) > 0) {
+  // the nearest integer (3holes at quad size 4: 60 non-quad faces with it at commit 7cbfde8,
+  // 13 without it at af3b03b). When the quad mesh has defects away from the boundary, round
+  // again without it and keep the quad mesh with fewer defects; the seconds count both.
+  if (options.avoid_flips && state->quad_report.Defects(/*interior_only=*/true) > 0) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
     IntegerGridMap other =
@@ -193,7 +189,7 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
       const QuadExtractionReport report = ExtractQuads(state->mesh, other.rounded.param, &quads);
       const double seconds = state->integer_grid.seconds + other.seconds;
       const int solves = state->integer_grid.solves + other.solves;
-      if (defects(report, false) < defects(state->quad_report, false)) {
+      if (report.Defects() < state->quad_report.Defects()) {
         state->integer_grid = std::move(other);
         state->quads = std::move(quads);
         state->quad_report = report;

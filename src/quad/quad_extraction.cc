@@ -419,33 +419,34 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         const double lambda =
             std::abs(ray.exit_point - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
         // A line through a corner ends at the corner's vertex.
-        int at_corner = -1;
-        if (lambda < 1e-9) at_corner = corner_vertex[f.vertex[k]];
-        if (lambda > 1.0 - 1e-9) at_corner = corner_vertex[f.vertex[(k + 1) % 3]];
-        const Key key = at_corner >= 0 ? Key{0, vertices[at_corner].mesh_vertex, 0, 0}
-                                       : Key{3, f.mesh_edge[k], std::llround(lambda * 1e9), 0};
-        auto [it, inserted] =
-            crossing.emplace(key, at_corner >= 0 ? at_corner : static_cast<int>(vertices.size()));
-        if (inserted && at_corner < 0) {
-          QuadVertex c;
-          c.face = ray.exit_face;
-          c.point = ray.exit_point;
-          c.position = position(ray.exit_face, ray.exit_point);
-          c.boundary = true;
-          c.boundary_from = f.vertex[k];
-          c.edge_param = lambda;
-          vertices.push_back(c);
-          ++report.boundary_crossings;
+        int target = -1;
+        if (lambda < 1e-9) target = corner_vertex[f.vertex[k]];
+        if (lambda > 1.0 - 1e-9) target = corner_vertex[f.vertex[(k + 1) % 3]];
+        if (target < 0) {
+          const Key key{3, f.mesh_edge[k], std::llround(lambda * 1e9), 0};
+          const auto [it, inserted] = crossing.emplace(key, static_cast<int>(vertices.size()));
+          target = it->second;
+          if (inserted) {
+            QuadVertex c;
+            c.face = ray.exit_face;
+            c.point = ray.exit_point;
+            c.position = position(ray.exit_face, ray.exit_point);
+            c.boundary = true;
+            c.boundary_from = f.vertex[k];
+            c.edge_param = lambda;
+            vertices.push_back(c);
+            ++report.boundary_crossings;
+          }
         }
         Ray& out = vertices[v].rays[r];
-        out.target = it->second;
+        out.target = target;
         out.end_face = ray.exit_face;
         out.end_direction = ray.exit_direction;
         if (ray.along_boundary) {
           out.twin = kBoundaryTwin;
           continue;
         }
-        QuadVertex& c = vertices[it->second];
+        QuadVertex& c = vertices[target];
         Ray back;
         back.face = ray.exit_face;
         back.start = ray.exit_point;

@@ -53,10 +53,13 @@ struct QuadExtractionReport {
   int boundary_crossings = 0;  // of those, where an iso-line leaves the mesh
   int boundary_loops_without_vertices = 0;  // boundary loops no iso-line reaches
   double seconds = 0.0;
-  bool IsPureQuadMesh() const {
-    return non_quad_faces == 0 && open_lines == 0 && unmatched_lines == 0 &&
-           non_manifold_edges == 0 && boundary_loops_without_vertices == 0;
+  // Non-quad faces, lost and unmatched lines, non-manifold edges; without the non-quad faces
+  // at the boundary when interior_only.
+  int Defects(bool interior_only = false) const {
+    return non_quad_faces - (interior_only ? non_quad_boundary_faces : 0) + open_lines +
+           unmatched_lines + non_manifold_edges;
   }
+  bool IsPureQuadMesh() const { return Defects() == 0 && boundary_loops_without_vertices == 0; }
 };
 
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
