@@ -71,10 +71,12 @@ add_library(ipvf_core STATIC
   src/mesh/tri_mesh.cc
   src/mesh/mesh_validation.cc
   src/mesh/mesh_geometry.cc
+  src/mesh/mesh_smoothing.cc
   src/field/frame_field.cc
   src/field/field_io.cc
   src/field/constraints.cc
   src/field/initial_field.cc
+  src/field/field_transfer.cc
   src/field/curl_measure.cc
   src/solve/solver_options.cc
   src/solve/problem_builder.cc
@@ -87,9 +89,13 @@ add_library(ipvf_core STATIC
   src/integrate/matchings.cc
   src/integrate/cut_graph.cc
   src/integrate/seamless_integration.cc
+  src/integrate/fixed_value_solver.cc
+  src/integrate/singularity_pairs.cc
   src/integrate/param_measures.cc
   src/integrate/param_io.cc
   src/quad/integer_grid_map.cc
+  src/quad/integer_relations.cc
+  src/quad/flip_repair.cc
   src/quad/quad_extraction.cc
   src/util/atomic_file.cc
   src/util/blas_threads.cc

@@ -10,3 +10,7 @@ ipvf_warnings(subdivide_mesh)
 add_executable(hausdorff hausdorff.cc)
 target_link_libraries(hausdorff PRIVATE ipvf_core gflags)
 ipvf_warnings(hausdorff)
+
+add_executable(quad_quality quad_quality.cc)
+target_link_libraries(quad_quality PRIVATE ipvf_core gflags)
+ipvf_warnings(quad_quality)

@@ -29,7 +29,14 @@ add_executable(ipvf_tests
   batch_test.cc
   render_test.cc
   integer_grid_map_test.cc
+  fixed_value_solver_test.cc
+  integer_relations_test.cc
+  flip_repair_test.cc
+  quad_pipeline_test.cc
   quad_extraction_test.cc
+  mesh_smoothing_test.cc
+  field_transfer_test.cc
+  singularity_pairs_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE

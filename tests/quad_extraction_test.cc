@@ -14,6 +14,7 @@
 #include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
 #include "quad/integer_grid_map.h"
+#include "quad_test_util.h"
 #include "test_meshes.h"
 
 namespace ipvf {
@@ -59,14 +60,7 @@ FrameField AngleField(const TriMesh& mesh, const MeshGeometry& geometry, double 
   return field;
 }
 
-// Counts of a quad mesh: V - E + F, and the valence of the vertex on each singular vertex.
-int EulerCharacteristic(const QuadMesh& q) {
-  std::map<std::pair<int, int>, int> edges;
-  for (const auto& f : q.faces)
-    for (size_t k = 0; k < f.size(); ++k) ++edges[std::minmax(f[k], f[(k + 1) % f.size()])];
-  return static_cast<int>(q.vertices.size()) - static_cast<int>(edges.size()) +
-         static_cast<int>(q.faces.size());
-}
+using test::EulerCharacteristic;
 
 // The torus of both tests below: u = a theta / 2 pi, v = b phi / 2 pi, rounded to about
 // target_quads quads, and the quad mesh extracted from it.

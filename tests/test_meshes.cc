@@ -1,5 +1,6 @@
 #include "test_meshes.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 namespace ipvf::test {
@@ -51,6 +53,52 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
       mesh.add_face(p, q, s);
       mesh.add_face(p, s, t);
     }
+  return mesh;
+}
+
+TriMesh MakeIcosphereMesh(int subdivisions) {
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                                         {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                                         {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<std::array<int, 3>> faces = {
+      {0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+      {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+  for (auto& p : points) p.normalize();
+  for (int round = 0; round < subdivisions; ++round) {
+    std::map<std::pair<int, int>, int> midpoint;
+    auto mid = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = midpoint.find(key);
+      if (it != midpoint.end()) return it->second;
+      points.push_back((points[a] + points[b]).normalized());
+      return midpoint[key] = static_cast<int>(points.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> next;
+    for (const auto& f : faces) {
+      const int ab = mid(f[0], f[1]), bc = mid(f[1], f[2]), ca = mid(f[2], f[0]);
+      next.push_back({f[0], ab, ca});
+      next.push_back({f[1], bc, ab});
+      next.push_back({f[2], ca, bc});
+      next.push_back({ab, bc, ca});
+    }
+    faces = std::move(next);
+  }
+  TriMesh mesh;
+  std::vector<TriMesh::VertexHandle> v;
+  for (const auto& p : points) v.push_back(mesh.add_vertex(TriMesh::Point(p.x(), p.y(), p.z())));
+  for (const auto& f : faces) mesh.add_face(v[f[0]], v[f[1]], v[f[2]]);
+  return mesh;
+}
+
+TriMesh MakeBumpySphereMesh(int subdivisions, double amplitude, double k) {
+  TriMesh mesh = MakeIcosphereMesh(subdivisions);
+  for (const auto& vh : mesh.vertices()) {
+    const auto p = mesh.point(vh);
+    const double r = 1.0 + amplitude * std::sin(k * p[0]) * std::sin(k * p[1]) * std::sin(k * p[2]);
+    mesh.set_point(vh, r * p);
+  }
   return mesh;
 }
 

@@ -30,6 +30,13 @@ TriMesh MakeTwoHoledSlabMesh(int n);
 // Genus 0: an L of three cubes (a 2 x 2 slab without (1, 1)); 10 convex corners, 2 concave.
 TriMesh MakeLSlabMesh(int n);
 
+// A unit icosphere: `subdivisions` rounds of 4-to-1 splits of an icosahedron (new vertices at
+// the edge midpoints, projected to the sphere), 20 * 4^n faces.
+TriMesh MakeIcosphereMesh(int subdivisions);
+// The icosphere with radial bumps r = 1 + amplitude sin(k x) sin(k y) sin(k z): detail of
+// wavelength 2 pi / k.
+TriMesh MakeBumpySphereMesh(int subdivisions, double amplitude, double k);
+
 // Gradients of piecewise-linear functions u, v (values per vertex) as a frame field:
 // alpha_f = grad u, beta_f = grad v in each face's local frame.
 FrameField GradientField(const TriMesh& mesh, const MeshGeometry& geometry,

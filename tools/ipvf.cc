@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -48,6 +49,17 @@ DEFINE_bool(quiet, false, "No progress lines.");
 DEFINE_double(quad_size, 0.0,
               "Integer-grid map (igm.obj): quad edge length in mean edge lengths (0: none).");
 DEFINE_int64(target_quads, 0, "Integer-grid map (igm.obj) with about this many quads (0: none).");
+DEFINE_string(design_smoothing, "auto",
+              "With --quad_size or --target_quads: design the field on a copy of the mesh "
+              "smoothed for the quad edge length L (smoothing time c L^2, this c); auto: the "
+              "smallest of 0, 0.25, 0.5, 1 whose initial field has no two singularities closer "
+              "than L/2; 0: on the mesh itself.");
+DEFINE_bool(cancel_singularity_pairs, true,
+            "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
+            "edge in the field designed for the quad scale.");
+DEFINE_double(quad_time_limit_s, 300.0,
+              "Rounding budget in seconds: past it, what is left is rounded to the nearest "
+              "integers at once and the quads are extracted from that (<= 0: no limit).");
 DEFINE_bool(render, false,
             "Also write pictures (field.png, param.png, uv.png, uv.svg, thumbnail.png; "
             "OSMesa, no display needed).");
@@ -61,7 +73,9 @@ DEFINE_double(w_smooth, 1.0, "w_s, smoothness (Eq. 18), initial value.");
 DEFINE_double(w_polycurl, 10.0, "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
 DEFINE_double(w_polyquotient, 10.0, "w_q, PolyQuotient (Eq. 21).");
 DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
-DEFINE_double(barrier_s, 0.5, "s, where the barrier starts to act (Eq. 22).");
+DEFINE_double(barrier_s, 0.5,
+              "s, where the barrier starts to act (Eq. 22); with --quad_size or --target_quads "
+              "and not given: 0.7 (squarer quads, paper Fig. 11).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
 DEFINE_double(
@@ -108,6 +122,8 @@ DEFINE_int32(blas_threads, 1,
              "see benchmarks/README.md.");
 
 namespace {
+
+constexpr char kQuadModeBarrierS[] = "0.7";
 
 ipvf::SolverOptions OptionsFromFlags() {
   ipvf::SolverOptions o;
@@ -194,6 +210,23 @@ int main(int argc, char** argv) {
   ipvf::IntegerGridOptions grid;
   grid.quad_size = FLAGS_quad_size;
   grid.target_quads = FLAGS_target_quads;
+  grid.time_limit_s = FLAGS_quad_time_limit_s;
+  double design_smoothing = -1.0;  // auto
+  if (FLAGS_design_smoothing != "auto") {
+    char* end = nullptr;
+    design_smoothing = std::strtod(FLAGS_design_smoothing.c_str(), &end);
+    if (end == FLAGS_design_smoothing.c_str() || *end != '\0' || !(design_smoothing >= 0.0) ||
+        !std::isfinite(design_smoothing))
+      return Fail("--design_smoothing must be auto or a number >= 0 (got '" +
+                  FLAGS_design_smoothing + "')");
+  }
+  if (std::isnan(FLAGS_quad_time_limit_s)) return Fail("--quad_time_limit_s must be a number");
+  // Quad-mode default (quad issue, item 4; paper Fig. 11: "s close to 1 ... particularly useful
+  // for quadrangulation"): s = 0.7 unless --barrier_s was given (on the command line or in a
+  // flag file); run.flags and report.json show the value used. Measured on six closed shared
+  // meshes at 3000 quads (benchmarks/README.md).
+  if (integer_grid && gflags::GetCommandLineFlagInfoOrDie("barrier_s").is_default)
+    gflags::SetCommandLineOption("barrier_s", kQuadModeBarrierS);
   const ipvf::SolverOptions options = OptionsFromFlags();
   if (!options.IsValid(&error)) return Fail("--" + error);
 
@@ -215,6 +248,10 @@ int main(int argc, char** argv) {
   inputs.constraints_dmat_level = FLAGS_constraints_dmat_level;
   inputs.init_field_path = FLAGS_init_field;
   inputs.init_field_convention = FLAGS_init_field_convention;
+  inputs.quad_size = FLAGS_quad_size;
+  inputs.target_quads = FLAGS_target_quads;
+  inputs.design_smoothing = design_smoothing;
+  inputs.cancel_pairs = FLAGS_cancel_singularity_pairs;
 
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldState state;
@@ -227,8 +264,9 @@ int main(int argc, char** argv) {
   if (ec)
     return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string dir = FLAGS_output_dir + "/";
-  if (!ipvf::WriteFileAtomically(dir + "initial_field.rawfield",
-                                 ipvf::FormatRawField(state.initial_field, state.geometry), &error))
+  if (!ipvf::WriteFileAtomically(
+          dir + "initial_field.rawfield",
+          ipvf::FormatRawField(ipvf::InitialFieldOnMesh(state), state.geometry), &error))
     return Fail(error);
 
   auto progress = [](const std::string& line) {
@@ -240,6 +278,15 @@ int main(int argc, char** argv) {
         FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
         state.initial_source.c_str(), state.initial_info.seconds,
         state.initial_diagnostics.curl.max);
+  if (!FLAGS_quiet && state.design.active)
+    std::printf(
+        "ipvf: field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
+        "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
+        "cancelled)\n",
+        state.design.length, state.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
+        state.design.factor, state.design.ladder.size(), state.design.singularities_on_mesh,
+        state.design.singularities_on_copy, state.design.pairs.cancelled,
+        state.design.pairs.close_pairs);
   ipvf::StoppingTest stopping;
   stopping.enabled = FLAGS_stopping_test;
   stopping.poisson_error = FLAGS_stop_poisson_error;
@@ -248,6 +295,7 @@ int main(int argc, char** argv) {
   std::string grid_error;
   if (integer_grid && state.integration.ok && !ipvf::ComputeIntegerGrid(grid, &state, &grid_error))
     std::fprintf(stderr, "ipvf: %s\n", grid_error.c_str());
+  ipvf::FinishOnMesh(&state);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const auto flags = EffectiveFlags();
@@ -310,21 +358,27 @@ int main(int argc, char** argv) {
     std::printf(
         "ipvf: integer-grid map: %.3g quads per unit length, %d translations and %d singular "
         "copies rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
-        "%.3f quads; flipped faces %d -> %d\n",
+        "%.3f quads; flipped faces %d -> %d (%d before the repair)\n",
         g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
         g.not_integer,
         g.roundings > 1 ? (g.avoid_flips ? ", rounded twice, the flip-checked one kept"
                                          : ", rounded twice, the nearest one kept")
                         : "",
         g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
-        g.rounded_measures.flipped_faces);
+        g.rounded_measures.flipped_faces, g.flip_repair.flips_before);
+    if (g.time_limit_hit)
+      std::printf(
+          "ipvf: the rounding hit --quad_time_limit_s=%g: what was left was rounded to the "
+          "nearest integers at once, and the quads come from that map\n",
+          FLAGS_quad_time_limit_s);
     const ipvf::QuadExtractionReport& q = state.quad_report;
     std::printf(
         "ipvf: quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
-        "non-quad faces (%d at the boundary), %d open and %d unmatched iso-lines, %d "
-        "non-manifold edges: %s (%.2fs)\n",
+        "non-quad faces (%d at the boundary; written: %d polygons; not written: %d degenerate, "
+        "%d unclosed), %d open and %d unmatched iso-lines, %d non-manifold edges: %s (%.2fs)\n",
         q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
-        q.non_quad_boundary_faces, q.open_lines, q.unmatched_lines, q.non_manifold_edges,
+        q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces, q.open_lines,
+        q.unmatched_lines, q.non_manifold_edges,
         q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
     extra_files = ", igm.obj, quads.obj" + extra_files;
   }

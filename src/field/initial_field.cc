@@ -40,8 +40,12 @@ void AddComplexTerm(const FaceMap& map, int offset, Complex coefficient, int row
     }
 }
 
-// Roots of z^4 + C2 z^2 + C0 as a frame with Im(beta conj(alpha)) > 0; *nudged when the
-// roots are degenerate and replaced by a cross.
+double Seconds(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
 void FrameFromCoefficients(Complex c0, Complex c2, Complex* alpha, Complex* beta, bool* nudged) {
   const Complex disc = std::sqrt(c2 * c2 - 4.0 * c0);
   const Complex w1 = 0.5 * (-c2 + disc), w2 = 0.5 * (-c2 - disc);
@@ -58,12 +62,6 @@ void FrameFromCoefficients(Complex c0, Complex c2, Complex* alpha, Complex* beta
     *nudged = true;
   }
 }
-
-double Seconds(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-}  // namespace
 
 int RepairOrientation(FrameField* field) {
   int replaced = 0;

@@ -20,6 +20,7 @@
 #ifndef IPVF_FIELD_INITIAL_FIELD_H_
 #define IPVF_FIELD_INITIAL_FIELD_H_
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ struct InitialFieldInfo {
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                          int num_components, std::vector<FaceConstraint>* constraints,
                          FrameField* field, InitialFieldInfo* info, std::string* error);
+
+// Roots of z^4 + C2 z^2 + C0 (Eq. 17) as a frame with Im(beta conj(alpha)) > 0; *nudged when
+// the roots are degenerate and replaced by a cross.
+void FrameFromCoefficients(std::complex<double> c0, std::complex<double> c2,
+                           std::complex<double>* alpha, std::complex<double>* beta, bool* nudged);
 
 // Rescales each component of `field` to unit mean length (|alpha| + |beta|) / 2.
 // Returns the factors per component.

@@ -112,10 +112,37 @@ class Eliminator {
 
 }  // namespace
 
+struct SeamlessSystem::Factor {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Upper> cholesky;
+};
+
+SeamlessSystem::~SeamlessSystem() = default;
+
 IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
                                  const FrameField& field, const IntegrationOptions& options) {
+  return SeamlessSystem(mesh, geometry, field, options).TakeResult();
+}
+
+Eigen::VectorXd SeamlessSystem::Solve(const Eigen::VectorXd& b) const {
+  if (num_unknowns_ == 0) return Eigen::VectorXd::Zero(b.size());
+  return factor_->cholesky.solve(b);
+}
+
+void SeamlessSystem::Evaluate(const Eigen::VectorXd& y, const std::vector<Complex>& component_shift,
+                              std::vector<Complex>* uv) const {
+  uv->assign(terms_.size(), Complex(0.0, 0.0));
+  for (size_t c = 0; c < terms_.size(); ++c) {
+    Complex z = constant_[c];
+    for (const auto& [k, a] : terms_[c]) z += a * Complex(y[2 * k], y[2 * k + 1]);
+    if (!component_shift.empty()) z += component_shift[component_of_copy_[c]];
+    (*uv)[c] = z;
+  }
+}
+
+SeamlessSystem::SeamlessSystem(const TriMesh& mesh, const MeshGeometry& geometry,
+                               const FrameField& field, const IntegrationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  IntegrationResult result;
+  IntegrationResult& result = result_;
   result.matchings = ComputeMatchings(mesh, geometry, field);
   result.singularities = ComputeSingularities(mesh, geometry, field, result.matchings);
   result.cut = ComputeCutGraph(mesh, result.singularities.vertex);
@@ -236,20 +263,20 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
   for (const auto& [i, value] : options.fixed_translations) {
     if (i < 0 || i >= num_translations) {
       result.error = "integration: fixed translation " + std::to_string(i) + " out of range";
-      return result;
+      return;
     }
     eliminator.AddConstraint({{num_copies + i, 1.0}, {one, -value}});
   }
   for (const auto& [c, value] : options.fixed_vertices) {
     if (c < 0 || c >= num_copies) {
       result.error = "integration: fixed vertex " + std::to_string(c) + " out of range";
-      return result;
+      return;
     }
     eliminator.AddConstraint({{c, 1.0}, {one, -value}});
   }
   if (eliminator.inconsistent()) {
     result.error = "integration: the fixed values contradict the seam constraints";
-    return result;
+    return;
   }
 
   // ---- Unknowns: free copies, less one fixed copy per component (the translation gauge). ----
@@ -365,7 +392,8 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     N.setFromTriplets(triplets.begin(), triplets.end());
     triplets = {};
     result.assembly_seconds = lap();
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Upper> cholesky;
+    factor_ = std::make_unique<Factor>();
+    auto& cholesky = factor_->cholesky;
     // One AMD ordering: CHOLMOD's default also tries METIS and NESDIS and keeps the best,
     // which made the factorization on koala 1.14 s against 0.68 s with AMD alone.
     cholesky.cholmod().nmethods = 1;
@@ -374,25 +402,35 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
     if (cholesky.info() != Eigen::Success) {
       result.error =
           "integration: the Poisson system is not positive definite (cut mesh not a disk?)";
-      return result;
+      return;
     }
     y = cholesky.solve(rhs);
     if (cholesky.info() != Eigen::Success || !y.allFinite()) {
       result.error = "integration: the Poisson solve failed";
-      return result;
+      return;
     }
   }
   result.factorization_seconds = lap();
   param.uv.assign(num_copies, Complex(0.0, 0.0));
+  terms_.resize(num_copies);
+  constant_.assign(num_copies, Complex(0.0, 0.0));
+  component_of_copy_.assign(num_copies, 0);
+  for (int f = 0; f < num_faces; ++f)
+    for (int j = 0; j < 3; ++j) component_of_copy_[param.corner[f][j]] = component[f];
   for (int c = 0; c < num_copies; ++c) {
     Complex constant;
-    for (const auto& [m, a] : expression(c, &constant))
+    for (const auto& [m, a] : expression(c, &constant)) {
       param.uv[c] += a * Complex(y[2 * column[m]], y[2 * column[m] + 1]);
+      terms_[c].emplace_back(column[m], a);
+    }
     param.uv[c] += constant;
+    constant_[c] = constant;
   }
+  num_unknowns_ = num_unknowns;
+  num_components_ = static_cast<int>(component_seed.size());
+  solution_ = std::move(y);
   result.ok = true;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
 }
 
 }  // namespace ipvf

@@ -16,8 +16,10 @@
 #ifndef IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
 #define IPVF_INTEGRATE_SEAMLESS_INTEGRATION_H_
 
+#include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,6 +84,52 @@ struct IntegrationOptions {
 IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geometry,
                                  const FrameField& field,
                                  const IntegrationOptions& options = IntegrationOptions());
+
+// The integration as a reusable system (quad issue "rounding in bounded time"): the cut mesh,
+// the combing, the seam elimination, the normal equations N y = r over the free cut-mesh
+// copies (two reals each, u then v) and N's Cholesky factor are built once; result() is what
+// IntegrateField returns for the same arguments. FixedValueSolver (fixed_value_solver.h) adds
+// fixed values on top of it with triangular solves against the kept factor instead of a new
+// integration per rounding batch.
+class SeamlessSystem {
+ public:
+  using Complex = std::complex<double>;
+  // A cut-mesh copy's value as a combination of the complex unknowns (indices into y / 2).
+  using Terms = std::vector<std::pair<int, Complex>>;
+
+  SeamlessSystem(const TriMesh& mesh, const MeshGeometry& geometry, const FrameField& field,
+                 const IntegrationOptions& options = IntegrationOptions());
+  ~SeamlessSystem();
+  SeamlessSystem(const SeamlessSystem&) = delete;
+  SeamlessSystem& operator=(const SeamlessSystem&) = delete;
+
+  bool ok() const { return result_.ok; }
+  const IntegrationResult& result() const { return result_; }
+  IntegrationResult TakeResult() { return std::move(result_); }
+
+  int num_unknowns() const { return num_unknowns_; }  // complex; y has twice as many reals
+  int num_components() const { return num_components_; }
+  const Terms& terms(int copy) const { return terms_[copy]; }
+  Complex constant(int copy) const { return constant_[copy]; }
+  int component_of_copy(int copy) const { return component_of_copy_[copy]; }
+  // N^-1 b for one or several right-hand sides (columns).
+  Eigen::VectorXd Solve(const Eigen::VectorXd& b) const;
+  // y0 = N^-1 r, the solution without extra fixed values.
+  const Eigen::VectorXd& solution() const { return solution_; }
+  // uv per copy for unknowns y, plus a translation per connected component.
+  void Evaluate(const Eigen::VectorXd& y, const std::vector<Complex>& component_shift,
+                std::vector<Complex>* uv) const;
+
+ private:
+  IntegrationResult result_;
+  int num_unknowns_ = 0, num_components_ = 0;
+  std::vector<Terms> terms_;
+  std::vector<Complex> constant_;
+  std::vector<int> component_of_copy_;
+  Eigen::VectorXd solution_;
+  struct Factor;
+  std::unique_ptr<Factor> factor_;
+};
 
 }  // namespace ipvf
 

@@ -6,8 +6,68 @@
 #include <cstdio>
 
 #include "field/field_io.h"
+#include "field/field_transfer.h"
+#include "integrate/singularity_pairs.h"
+#include "mesh/mesh_smoothing.h"
 
 namespace ipvf {
+
+namespace {
+
+// Builds the design copy (DesignMesh) for quad edge length `length` and smoothing factor
+// `factor` (factor 0: the mesh itself, no copy); halves the smoothing time while the copy has
+// faces too degenerate for a frame (up to 8 times), and falls back to the mesh itself after
+// that (design->halvings says so).
+void BuildDesignMesh(const FieldState& state, double length, double factor, DesignMesh* design) {
+  const auto start = std::chrono::steady_clock::now();
+  design->length = length;
+  design->factor = factor;
+  design->active = true;
+  double t = factor * length * length;
+  for (int attempt = 0; attempt < 8 && t > 0.0; ++attempt, t *= 0.5) {
+    std::string error;
+    if (!ImplicitSmoothing(state.mesh, t, &design->mesh, &error) ||
+        !ComputeMeshGeometry(design->mesh, &design->geometry, &error)) {
+      ++design->halvings;
+      continue;
+    }
+    design->min_area_ratio = INFINITY;
+    for (int f = 0; f < state.geometry.num_faces(); ++f) {
+      design->min_area_ratio = std::min(
+          design->min_area_ratio, design->geometry.face_area[f] / state.geometry.face_area[f]);
+      design->folded_faces += state.geometry.face_n[f].dot(design->geometry.face_n[f]) < 0.0;
+    }
+    design->t = t;
+    break;
+  }
+  design->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+int CountSingularities(const TriMesh& mesh, const MeshGeometry& geometry, const FrameField& field) {
+  return static_cast<int>(
+      ComputeSingularities(mesh, geometry, field, ComputeMatchings(mesh, geometry, field))
+          .vertex.size());
+}
+
+// Singular vertices of `field` (on `mesh`, `geometry`) with another one closer than `distance`
+// (straight-line, between the points of `input`, the mesh with the same vertices).
+int CloseSingularities(const TriMesh& mesh, const MeshGeometry& geometry, const FrameField& field,
+                       const TriMesh& input, double distance) {
+  const Singularities s =
+      ComputeSingularities(mesh, geometry, field, ComputeMatchings(mesh, geometry, field));
+  int close = 0;
+  for (size_t i = 0; i < s.vertex.size(); ++i)
+    for (size_t j = 0; j < s.vertex.size(); ++j)
+      if (i != j && (input.point(input.vertex_handle(s.vertex[i])) -
+                     input.point(input.vertex_handle(s.vertex[j])))
+                            .norm() < distance) {
+        ++close;
+        break;
+      }
+  return close;
+}
+
+}  // namespace
 
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
   if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error, &state->warnings)) return false;
@@ -42,41 +102,129 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
   state->constrained.assign(state->geometry.num_faces(), false);
   for (const FaceConstraint& c : state->constraints) state->constrained[c.face] = true;
 
+  // The field read from a file, in the mesh's frames (carried to a design copy below).
+  FrameField file_field;
   if (!inputs.init_field_path.empty()) {
     RawField raw_field;
     const std::string& path = inputs.init_field_path;
     const bool ffield = path.size() > 7 && path.compare(path.size() - 7, 7, ".ffield") == 0;
     if (!(ffield ? ReadFfield(path, &raw_field, error) : ReadRawField(path, &raw_field, error)))
       return false;
-    if (!RawFieldToFrameField(raw_field, state->geometry, inputs.init_field_path,
-                              &state->initial_field, error))
+    if (!RawFieldToFrameField(raw_field, state->geometry, inputs.init_field_path, &file_field,
+                              error))
       return false;
     if (inputs.init_field_convention == "isoline") {
-      for (int f = 0; f < state->initial_field.num_faces(); ++f) {
+      for (int f = 0; f < file_field.num_faces(); ++f) {
         const std::complex<double> i(0.0, 1.0);
-        state->initial_field.set(f, i * state->initial_field.alpha(f),
-                                 i * state->initial_field.beta(f));
+        file_field.set(f, i * file_field.alpha(f), i * file_field.beta(f));
       }
     }
-    state->initial_info.nudged_faces = RepairOrientation(&state->initial_field);
-    NormalizePerComponent(state->component_of_face, state->num_components, &state->initial_field);
-    state->initial_source = "file";
-  } else {
-    if (!ComputeInitialField(state->geometry, state->component_of_face, state->num_components,
-                             &state->constraints, &state->initial_field, &state->initial_info,
-                             error))
-      return false;
-    state->initial_source = state->constraints.empty() ? "cross field" : "constraints";
   }
+  // The initial field on the design (the copy, or the mesh itself when there is none).
+  auto initial_field = [&](const DesignMesh* design, FrameField* field, InitialFieldInfo* info,
+                           std::vector<FaceConstraint>* constraints) {
+    const bool copy = design != nullptr && design->t > 0.0;
+    *info = InitialFieldInfo();
+    if (!inputs.init_field_path.empty()) {
+      *field = copy ? FaceTransfer(state->mesh, state->geometry, design->mesh, design->geometry)
+                          .Gradients(file_field)
+                    : file_field;
+      info->nudged_faces = RepairOrientation(field);
+      NormalizePerComponent(state->component_of_face, state->num_components, field);
+      return true;
+    }
+    return ComputeInitialField(copy ? design->geometry : state->geometry, state->component_of_face,
+                               state->num_components, constraints, field, info, error);
+  };
+
+  const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
+  if (!quads || (inputs.design_smoothing == 0.0 && !inputs.cancel_pairs)) {
+    // The field stage on the mesh itself, as without quads.
+    if (!initial_field(nullptr, &state->initial_field, &state->initial_info, &state->constraints))
+      return false;
+  } else {
+    // The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
+    // whose initial field has no two singularities closer than half a quad edge, else the one
+    // with the fewest such), each with its copy, the constraints carried to it, its initial
+    // field and the close +/- pairs cancelled.
+    double area = 0.0;
+    for (double a : state->geometry.face_area) area += a;
+    const double length = inputs.target_quads > 0
+                              ? std::sqrt(area / static_cast<double>(inputs.target_quads))
+                              : inputs.quad_size * state->geometry.mean_edge_length;
+    std::vector<double> factors = {inputs.design_smoothing};
+    if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
+    int best_close = -1;
+    for (double factor : factors) {
+      DesignMesh design;
+      BuildDesignMesh(*state, length, factor, &design);
+      design.cancel_pairs = inputs.cancel_pairs;
+      const bool copy = design.t > 0.0;
+      if (copy) {
+        const FaceTransfer to_copy(state->mesh, state->geometry, design.mesh, design.geometry);
+        std::vector<RawConstraint> carried = raw;
+        for (RawConstraint& c : carried) {
+          c.a = to_copy.Tangent(c.face, c.a);
+          if (c.full) c.b = to_copy.Tangent(c.face, c.b);
+        }
+        if (!PrepareConstraints(carried, design.geometry, source, &design.constraints, error))
+          return false;
+      } else {
+        design.constraints = state->constraints;
+      }
+      FrameField field;
+      InitialFieldInfo info;
+      if (!initial_field(&design, &field, &info, &design.constraints)) return false;
+      const TriMesh& m = copy ? design.mesh : state->mesh;
+      const MeshGeometry& g = copy ? design.geometry : state->geometry;
+      if (inputs.cancel_pairs) {
+        // Opposite singularities closer than a quad edge cannot both be quad vertices.
+        design.pairs = CancelSingularityPairs(m, g, state->constrained, length, &field);
+        design.singularities_on_copy = design.pairs.singularities_after;
+      } else {
+        design.singularities_on_copy = CountSingularities(m, g, field);
+      }
+      const int close = CloseSingularities(m, g, field, state->mesh, 0.5 * length);
+      design.ladder = state->design.ladder;
+      design.ladder.push_back({factor, design.t, design.singularities_on_copy, close});
+      const bool better = best_close < 0 || close < best_close;
+      if (better) {
+        best_close = close;
+        state->design = std::move(design);
+        state->initial_field = std::move(field);
+        state->initial_info = info;
+      } else {
+        state->design.ladder = design.ladder;
+      }
+      if (best_close == 0) break;
+    }
+    if (state->design.halvings >= 8)
+      state->warnings.push_back(
+          "the mesh smoothed for the quad scale has degenerate faces; the field is designed on "
+          "the mesh itself");
+    // Singularities of the initial field on the mesh itself, before any of the design.
+    {
+      FrameField field;
+      InitialFieldInfo info;
+      std::vector<FaceConstraint> on_mesh = state->constraints;
+      if (initial_field(nullptr, &field, &info, &on_mesh))
+        state->design.singularities_on_mesh =
+            CountSingularities(state->mesh, state->geometry, field);
+    }
+  }
+  state->initial_source = !inputs.init_field_path.empty()      ? "file"
+                          : state->solve_constraints().empty() ? "cross field"
+                                                               : "constraints";
   state->initial_diagnostics = Diagnose(*state, state->initial_field);
   return true;
 }
 
 FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
   FieldDiagnostics d;
-  d.curl = SummarizeCurl(state.geometry, OrderPreservingCurl(state.mesh, state.geometry, field),
+  const MeshGeometry& geometry = state.solve_geometry();
+  d.curl = SummarizeCurl(geometry, OrderPreservingCurl(state.solve_mesh(), geometry, field),
                          state.constrained);
-  d.terms = ComputeTermMeasures(state.geometry, field);
+  d.terms = ComputeTermMeasures(geometry, field);
   d.min_orientation = INFINITY;
   for (int f = 0; f < field.num_faces(); ++f) {
     d.min_orientation = std::min(d.min_orientation, field.orientation(f));
@@ -88,7 +236,7 @@ FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
 IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField& field,
                                        IntegrationResult* result, ParamMeasures* measures) {
   IntegrationSummary summary;
-  *result = IntegrateField(state.mesh, state.geometry, field);
+  *result = IntegrateField(state.solve_mesh(), state.solve_geometry(), field);
   summary.ok = result->ok;
   summary.seconds = result->seconds;
   summary.topology_seconds = result->topology_seconds;
@@ -99,7 +247,7 @@ IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField
   summary.index_sum = result->singularities.index_sum;
   if (result->ok) {
     const auto t0 = std::chrono::steady_clock::now();
-    *measures = MeasureParameterization(state.mesh, state.geometry, result->param);
+    *measures = MeasureParameterization(state.solve_mesh(), state.solve_geometry(), result->param);
     summary.measures = *measures;
     summary.measure_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -147,7 +295,18 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
     state->stopping_test_met = met;
     return !met;
   };
-  state->solve = solver.Solve(state->geometry, state->constraints, &state->field, observer);
+  // Quad-scale design: the solve's smoothness term brings back close +/- pairs cancelled in
+  // the initial field; they are cancelled again between stages.
+  StageEditor editor;
+  if (state->design.active && state->design.cancel_pairs)
+    editor = [state](int, FrameField* field) {
+      const PairCancellation c =
+          CancelSingularityPairs(state->solve_mesh(), state->solve_geometry(), state->constrained,
+                                 state->design.length, field);
+      state->design.stage_cancellations += c.cancelled;
+    };
+  state->solve = solver.Solve(state->solve_geometry(), state->solve_constraints(), &state->field,
+                              observer, editor);
   // The field returned must be the one integrated: integrate again only if the last stage was
   // not (stopping test off, or no stage ran).
   if (!stopping.enabled || state->stage_diagnostics.size() != state->solve.stages.size() ||
@@ -162,12 +321,18 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
 
 namespace ipvf {
 
-bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error) {
+bool ComputeIntegerGrid(const IntegerGridOptions& grid_options, FieldState* state,
+                        std::string* error) {
   const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
-  // state->integration is the integration of this field (SolveField leaves it there).
-  state->integer_grid =
-      ComputeIntegerGridMap(state->mesh, state->geometry, field, options,
-                            state->integration.ok ? &state->integration : nullptr);
+  // Rounded where the field was solved; the quad size is in the mesh's lengths, and the quads
+  // are traced on the mesh (same faces, same UVs).
+  IntegerGridOptions options = grid_options;
+  options.mean_edge_length = state->geometry.mean_edge_length;
+  options.surface_area = 0.0;
+  for (double a : state->geometry.face_area) options.surface_area += a;
+  const TriMesh& mesh = state->solve_mesh();
+  const MeshGeometry& geometry = state->solve_geometry();
+  state->integer_grid = ComputeIntegerGridMap(mesh, geometry, field, options);
   state->has_integer_grid = state->integer_grid.ok;
   if (!state->integer_grid.ok) {
     *error = state->integer_grid.error;
@@ -181,9 +346,7 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
   if (options.avoid_flips && state->quad_report.Defects(/*interior_only=*/true) > 0) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
-    IntegerGridMap other =
-        ComputeIntegerGridMap(state->mesh, state->geometry, field, nearest,
-                              state->integration.ok ? &state->integration : nullptr);
+    IntegerGridMap other = ComputeIntegerGridMap(mesh, geometry, field, nearest);
     if (other.ok) {
       QuadMesh quads;
       const QuadExtractionReport report = ExtractQuads(state->mesh, other.rounded.param, &quads);
@@ -200,6 +363,49 @@ bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, st
     }
   }
   return true;
+}
+
+}  // namespace ipvf
+
+namespace ipvf {
+
+FrameField InitialFieldOnMesh(const FieldState& state) {
+  if (!state.has_copy() || state.design.transferred) return state.initial_field;
+  return FaceTransfer(state.design.mesh, state.design.geometry, state.mesh, state.geometry)
+      .Gradients(state.initial_field);
+}
+
+void FinishOnMesh(FieldState* state) {
+  if (state->has_copy() && !state->design.transferred) {
+    const FaceTransfer back(state->design.mesh, state->design.geometry, state->mesh,
+                            state->geometry);
+    state->initial_field = back.Gradients(state->initial_field);
+    if (!state->solve.stages.empty()) state->field = back.Gradients(state->field);
+    if (state->integration.ok) {
+      state->integration.param.combed = back.Gradients(state->integration.param.combed);
+      state->measures =
+          MeasureParameterization(state->mesh, state->geometry, state->integration.param);
+    }
+    if (state->has_integer_grid) {
+      IntegerGridMap& g = state->integer_grid;
+      g.seamless.param.combed = back.Gradients(g.seamless.param.combed);
+      g.rounded.param.combed = back.Gradients(g.rounded.param.combed);
+      g.seamless_measures = MeasureParameterization(state->mesh, state->geometry, g.seamless.param);
+      g.rounded_measures = MeasureParameterization(state->mesh, state->geometry, g.rounded.param);
+    }
+    state->design.transferred = true;
+  }
+  const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
+  FieldDiagnostics& d = state->result_on_mesh;
+  d = FieldDiagnostics();
+  d.curl = SummarizeCurl(state->geometry, OrderPreservingCurl(state->mesh, state->geometry, field),
+                         state->constrained);
+  d.terms = ComputeTermMeasures(state->geometry, field);
+  d.min_orientation = INFINITY;
+  for (int f = 0; f < field.num_faces(); ++f) {
+    d.min_orientation = std::min(d.min_orientation, field.orientation(f));
+    d.reversed_faces += field.orientation(f) <= 0.0;
+  }
 }
 
 }  // namespace ipvf

@@ -13,6 +13,7 @@
 #include "field/initial_field.h"
 #include "integrate/param_measures.h"
 #include "integrate/seamless_integration.h"
+#include "integrate/singularity_pairs.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "quad/integer_grid_map.h"
@@ -32,6 +33,17 @@ struct FieldInputs {
   // "gradient": the file holds gradient vectors (as ipvf writes them); "isoline": it holds
   // iso-line directions like constraints, rotated by pi/2 on reading.
   std::string init_field_convention = "gradient";
+  // Quads at a size (quad issue, item 1): with quad_size > 0 (in mean edge lengths) or
+  // target_quads > 0, the field is designed for that scale (DesignMesh) on a copy of the mesh
+  // smoothed with t = design_smoothing * L^2, L the quad edge length; design_smoothing < 0:
+  // chosen per mesh (DesignMesh::ladder); 0: on the mesh itself (with cancel_pairs = false:
+  // exactly as without quads).
+  double quad_size = 0.0;
+  long target_quads = 0;
+  double design_smoothing = 0.0;
+  // On the design copy, cancel +/- singularity pairs closer than a quad edge in the initial
+  // field and between solver stages (src/integrate/singularity_pairs.h).
+  bool cancel_pairs = true;
 };
 
 // The paper's stopping test (§5 "Implementation details"): integrate the field and stop when the
@@ -58,6 +70,46 @@ struct FieldDiagnostics {
   IntegrationSummary integration;  // when the stage was integrated
 };
 
+// The quad-scale design (quad issue, item 1). Singularities closer together than a quad edge
+// cannot all become vertices of a quad mesh; on scanned or detailed meshes the smoothest field
+// puts them one to a few triangles apart (demosthenes-low-res: 133, median nearest-neighbour
+// distance 0.46 quad edges at quad size 2). With quads asked for, the whole field stage
+// (initial field, solve, integration, rounding) runs on a copy of the mesh smoothed at the
+// quad scale (src/mesh/mesh_smoothing.h), with the same faces, so that detail finer than a
+// quad no longer shapes the field; the results come back to the mesh exactly
+// (src/field/field_transfer.h: curl-free stays curl-free, the UVs are the same). Designing
+// only the initial field on the smoothed copy is not enough: the solve on the mesh brings the
+// singularities back (demosthenes: 21 on the smoothed copy, 76 after one stage, 127 at the
+// end).
+struct DesignMesh {
+  bool active = false;  // the field is designed for the quad scale
+  bool cancel_pairs = true;
+  double length = 0.0;  // the quad edge length L it is designed for (world units)
+  double t = 0.0;       // smoothing time, a squared length (factor * L^2); 0: no copy
+  double factor = 0.0;  // the smoothing factor chosen
+  // Every factor tried: its t, the initial field's singularities and how many of them have
+  // another closer than L / 2 (the choice: the first with none, else the fewest).
+  struct Rung {
+    double factor = 0.0, t = 0.0;
+    int singularities = 0, close = 0;
+  };
+  std::vector<Rung> ladder;
+  TriMesh mesh;
+  MeshGeometry geometry;
+  std::vector<FaceConstraint> constraints;  // the user's, carried to the smoothed copy
+  int folded_faces = 0;                     // faces whose normal turned by more than 90 degrees
+  double min_area_ratio = 0.0;              // smallest face area on the copy / on the mesh
+  int halvings = 0;  // times t was halved because the copy had degenerate faces
+  // Singularities of the initial field on the mesh (before) and on the copy (after).
+  int singularities_on_mesh = 0, singularities_on_copy = 0;
+  // +/- pairs closer than a quad edge in the copy's initial field, and how many were cancelled
+  // (src/integrate/singularity_pairs.h); singularities_on_copy is after that.
+  PairCancellation pairs;
+  int stage_cancellations = 0;  // pairs cancelled again between solver stages
+  double seconds = 0.0;
+  bool transferred = false;  // FinishOnMesh has carried the results back
+};
+
 struct FieldState {
   TriMesh mesh;
   std::vector<std::string> warnings;  // input repairs (one line each), also in report.json
@@ -82,13 +134,35 @@ struct FieldState {
   // The quad mesh extracted from it (ComputeIntegerGrid does both).
   QuadMesh quads;
   QuadExtractionReport quad_report;
+  DesignMesh design;
+  // The diagnostics of the returned field measured on the mesh (after FinishOnMesh; with a
+  // design mesh the stage diagnostics are measured on the copy).
+  FieldDiagnostics result_on_mesh;
+
+  // Where the field stage runs: the design copy when there is one, else the mesh.
+  bool has_copy() const { return design.active && design.t > 0.0; }
+  const TriMesh& solve_mesh() const { return has_copy() ? design.mesh : mesh; }
+  const MeshGeometry& solve_geometry() const { return has_copy() ? design.geometry : geometry; }
+  const std::vector<FaceConstraint>& solve_constraints() const {
+    return has_copy() ? design.constraints : constraints;
+  }
 };
 
 // Reads and validates every input and computes the initial field. On failure: false and one
 // line naming the file and the problem.
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error);
 
+// Diagnostics of a field of the solve (on the design copy when there is one).
 FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
+
+// With a design copy: carries the initial and returned fields, the integration and the
+// integer-grid map back to the mesh (the UVs are the same; the fields go by the gradient
+// transfer) and measures them there. Call after SolveField and ComputeIntegerGrid. Fills
+// result_on_mesh in every case.
+void FinishOnMesh(FieldState* state);
+
+// The initial field in the mesh's frames (before FinishOnMesh, carried from the design copy).
+FrameField InitialFieldOnMesh(const FieldState& state);
 
 // The integer-grid map of the returned field (the last stage's, or the initial field's) into
 // state->integer_grid, and the quad mesh extracted from it into state->quads; false with a

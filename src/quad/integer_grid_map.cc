@@ -8,10 +8,15 @@
 #include <unordered_map>
 #include <vector>
 
+#include "integrate/fixed_value_solver.h"
+#include "quad/integer_relations.h"
+
 namespace ipvf {
 namespace {
 
 using Complex = std::complex<double>;
+using Quantity = FixedValueSolver::Quantity;
+using Clock = std::chrono::steady_clock;
 
 Complex RoundGaussian(Complex z) { return {std::round(z.real()), std::round(z.imag())}; }
 
@@ -24,41 +29,288 @@ int Find(std::vector<int>* parent, int i) {
   return i;
 }
 
-// What the rounding makes integer: a seam arc's translation (index of one of its seam edges)
-// or one copy of a singular vertex.
-struct Candidate {
-  bool translation = false;
-  int index = -1;
+int CountFlips(const Parameterization& p, const std::vector<Complex>& uv) {
+  int flips = 0;
+  for (const auto& c : p.corner) {
+    const Complex a = uv[c[1]] - uv[c[0]], b = uv[c[2]] - uv[c[0]];
+    flips += !(a.real() * b.imag() - a.imag() * b.real() > 0.0);
+  }
+  return flips;
+}
+
+// The quantities to make integer, in the order of the phases: 0 the free copies of singular
+// vertices, 1 the free translations, 2 the ones that follow from those (integer_relations.h).
+struct Candidates {
+  std::vector<Quantity> quantity;
+  std::vector<int> phase;
+  int translations = 0, copies = 0;
+  IntegerRelations relations;
 };
 
-Complex Value(const Parameterization& p, const Candidate& c) {
-  if (!c.translation) return p.uv[c.index];
-  const SeamEdge& s = p.seams[c.index];
-  return p.uv[s.g_side[0]] - PowI(s.shift) * p.uv[s.f_side[0]];
+Candidates FindCandidates(const TriMesh& mesh, const Parameterization& p,
+                          const Singularities& singularities) {
+  Candidates out;
+  std::vector<bool> singular(mesh.n_vertices(), false);
+  for (int v : singularities.vertex) singular[v] = true;
+  std::vector<bool> first_seen(mesh.n_vertices(), false);
+  for (size_t c = 0; c < p.vertex_of.size(); ++c) {
+    const int v = p.vertex_of[c];
+    if (!singular[v]) continue;
+    out.quantity.push_back({false, static_cast<int>(c)});
+    out.phase.push_back(first_seen[v] ? 2 : 0);
+    first_seen[v] = true;
+    ++out.copies;
+  }
+  std::vector<int> parent(p.seams.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::unordered_map<long long, int> by_copy_pair;
+  const long long n = static_cast<long long>(p.uv.size());
+  for (size_t i = 0; i < p.seams.size(); ++i)
+    for (int j = 0; j < 2; ++j) {
+      const long long a = p.seams[i].f_side[j], b = p.seams[i].g_side[j];
+      const long long key = std::min(a, b) * n + std::max(a, b);
+      auto [it, inserted] = by_copy_pair.emplace(key, static_cast<int>(i));
+      if (!inserted) parent[Find(&parent, static_cast<int>(i))] = Find(&parent, it->second);
+    }
+  std::vector<bool> representative(p.seams.size(), false);
+  for (size_t i = 0; i < p.seams.size(); ++i)
+    if (Find(&parent, static_cast<int>(i)) == static_cast<int>(i)) {
+      representative[i] = true;
+      out.quantity.push_back({true, static_cast<int>(i)});
+      out.phase.push_back(1);
+      ++out.translations;
+    }
+  std::vector<bool> integral(p.uv.size(), false), first_copy(p.uv.size(), false);
+  for (size_t k = 0; k < out.quantity.size(); ++k)
+    if (!out.quantity[k].translation) {
+      integral[out.quantity[k].index] = true;
+      first_copy[out.quantity[k].index] = out.phase[k] == 0;
+    }
+  out.relations = ComputeIntegerRelations(p, integral, first_copy, representative);
+  for (size_t k = 0; k < out.quantity.size(); ++k) {
+    const Quantity& q = out.quantity[k];
+    const bool determined = q.translation ? out.relations.translation_determined[q.index]
+                                          : out.relations.copy_determined[q.index];
+    out.phase[k] = determined ? 2 : (q.translation ? 1 : 0);
+  }
+  return out;
 }
+
+// One greedy pass over the candidates: fix the nearest-to-integer batch, re-solve, repeat,
+// phase by phase; candidates marked in `first` go before the others of their phase.
+//
+// Flips (keeping them at zero where possible): when a batch adds flipped faces, its members
+// are fixed one at a time instead, each to the nearest of the integer points around its value
+// that adds no flip (nearest first; if all add flips, the one with the fewest).
+// Translations are watched (FixedValueSolver::Watch): a value that forces a translation not
+// yet fixed off the integers is never taken, and a translation that the fixed values
+// determine is not fixed again. A candidate determined at a non-integer value anyway is left
+// so (*failed). Past the deadline, everything left is rounded to the nearest in one batch.
+struct PassResult {
+  std::vector<Complex> uv;
+  std::vector<bool> failed;
+  int alternatives = 0, rows = 0;
+  bool time_limit_hit = false;
+};
+
+struct PassSettings {
+  double scale = 1.0, batch_fraction = 0.125;
+  bool avoid_flips = true, has_deadline = false;
+  Clock::time_point deadline;
+};
+
+class GreedyPass {
+ public:
+  GreedyPass(const SeamlessSystem& system, const Candidates& candidates, const PassSettings& s)
+      : p_(system.result().param),
+        candidates_(candidates),
+        settings_(s),
+        solver_(system, s.scale),
+        n_(candidates.quantity.size()),
+        done_(n_, false),
+        watch_(n_, -1) {
+    out_.failed.assign(n_, false);
+  }
+
+  PassResult Run(const std::vector<bool>& first, int* solves) {
+    solves_ = solves;
+    Solve(&out_.uv);
+    flips_ = settings_.avoid_flips ? CountFlips(p_, out_.uv) : 0;
+    for (int phase = 0; phase < 3; ++phase) {
+      // With every relation resolved the free quantities take any integer values; otherwise
+      // the free translations are watched for values that force others off the integers.
+      if (phase == 1 && candidates_.relations.unresolved > 0)
+        for (size_t k = 0; k < n_; ++k)
+          if (candidates_.phase[k] == 1) watch_[k] = solver_.Watch(candidates_.quantity[k]);
+      while (true) {
+        SettleDetermined();
+        std::vector<std::pair<double, size_t>> order;
+        for (size_t k = 0; k < n_; ++k)
+          if (!done_[k] && candidates_.phase[k] == phase)
+            order.emplace_back(Fraction(Value(k)) - (first[k] ? 10.0 : 0.0), k);
+        if (order.empty()) break;
+        std::sort(order.begin(), order.end());
+        Batch(order);
+      }
+    }
+    out_.rows = solver_.num_rows();
+    return std::move(out_);
+  }
+
+ private:
+  Complex Value(size_t k) const {
+    return FixedValueSolver::Value(p_, out_.uv, candidates_.quantity[k]);
+  }
+  void Solve(std::vector<Complex>* uv) {
+    solver_.Solve(uv);
+    ++*solves_;
+  }
+  void Done(size_t k) {
+    done_[k] = true;
+    if (watch_[k] >= 0) solver_.Unwatch(watch_[k]), watch_[k] = -1;
+  }
+  // Watched candidates that the fixed values determine are done (failed when non-integer).
+  void SettleDetermined() {
+    Complex v;
+    for (size_t k = 0; k < n_; ++k)
+      if (!done_[k] && watch_[k] >= 0 && solver_.Determined(watch_[k], &v)) {
+        out_.failed[k] = Fraction(v) > 1e-6;
+        Done(k);
+      }
+  }
+  // Whether the fixed values force a watched candidate not yet fixed off the integers.
+  bool ForcesOff() const {
+    Complex v;
+    for (size_t k = 0; k < n_; ++k)
+      if (!done_[k] && watch_[k] >= 0 && solver_.Determined(watch_[k], &v) && Fraction(v) > 1e-6)
+        return true;
+    return false;
+  }
+
+  void Batch(const std::vector<std::pair<double, size_t>>& order) {
+    const bool late = settings_.has_deadline && Clock::now() > settings_.deadline;
+    out_.time_limit_hit |= late;
+    size_t remaining = order.size();
+    size_t batch =
+        late ? remaining
+             : std::max<size_t>(
+                   1, static_cast<size_t>(std::ceil(settings_.batch_fraction * remaining)));
+    // Values already integer (implied by earlier fixes) go with the batch at no cost.
+    while (batch < order.size() && std::abs(order[batch].first) < 1e-9) ++batch;
+    const int mark = solver_.num_fixed();
+    bool contradiction = false;
+    for (size_t b = 0; b < batch; ++b) {
+      const size_t k = order[b].second;
+      Done(k);
+      // A contradiction: determined by the earlier fixes (its value is then final) or by
+      // others of this batch (redo the batch one at a time).
+      contradiction |= solver_.Fix(candidates_.quantity[k], RoundGaussian(Value(k))) ==
+                       FixedValueSolver::Added::kContradicts;
+    }
+    std::vector<Complex> next;
+    Solve(&next);
+    if (late) {
+      for (size_t b = 0; b < batch; ++b) {
+        const size_t k = order[b].second;
+        out_.failed[k] =
+            Fraction(FixedValueSolver::Value(p_, next, candidates_.quantity[k])) > 1e-6;
+      }
+      out_.uv.swap(next);
+      return;
+    }
+    const int next_flips = settings_.avoid_flips ? CountFlips(p_, next) : 0;
+    if (!contradiction && next_flips <= flips_ && !ForcesOff()) {
+      out_.uv.swap(next);
+      flips_ = next_flips;
+      return;
+    }
+    solver_.Truncate(mark);
+    for (size_t b = 0; b < batch; ++b) One(order[b].second);
+  }
+
+  // Fixes candidate k alone, to its best integer point.
+  void One(size_t k) {
+    const Quantity& q = candidates_.quantity[k];
+    const Complex z = Value(k);
+    // The integer points around z, nearest first: the four of the unit square; for a
+    // translation the sixteen of the 4 x 4 block (a junction can require an even coordinate
+    // sum, or both coordinates even). Without the flip check only the nearest one that
+    // forces nothing off the integers is taken.
+    std::vector<Complex> values;
+    if (Fraction(z) < 1e-9 || (!settings_.avoid_flips && !q.translation)) {
+      values.push_back(RoundGaussian(z));
+    } else {
+      const int radius = q.translation ? 2 : 1;
+      const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
+      for (int du = 1 - radius; du <= radius; ++du)
+        for (int dv = 1 - radius; dv <= radius; ++dv) values.emplace_back(u0 + du, v0 + dv);
+      std::sort(values.begin(), values.end(),
+                [&](Complex x, Complex y) { return std::abs(x - z) < std::abs(y - z); });
+    }
+    const auto added = solver_.Fix(q, values[0]);
+    if (added == FixedValueSolver::Added::kContradicts) {
+      out_.failed[k] = true;  // determined at a non-integer value
+      return;
+    }
+    if (added == FixedValueSolver::Added::kImplied) return;
+    const int index = solver_.num_fixed() - 1;
+    int best = -1, best_flips = 0;
+    std::vector<Complex> next, best_uv;
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) solver_.SetValue(index, values[i]);
+      if (ForcesOff()) continue;
+      Solve(&next);
+      const int f = settings_.avoid_flips ? CountFlips(p_, next) : 0;
+      if (best < 0 || f < best_flips) {
+        best = static_cast<int>(i);
+        best_flips = f;
+        best_uv.swap(next);
+      }
+      if (best_flips <= flips_) break;
+    }
+    if (best < 0) {  // every value forces another translation off the integers
+      best = 0;
+      solver_.SetValue(index, values[0]);
+      Solve(&best_uv);
+      best_flips = settings_.avoid_flips ? CountFlips(p_, best_uv) : 0;
+    } else {
+      solver_.SetValue(index, values[best]);
+    }
+    out_.alternatives += best > 0;
+    out_.uv.swap(best_uv);
+    flips_ = best_flips;
+  }
+
+  const Parameterization& p_;
+  const Candidates& candidates_;
+  PassSettings settings_;
+  FixedValueSolver solver_;
+  size_t n_;
+  std::vector<bool> done_;
+  std::vector<int> watch_;
+  PassResult out_;
+  int flips_ = 0;
+  int* solves_ = nullptr;
+};
 
 }  // namespace
 
 IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
-                                     const FrameField& field, const IntegerGridOptions& options,
-                                     const IntegrationResult* unscaled) {
-  const auto start = std::chrono::steady_clock::now();
+                                     const FrameField& field, const IntegerGridOptions& options) {
+  const auto start = Clock::now();
   IntegerGridMap out;
   if (!(options.batch_fraction > 0.0 && options.batch_fraction <= 1.0)) {
     out.error = "integer grid: batch_fraction must be in (0, 1]";
     return out;
   }
-  // Scale from the unscaled parameterization: g = UV length per unit of 3D length (RMS).
-  IntegrationResult computed;
-  if (!unscaled) {
-    computed = IntegrateField(mesh, geometry, field);
-    ++out.solves;
-  }
-  const IntegrationResult& unit = unscaled ? *unscaled : computed;
+  // The integration as a reusable system: built and factorized once.
+  const SeamlessSystem system(mesh, geometry, field);
+  const IntegrationResult& unit = system.result();
   if (!unit.ok) {
     out.error = unit.error;
     return out;
   }
+  // Scale from the unscaled parameterization: g = UV length per unit of 3D length (RMS).
   double uv_area = 0.0, area = 0.0;
   for (size_t f = 0; f < unit.param.corner.size(); ++f) {
     const auto& c = unit.param.corner[f];
@@ -71,11 +323,14 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     out.error = "integer grid: the parameterization has zero area";
     return out;
   }
+  if (options.surface_area > 0.0) area = options.surface_area;
+  const double mean_edge =
+      options.mean_edge_length > 0.0 ? options.mean_edge_length : geometry.mean_edge_length;
   const double g = std::sqrt(uv_area / area);
   if (options.target_quads > 0) {
     out.scale = std::sqrt(static_cast<double>(options.target_quads) / uv_area);
   } else if (options.quad_size > 0.0) {
-    out.scale = 1.0 / (g * options.quad_size * geometry.mean_edge_length);
+    out.scale = 1.0 / (g * options.quad_size * mean_edge);
   } else {
     out.error = "integer grid: quad_size must be > 0 or target_quads given";
     return out;
@@ -84,8 +339,6 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
 
   // The scaled seamless map is the unit one times the scale: the least-squares problem is
   // linear in the field, its seam equalities are homogeneous and its gauge vertex sits at 0.
-  IntegrationOptions base;
-  base.scale = out.scale;
   out.seamless = unit;
   for (Complex& z : out.seamless.param.uv) z *= out.scale;
   FrameField& combed = out.seamless.param.combed;
@@ -93,176 +346,58 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     combed.set(f, out.scale * combed.alpha(f), out.scale * combed.beta(f));
   const Parameterization& p0 = out.seamless.param;
 
-  // Candidates: one seam edge per cut arc, every copy of every singular vertex.
-  std::vector<int> parent(p0.seams.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::unordered_map<long long, int> by_copy_pair;
-  const long long n = static_cast<long long>(p0.uv.size());
-  for (size_t i = 0; i < p0.seams.size(); ++i)
-    for (int j = 0; j < 2; ++j) {
-      const long long a = p0.seams[i].f_side[j], b = p0.seams[i].g_side[j];
-      const long long key = std::min(a, b) * n + std::max(a, b);
-      auto [it, inserted] = by_copy_pair.emplace(key, static_cast<int>(i));
-      if (!inserted) parent[Find(&parent, static_cast<int>(i))] = Find(&parent, it->second);
-    }
-  std::vector<Candidate> candidates;
-  for (size_t i = 0; i < p0.seams.size(); ++i)
-    if (Find(&parent, static_cast<int>(i)) == static_cast<int>(i))
-      candidates.push_back({true, static_cast<int>(i)});
-  out.integer_translations = static_cast<int>(candidates.size());
-  std::vector<bool> singular(mesh.n_vertices(), false);
-  for (int v : out.seamless.singularities.vertex) singular[v] = true;
-  for (size_t c = 0; c < p0.vertex_of.size(); ++c)
-    if (singular[p0.vertex_of[c]]) candidates.push_back({false, static_cast<int>(c)});
-  out.integer_vertices = static_cast<int>(candidates.size()) - out.integer_translations;
+  const Candidates candidates = FindCandidates(mesh, p0, out.seamless.singularities);
+  out.integer_translations = candidates.translations;
+  out.integer_relations = candidates.relations.relations;
+  out.unresolved_relations = candidates.relations.unresolved;
+  out.integer_vertices = candidates.copies;
 
-  // Greedy rounding: fix the nearest-to-integer batch, re-solve, repeat. Singular vertices
-  // come first: a seam arc that ends at a singularity has t = (1 - i^k) psi(singularity), so
-  // an integer singular vertex makes that translation integer, while an integer t first may
-  // force the vertex to a half-integer point; the translations left afterwards are those of
-  // arcs between boundaries or around handles, which nothing else constrains.
-  // One greedy pass; candidates marked in `first` are fixed before all others of their phase.
-  // *failed gets the candidates left non-integer (no integer value of theirs has a solution
-  // once the earlier ones are fixed), *alternatives the count rounded to a farther point.
-  //
-  // Flips (the "keeping flips at zero where possible"): when a batch adds flipped
-  // faces, its members are fixed one at a time instead, each to the nearest of the four
-  // integer points around its value that adds no flip (nearest first; if all four add flips,
-  // the one with the fewest). A batch that contradicts earlier fixes (no solution) goes the
-  // same way, and a member with no feasible value is left non-integer.
-  auto flips = [&](const IntegrationResult& r) {
-    return options.avoid_flips ? MeasureParameterization(mesh, geometry, r.param).flipped_faces : 0;
-  };
-  // The flip check costs up to 4 solves per quantity where batches add flips; on meshes where
-  // flips cannot be avoided that is most of them, in every pass (demosthenes at quad size 2,
-  // uncapped: over 12 minutes instead of 80 s). Its solves are capped at the number of
-  // quantities over the whole rounding; past that, batches are kept as they come.
-  long flip_budget = static_cast<long>(candidates.size());
-  auto greedy = [&](const std::vector<bool>& first, IntegrationResult* result,
-                    std::vector<bool>* failed, int* alternatives) {
-    IntegrationOptions io = base;
-    IntegrationResult current = out.seamless;
-    int current_flips = flips(current);
-    failed->assign(candidates.size(), false);
-    *alternatives = 0;
-    std::vector<bool> done(candidates.size(), false);
-    auto fix = [](IntegrationOptions* o, const Candidate& c, Complex value) {
-      (c.translation ? o->fixed_translations : o->fixed_vertices).emplace_back(c.index, value);
-    };
-    for (int phase = 0; phase < 2; ++phase) {
-      const bool translations = phase == 1;
-      size_t remaining = 0;
-      for (size_t k = 0; k < candidates.size(); ++k)
-        remaining += !done[k] && candidates[k].translation == translations;
-      while (remaining > 0) {
-        std::vector<std::pair<double, size_t>> order;
-        for (size_t k = 0; k < candidates.size(); ++k)
-          if (!done[k] && candidates[k].translation == translations)
-            order.emplace_back(
-                Fraction(Value(current.param, candidates[k])) - (first[k] ? 10.0 : 0.0), k);
-        std::sort(order.begin(), order.end());
-        size_t batch =
-            std::max<size_t>(1, static_cast<size_t>(std::ceil(options.batch_fraction *
-                                                              static_cast<double>(remaining))));
-        // Values already integer (implied by earlier fixes, e.g. the other copies of a
-        // singular vertex) are fixed with the batch at no cost.
-        while (batch < order.size() && std::abs(order[batch].first) < 1e-9) ++batch;
-        IntegrationOptions trial = io;
-        for (size_t b = 0; b < batch; ++b) {
-          const Candidate& c = candidates[order[b].second];
-          fix(&trial, c, RoundGaussian(Value(current.param, c)));
-          done[order[b].second] = true;
-        }
-        remaining -= batch;
-        IntegrationResult next = IntegrateField(mesh, geometry, field, trial);
-        ++out.solves;
-        const int next_flips = next.ok && flip_budget > 0 ? flips(next) : 0;
-        if (next.ok && next_flips <= current_flips) {
-          io = std::move(trial);
-          current = std::move(next);
-          current_flips = next_flips;
-          continue;
-        }
-        // One at a time, each to its best integer point.
-        for (size_t b = 0; b < batch; ++b) {
-          const Candidate& c = candidates[order[b].second];
-          const Complex z = Value(current.param, c);
-          std::vector<Complex> values;
-          const bool check = options.avoid_flips && flip_budget > 0;
-          if (Fraction(z) < 1e-9 || !check) {
-            values.push_back(RoundGaussian(z));
-          } else {
-            const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
-            for (int du = 0; du < 2; ++du)
-              for (int dv = 0; dv < 2; ++dv) values.emplace_back(u0 + du, v0 + dv);
-            std::sort(values.begin(), values.end(),
-                      [&](Complex x, Complex y) { return std::abs(x - z) < std::abs(y - z); });
-          }
-          bool found = false;
-          int best_flips = 0;
-          size_t best_value = 0;
-          IntegrationOptions best_io;
-          IntegrationResult best;
-          for (size_t i = 0; i < values.size(); ++i) {
-            IntegrationOptions o = io;
-            fix(&o, c, values[i]);
-            IntegrationResult r = IntegrateField(mesh, geometry, field, o);
-            ++out.solves;
-            flip_budget -= check;
-            if (!r.ok) continue;
-            const int f = check ? flips(r) : 0;
-            if (!found || f < best_flips) {
-              found = true;
-              best_flips = f;
-              best_value = i;
-              best_io = std::move(o);
-              best = std::move(r);
-            }
-            if (best_flips <= current_flips) break;
-          }
-          if (!found) {
-            (*failed)[order[b].second] = true;
-            continue;
-          }
-          *alternatives += best_value > 0;
-          io = std::move(best_io);
-          current = std::move(best);
-          current_flips = best_flips;
-        }
-      }
-    }
-    *result = std::move(current);
-  };
-
-  // Up to four passes: a candidate left non-integer goes first in the next pass (its value
-  // is then free when it is fixed); the pass with the fewest non-integer quantities, then the
+  // Up to four passes: a candidate left non-integer goes first in the next pass (its value is
+  // then free when it is fixed); the pass with the fewest non-integer quantities, then the
   // fewest flips, is kept.
-  std::vector<bool> first(candidates.size(), false), failed;
-  IntegrationResult current;
+  const bool has_deadline = options.time_limit_s > 0.0;
+  const auto deadline =
+      start + std::chrono::duration_cast<Clock::duration>(
+                  std::chrono::duration<double>(has_deadline ? options.time_limit_s : 0.0));
+  std::vector<bool> first(candidates.quantity.size(), false);
+  PassResult best;
   out.not_integer = -1;
   int best_flips = 0;
+  PassSettings settings;
+  settings.scale = out.scale;
+  settings.batch_fraction = options.batch_fraction;
+  settings.avoid_flips = options.avoid_flips;
+  settings.has_deadline = has_deadline;
+  settings.deadline = deadline;
   for (int pass = 0; pass < 4; ++pass) {
-    IntegrationResult result;
-    int alternatives = 0;
-    greedy(first, &result, &failed, &alternatives);
-    const int left = static_cast<int>(std::count(failed.begin(), failed.end(), true));
-    const int result_flips = MeasureParameterization(mesh, geometry, result.param).flipped_faces;
+    PassResult result = GreedyPass(system, candidates, settings).Run(first, &out.solves);
+    const int left = static_cast<int>(std::count(result.failed.begin(), result.failed.end(), true));
+    const int result_flips = CountFlips(p0, result.uv);
+    out.time_limit_hit |= result.time_limit_hit;
     if (out.not_integer < 0 || left < out.not_integer ||
         (left == out.not_integer && result_flips < best_flips)) {
       out.not_integer = left;
       best_flips = result_flips;
-      out.alternative_roundings = alternatives;
-      current = std::move(result);
+      out.alternative_roundings = result.alternatives;
+      out.constraint_rows = result.rows;
+      best = std::move(result);
     }
-    if (left == 0) break;
-    for (size_t k = 0; k < failed.size(); ++k)
-      if (failed[k]) first[k] = true;
+    if (left == 0 || out.time_limit_hit) break;
+    for (size_t k = 0; k < first.size(); ++k)
+      if (best.failed[k]) first[k] = true;
     ++out.passes;
   }
-  out.rounded = std::move(current);
-  for (const Candidate& c : candidates)
-    out.max_integer_residual =
-        std::max(out.max_integer_residual, Fraction(Value(out.rounded.param, c)));
+  out.rounded = out.seamless;
+  out.rounded.param.uv = std::move(best.uv);
+  for (const Quantity& q : candidates.quantity)
+    out.max_integer_residual = std::max(
+        out.max_integer_residual, Fraction(FixedValueSolver::Value(p0, out.rounded.param.uv, q)));
+  if (options.repair_flips) {
+    std::vector<bool> singular(mesh.n_vertices(), false);
+    for (int v : out.rounded.singularities.vertex) singular[v] = true;
+    out.flip_repair =
+        RepairFlips(mesh, geometry, singular, FlipRepairOptions(), &out.rounded.param);
+  }
   out.seamless_measures = MeasureParameterization(mesh, geometry, out.seamless.param);
   out.rounded_measures = MeasureParameterization(mesh, geometry, out.rounded.param);
   // Corner changes up to one translation per component (a translated grid is the same grid).
@@ -289,7 +424,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   out.corner_change_mean = corners ? sum / corners : 0.0;
   out.avoid_flips = options.avoid_flips;
   out.ok = true;
-  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return out;
 }
 

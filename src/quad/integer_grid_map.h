@@ -5,8 +5,20 @@
 //
 // Departure from Bommes et al.: they fix one variable per re-solve (with a local Gauss-Seidel
 // update in between); we fix the batch of the `batch_fraction` of the remaining variables that
-// are nearest to an integer, and re-solve the whole Poisson system (seamless_integration)
-// exactly after every batch, so the number of CHOLMOD solves grows like log(#variables).
+// are nearest to an integer, and re-solve the whole Poisson system exactly after every batch,
+// so the number of re-solves grows like log(#variables). The system is built and factorized
+// once (SeamlessSystem); each re-solve adds the new fixed values as Lagrange rows against the
+// kept factor (FixedValueSolver): one triangular solve per new row and per map, instead of a
+// whole integration per batch (129110__sf at 1000 quads: 1156 integrations, 83 s before).
+//
+// What is rounded: one copy of every singular vertex first, then one translation per cut
+// arc, then the other copies of the singular vertices. Once every singular vertex has an
+// integer copy, the translations of the arcs of the cut tree and the other copies follow as
+// integers (a leaf arc ending at singularity s has t = (1 - i^k) psi(s); a junction relates
+// its arcs' translations with unit coefficients); only the arcs around handles and between
+// boundaries are free. Rounding two copies of one vertex first can leave a third quantity at a
+// half-integer (t fixed outside (1 - i^k) Z[i]): joint at 3000 quads had 10 such quantities
+// and 207 iso-lines lost in the extraction before.
 // A batch that adds flipped faces is redone one variable at a time, each rounded to the
 // nearest of its four integer neighbours that adds no flip (Bommes et al. round to the
 // nearest only and leave flips to the extraction). The authors of the paper used MIQ's
@@ -21,6 +33,7 @@
 #include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
+#include "quad/flip_repair.h"
 
 namespace ipvf {
 
@@ -33,6 +46,16 @@ struct IntegerGridOptions {
   // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its
   // four integer neighbours that adds no flip; false: always the nearest (Bommes et al.).
   bool avoid_flips = true;
+  // Wall-clock budget of the rounding (seconds, <= 0: none): past it, the quantities not yet
+  // rounded are rounded to the nearest integers in one batch, without the flip check or
+  // further passes, and time_limit_hit says so.
+  double time_limit_s = 0.0;
+  // The lengths quad_size refers to, when not the rounded mesh's own (the pipeline rounds on
+  // the quad-scale design copy, but the quad size is in the input mesh's mean edge lengths):
+  // mean edge length and surface area, 0 = those of `geometry`.
+  double mean_edge_length = 0.0, surface_area = 0.0;
+  // Unfold what rounding folded over (flip_repair.h), keeping every integer quantity.
+  bool repair_flips = true;
 };
 
 struct IntegerGridMap {
@@ -45,7 +68,12 @@ struct IntegerGridMap {
   ParamMeasures seamless_measures, rounded_measures;
   int integer_translations = 0;  // seam arcs (one translation each) made integer
   int integer_vertices = 0;      // cut-mesh copies of singular vertices made integer
-  int solves = 0;
+  int solves = 0;                // maps computed (each one triangular solve with the kept factor)
+  int constraint_rows = 0;       // real Lagrange rows of the final map (2 per independent value)
+  bool time_limit_hit = false;
+  int integer_relations = 0, unresolved_relations = 0;  // integer_relations.h
+  // The flip repair after rounding (rounded_measures are after it).
+  FlipRepairReport flip_repair;
   bool avoid_flips = true;  // the options' value this map was rounded with
   // Roundings run for it (the pipeline's ComputeIntegerGrid tries the nearest rounding when
   // the flip check leaves defects; `solves` and `seconds` then count both).
@@ -72,11 +100,8 @@ struct IntegerGridMap {
   double seconds = 0.0;
 };
 
-// `unscaled`, when given, is IntegrateField(mesh, geometry, field) already computed (the
-// pipeline has it); otherwise it is computed here.
 IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
-                                     const FrameField& field, const IntegerGridOptions& options,
-                                     const IntegrationResult* unscaled = nullptr);
+                                     const FrameField& field, const IntegerGridOptions& options);
 
 }  // namespace ipvf
 

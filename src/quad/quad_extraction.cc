@@ -533,8 +533,16 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
   }
 
   // ---- Faces: from a line a -> b, turn to the line before the reverse one at b. ----
+  // Every walk is counted once: a quad or another simple polygon (written), a closed walk that
+  // is no simple polygon (degenerate, not written), or a walk that cannot close because it
+  // runs into a lost or unmatched iso-line (unclosed, not written; open_lines and
+  // unmatched_lines say why).
   std::vector<std::vector<bool>> used(vertices.size());
-  for (size_t v = 0; v < vertices.size(); ++v) used[v].assign(vertices[v].rays.size(), false);
+  size_t total_rays = 0;
+  for (size_t v = 0; v < vertices.size(); ++v) {
+    used[v].assign(vertices[v].rays.size(), false);
+    total_rays += vertices[v].rays.size();
+  }
   std::map<std::pair<int, int>, int> edge_use;
   for (size_t v0 = 0; v0 < vertices.size(); ++v0)
     for (size_t r0 = 0; r0 < vertices[v0].rays.size(); ++r0) {
@@ -542,7 +550,7 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       std::vector<int> cycle;
       int v = static_cast<int>(v0), r = static_cast<int>(r0);
       bool closed = false, on_boundary = false;
-      for (int guard = 0; guard < 256; ++guard) {
+      for (size_t guard = 0; guard <= total_rays; ++guard) {
         if (used[v][r]) break;
         used[v][r] = true;
         cycle.push_back(v);
@@ -565,19 +573,27 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       if (closed && cycle.size() == 4) {
         quads->faces.push_back(cycle);
         ++report.quads;
-      } else {
-        ++report.non_quad_faces;
-        report.non_quad_boundary_faces += on_boundary;
-        // A cycle that visits a vertex twice (around a dangling or lost line) or has fewer
-        // than 3 corners (two lines between the same two vertices) is no polygon an OBJ
-        // reader takes: counted, not written.
-        std::vector<int> sorted = cycle;
-        std::sort(sorted.begin(), sorted.end());
-        const bool degenerate =
-            cycle.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-        report.degenerate_faces += closed && degenerate;
-        if (closed && !degenerate) quads->faces.push_back(cycle);
+        continue;
       }
+      ++report.non_quad_faces;
+      report.non_quad_boundary_faces += on_boundary;
+      if (!closed) {
+        ++report.unclosed_faces;
+        continue;
+      }
+      // A closed walk that visits a vertex twice (around a dangling or lost line) or has
+      // fewer than 3 corners (two lines between the same two vertices) is no polygon an OBJ
+      // reader takes: counted, not written.
+      std::vector<int> sorted = cycle;
+      std::sort(sorted.begin(), sorted.end());
+      const bool degenerate =
+          cycle.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+      if (degenerate) {
+        ++report.degenerate_faces;
+        continue;
+      }
+      quads->faces.push_back(cycle);
+      ++report.polygons;
     }
   for (const auto& [edge, count] : edge_use) report.non_manifold_edges += count > 2;
   for (const QuadVertex& qv : vertices) {

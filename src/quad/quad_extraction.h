@@ -41,16 +41,22 @@ struct QuadMesh {
 
 struct QuadExtractionReport {
   int vertices = 0, quads = 0;
+  // Every walk of the face graph is one of: a quad (written), another simple polygon
+  // (`polygons`, written), a closed walk that repeats a vertex or has < 3 corners
+  // (`degenerate_faces`, not written: no OBJ reader takes it), or a walk that runs into a lost
+  // or unmatched iso-line and cannot close (`unclosed_faces`, not written). non_quad_faces =
+  // polygons + degenerate_faces + unclosed_faces.
   int non_quad_faces = 0;           // faces with other than 4 corners (boundary ones included)
   int non_quad_boundary_faces = 0;  // of those, the ones with a boundary edge
-  int degenerate_faces = 0;    // of those, closed cycles that repeat a vertex or have < 3 corners
-                               // (not written)
-  int open_lines = 0;          // iso-lines lost inside the mesh (gave up tracing)
-  int unmatched_lines = 0;     // traced lines whose reverse line was not found
-  int non_manifold_edges = 0;  // quad edges used by more than two faces
-  int irregular_vertices = 0;  // interior vertices of valence != 4
-  int boundary_vertices = 0;   // on the mesh boundary (regular: valence 3; corners 2)
-  int boundary_crossings = 0;  // of those, where an iso-line leaves the mesh
+  int polygons = 0;                 // of those, written as the polygon they are
+  int degenerate_faces = 0;
+  int unclosed_faces = 0;
+  int open_lines = 0;                       // iso-lines lost inside the mesh (gave up tracing)
+  int unmatched_lines = 0;                  // traced lines whose reverse line was not found
+  int non_manifold_edges = 0;               // quad edges used by more than two faces
+  int irregular_vertices = 0;               // interior vertices of valence != 4
+  int boundary_vertices = 0;                // on the mesh boundary (regular: valence 3; corners 2)
+  int boundary_crossings = 0;               // of those, where an iso-line leaves the mesh
   int boundary_loops_without_vertices = 0;  // boundary loops no iso-line reaches
   double seconds = 0.0;
   // Non-quad faces, lost and unmatched lines, non-manifold edges; without the non-quad faces

@@ -183,6 +183,16 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                          {"poisson_mean_after", g.rounded_measures.poisson_mean},
                          {"poisson_max_after", g.rounded_measures.poisson_max},
                          {"seam_mismatch_after", g.rounded_measures.seam_mismatch},
+                         {"constraint_rows", g.constraint_rows},
+                         {"integer_relations", g.integer_relations},
+                         {"unresolved_relations", g.unresolved_relations},
+                         {"time_limit_hit", g.time_limit_hit},
+                         {"flip_repair",
+                          {{"flips_before", g.flip_repair.flips_before},
+                           {"flips_after", g.flip_repair.flips_after},
+                           {"rounds", g.flip_repair.rounds},
+                           {"moved_vertices", g.flip_repair.moved_vertices},
+                           {"seconds", g.flip_repair.seconds}}},
                          {"seconds", g.seconds}};
     const QuadExtractionReport& q = state.quad_report;
     int singular_valence_mismatch = 0;  // quad vertices on singularities with valence != 4 - index
@@ -201,7 +211,9 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                   {"quads", q.quads},
                   {"non_quad_faces", q.non_quad_faces},
                   {"non_quad_boundary_faces", q.non_quad_boundary_faces},
+                  {"polygons", q.polygons},
                   {"degenerate_faces", q.degenerate_faces},
+                  {"unclosed_faces", q.unclosed_faces},
                   {"open_lines", q.open_lines},
                   {"unmatched_lines", q.unmatched_lines},
                   {"non_manifold_edges", q.non_manifold_edges},
@@ -212,6 +224,34 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                   {"singularities", g.rounded.singularities.vertex.size()},
                   {"singular_valence_mismatch", singular_valence_mismatch},
                   {"seconds", q.seconds}};
+  }
+  if (state.design.active) {
+    // The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the
+    // stages' diagnostics are measured there, result_on_mesh on the mesh.
+    const DesignMesh& d = state.design;
+    j["quad_scale_design"] = {{"active", d.active},
+                              {"quad_edge_length", d.length},
+                              {"smoothing_factor", d.factor},
+                              {"copy", d.t > 0.0},
+                              {"smoothing_t", d.t},
+                              {"halvings", d.halvings},
+                              {"folded_faces", d.folded_faces},
+                              {"min_area_ratio", d.min_area_ratio},
+                              {"singularities_initial_on_mesh", d.singularities_on_mesh},
+                              {"singularities_initial_on_copy", d.singularities_on_copy},
+                              {"close_opposite_pairs", d.pairs.close_pairs},
+                              {"cancelled_pairs", d.pairs.cancelled},
+                              {"cancelled_between_stages", d.stage_cancellations},
+                              {"singularities_result", ir.singularities.vertex.size()},
+                              {"seconds", d.seconds}};
+    json ladder = json::array();
+    for (const DesignMesh::Rung& r : d.ladder)
+      ladder.push_back({{"smoothing_factor", r.factor},
+                        {"smoothing_t", r.t},
+                        {"singularities", r.singularities},
+                        {"closer_than_half_a_quad", r.close}});
+    j["quad_scale_design"]["tried"] = ladder;
+    j["result_on_mesh"] = Diagnostics(state.result_on_mesh);
   }
   // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
   // is one piece of the surface; the solve treats all at once (their terms do not interact).

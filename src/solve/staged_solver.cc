@@ -121,7 +121,7 @@ MinimizerStage RunCeresStage(int budget, ceres::Problem* problem,
 
 SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
                                 const std::vector<FaceConstraint>& constraints, FrameField* field,
-                                const StageObserver& observer) const {
+                                const StageObserver& observer, const StageEditor& editor) const {
   const auto start = std::chrono::steady_clock::now();
   SolveReport report;
   IntegrableFieldProblem problem(geometry, constraints, options_, field);
@@ -148,6 +148,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
   double w_s = options_.w_smooth;
   for (int stage = 0; report.total_accepted_steps < options_.max_iterations; ++stage) {
     if (stage > 0) {
+      if (editor) editor(stage, field);
       w_s *= options_.smoothness_decay;
       problem.SetSmoothnessWeight(w_s);
       problem.ResetAnchorToCurrentField();

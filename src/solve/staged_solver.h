@@ -61,6 +61,11 @@ struct SolveReport {
 // Called after every stage (progress lines, diagnostics). Returning false stops the run
 // (the hook for the stopping test of the integration stage).
 using StageObserver = std::function<bool(const StageReport&, const FrameField&)>;
+// Called between stages, after the observer and before the next stage's weights and anchor
+// are set: may change the field (the next stage starts from it and anchors to it), never the
+// objective of a running stage. The pipeline's quad-scale design cancels close singularity
+// pairs there.
+using StageEditor = std::function<void(int next_stage, FrameField*)>;
 
 class StagedSolver {
  public:
@@ -68,7 +73,8 @@ class StagedSolver {
   // Optimizes `field` in place from its current value (the initial field). Every face must
   // have Im(beta conj(alpha)) > 0 on entry.
   SolveReport Solve(const MeshGeometry& geometry, const std::vector<FaceConstraint>& constraints,
-                    FrameField* field, const StageObserver& observer = nullptr) const;
+                    FrameField* field, const StageObserver& observer = nullptr,
+                    const StageEditor& editor = nullptr) const;
 
  private:
   SolverOptions options_;

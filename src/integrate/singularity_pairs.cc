@@ -1,0 +1,220 @@
+#include "integrate/singularity_pairs.h"
+
+#include <glog/logging.h>
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <queue>
+#include <tuple>
+#include <utility>
+
+#include "integrate/matchings.h"
+
+namespace ipvf {
+namespace {
+
+using Complex = std::complex<double>;
+
+// Edge-path distances from `source`, up to `limit` (vertices beyond stay infinite).
+void Dijkstra(const TriMesh& mesh, int source, double limit, std::vector<double>* dist,
+              std::vector<int>* touched, std::vector<int>* parent = nullptr) {
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  (*dist)[source] = 0.0;
+  touched->push_back(source);
+  queue.push({0.0, source});
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > (*dist)[v]) continue;
+    const auto vh = mesh.vertex_handle(v);
+    for (const auto& h : mesh.voh_range(vh)) {
+      const int w = h.to().idx();
+      const double nd = d + mesh.calc_edge_length(h);
+      if (nd > limit || nd >= (*dist)[w]) continue;
+      if ((*dist)[w] == INFINITY) touched->push_back(w);
+      (*dist)[w] = nd;
+      if (parent) (*parent)[w] = v;
+      queue.push({nd, w});
+    }
+  }
+}
+
+// The angle of a frame as a cross: alpha's for a cross (beta = i alpha); in general the
+// direction halfway between alpha and beta turned back by an eighth of a turn.
+double CrossAngle(const FrameField& field, int f) {
+  const Complex a = field.alpha(f), b = field.beta(f);
+  const Complex half =
+      std::sqrt((b / std::abs(b)) * std::conj(a / std::abs(a)));  // sqrt of the turn a -> b
+  return std::arg(a) + std::arg(half) - 0.25 * M_PI;
+}
+
+// Re-solves the frames of the region's free faces through their angles, each frame turned as a
+// whole (its shape kept), with the other faces as boundary values (the period-jump formulation
+// of Bommes et al. 2009):
+//   min sum over interior edges touching the region of
+//       (phi_g - phi_f - arg t_fg - (pi / 2) (k_fg + jump_e))^2,
+// k_fg the field's own matching (the nearest quarter turn) and jump_e = +-1 on the mesh edges of
+// the path from one singularity to the other, 0 elsewhere: the jumps along a path move one
+// quarter turn of index from one end to the other, so the pair's indices become 0 when the
+// sign is right (both are tried). The angle is real-valued: the solved field has no other
+// singularity where its edge differences stay below an eighth of a turn.
+bool SolveRegionAngles(const MeshGeometry& geometry, const std::vector<int>& unknown_of_face,
+                       int num_unknowns, const std::vector<int>& jump_of_edge, FrameField* field) {
+  std::vector<Eigen::Triplet<double>> triplets;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_unknowns);
+  std::vector<double> phi(field->num_faces());
+  for (int f = 0; f < field->num_faces(); ++f) phi[f] = CrossAngle(*field, f);
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    const int uf = unknown_of_face[e.f], ug = unknown_of_face[e.g];
+    if (uf < 0 && ug < 0) continue;
+    const double theta = std::arg(e.constants.t_fg);
+    const double k = std::round((phi[e.g] - phi[e.f] - theta) / (0.5 * M_PI));
+    const double target = theta + 0.5 * M_PI * (k + jump_of_edge[e.edge_index]);
+    // residual phi_g - phi_f - target
+    if (uf >= 0) triplets.emplace_back(uf, uf, 1.0);
+    if (ug >= 0) triplets.emplace_back(ug, ug, 1.0);
+    if (uf >= 0 && ug >= 0) {
+      triplets.emplace_back(uf, ug, -1.0);
+      triplets.emplace_back(ug, uf, -1.0);
+      rhs[uf] -= target;
+      rhs[ug] += target;
+    } else if (uf >= 0) {
+      rhs[uf] += phi[e.g] - target;
+    } else {
+      rhs[ug] += phi[e.f] + target;
+    }
+  }
+  Eigen::SparseMatrix<double> N(num_unknowns, num_unknowns);
+  N.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(N);
+  if (ldlt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd x = ldlt.solve(rhs);
+  if (ldlt.info() != Eigen::Success || !x.allFinite()) return false;
+  for (int f = 0; f < field->num_faces(); ++f) {
+    const int u = unknown_of_face[f];
+    if (u < 0) continue;
+    const Complex turn = std::polar(1.0, x[u] - phi[f]);
+    field->set(f, turn * field->alpha(f), turn * field->beta(f));
+  }
+  return true;
+}
+
+}  // namespace
+
+PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
+                                        const std::vector<bool>& fixed, double distance,
+                                        FrameField* field) {
+  CHECK_EQ(fixed.size(), mesh.n_faces());
+  CHECK_EQ(static_cast<size_t>(field->num_faces()), mesh.n_faces());
+  const auto start = std::chrono::steady_clock::now();
+  PairCancellation out;
+  const int nv = static_cast<int>(mesh.n_vertices()), nf = static_cast<int>(mesh.n_faces());
+  auto singularities = [&]() {
+    return ComputeSingularities(mesh, geometry, *field, ComputeMatchings(mesh, geometry, *field));
+  };
+  Singularities s = singularities();
+  out.singularities_before = out.singularities_after = static_cast<int>(s.vertex.size());
+  std::vector<int> index(nv, 0);
+  for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
+
+  // Pairs: each +1 with the -1 singularities within `distance`, nearest pairs first.
+  std::vector<double> dist(nv, INFINITY);
+  std::vector<int> touched;
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (int a : s.vertex) {
+    if (index[a] != 1) continue;
+    touched.clear();
+    Dijkstra(mesh, a, distance, &dist, &touched);
+    for (int v : touched)
+      if (index[v] == -1) pairs.emplace_back(dist[v], a, v);
+    for (int v : touched) dist[v] = INFINITY;
+  }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<bool> used(nv, false);
+  std::vector<std::tuple<double, int, int>> chosen;
+  for (const auto& [d, a, b] : pairs)
+    if (!used[a] && !used[b]) {
+      used[a] = used[b] = true;
+      chosen.emplace_back(d, a, b);
+    }
+  out.close_pairs = static_cast<int>(chosen.size());
+
+  std::vector<double> da(nv, INFINITY), db(nv, INFINITY);
+  std::vector<int> touched_a, touched_b, parent(nv, -1);
+  // The region's margin around the pair: a quad edge, and at least two mesh edges.
+  const double margin = std::max(distance, 2.0 * geometry.mean_edge_length);
+  for (const auto& [d, a, b] : chosen) {
+    // The region: vertices v with d(a, v) + d(v, b) <= d + 2 margin (an ellipse around the
+    // pair), its faces those with every vertex in it, plus the one-rings of a and b.
+    const double limit = d + 2.0 * margin;
+    touched_a.clear();
+    touched_b.clear();
+    Dijkstra(mesh, a, limit, &da, &touched_a, &parent);
+    Dijkstra(mesh, b, limit, &db, &touched_b);
+    std::vector<bool> in_region(nv, false);
+    for (int v : touched_a) in_region[v] = da[v] + db[v] <= limit;
+    in_region[a] = in_region[b] = true;
+    bool clean = true;  // no other singularity inside
+    for (int v : touched_a)
+      if (in_region[v] && v != a && v != b && index[v] != 0) clean = false;
+    // The path from b back to a (shortest, inside the region by construction).
+    std::vector<int> path = {b};
+    while (path.back() != a && parent[path.back()] >= 0 && path.size() <= touched_a.size())
+      path.push_back(parent[path.back()]);
+    clean &= path.back() == a;
+    std::vector<int> unknown_of_face(nf, -1);
+    int unknowns = 0;
+    if (clean)
+      for (const auto& fh : mesh.faces()) {
+        bool inside = true, ring = false;
+        for (const auto& vh : fh.vertices()) {
+          inside &= in_region[vh.idx()];
+          ring |= vh.idx() == a || vh.idx() == b;
+        }
+        if (!(inside || ring) || fixed[fh.idx()]) continue;
+        unknown_of_face[fh.idx()] = unknowns++;
+      }
+    for (int v : touched_a) da[v] = INFINITY, parent[v] = -1;
+    for (int v : touched_b) db[v] = INFINITY;
+    if (!clean || unknowns == 0) continue;
+    const FrameField saved = *field;
+    bool done = false;
+    for (int sign = 1; sign >= -1 && !done; sign -= 2) {
+      // +-1 on the path's edges, signed by the edge's direction (v0 -> v1) along the path.
+      std::vector<int> jump(mesh.n_edges(), 0);
+      for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const auto vh = mesh.vertex_handle(path[i]);
+        for (const auto& h : mesh.voh_range(vh))
+          if (h.to().idx() == path[i + 1]) {
+            const auto h0 = h.edge().h0();
+            jump[h.edge().idx()] = h0 == h ? sign : -sign;
+          }
+      }
+      *field = saved;
+      if (!SolveRegionAngles(geometry, unknown_of_face, unknowns, jump, field)) continue;
+      const Singularities after = singularities();
+      bool left = false;  // a singularity in the region
+      for (int v : after.vertex) left |= in_region[v];
+      if (left || after.vertex.size() + 2 != s.vertex.size()) continue;
+      done = true;
+      ++out.cancelled;
+      s = after;
+    }
+    if (!done) {
+      *field = saved;
+      continue;
+    }
+    std::fill(index.begin(), index.end(), 0);
+    for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
+  }
+  out.singularities_after = static_cast<int>(s.vertex.size());
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace ipvf

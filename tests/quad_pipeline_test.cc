@@ -1,0 +1,168 @@
+// Quads at the size the user asks for (quad issue, items 1-3 and 6, and the quads.obj face
+// accounting): the field designed at the quad scale on a mesh with finer detail, the rounding
+// time limit, and every counted face either written or counted as not written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "pipeline/field_pipeline.h"
+#include "quad_test_util.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string WriteMesh(const TriMesh& mesh, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".obj";
+  EXPECT_TRUE(OpenMesh::IO::write_mesh(mesh, path, OpenMesh::IO::Options::Default, 17));
+  return path;
+}
+
+// The pipeline as `ipvf --target_quads` runs it.
+void RunQuadPipeline(const std::string& path, long target_quads, double design_smoothing,
+                     FieldState* state) {
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  inputs.target_quads = target_quads;
+  inputs.design_smoothing = design_smoothing;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, state, &error)) << error;
+  SolveField(SolverOptions(), StoppingTest(), state, nullptr);
+  ASSERT_TRUE(state->stopping_test_met);
+  IntegerGridOptions grid;
+  grid.target_quads = target_quads;
+  ASSERT_TRUE(ComputeIntegerGrid(grid, state, &error)) << error;
+  FinishOnMesh(state);
+}
+
+using test::EulerCharacteristic;
+
+TEST(QuadPipelineTest, DetailFinerThanTheQuadsGivesAPureQuadMesh) {
+  // A sphere with bumps of wavelength 0.31 (five triangles across, 8% of the radius) asked for
+  // 100 quads (a quad edge of about 0.35): on the mesh itself the smoothest field has 268
+  // singularities (measured); designed at the quad scale it has the sphere's 8, none closer
+  // than a quad edge.
+  const TriMesh bumpy = test::MakeBumpySphereMesh(4, 0.08, 20.0);
+  const std::string path = WriteMesh(bumpy, "ipvf_bumpy_sphere");
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.25, &state));
+  const DesignMesh& d = state.design;
+  ASSERT_TRUE(d.active);
+  const Singularities& s = state.integration.singularities;
+  std::printf(
+      "bumpy sphere: %d singularities of the initial field on the mesh, %d on the copy, "
+      "%zu after the solve; %d quads\n",
+      d.singularities_on_mesh, d.singularities_on_copy, s.vertex.size(), state.quad_report.quads);
+  EXPECT_GT(d.singularities_on_mesh, static_cast<int>(s.vertex.size()));
+  EXPECT_EQ(s.index_sum, 8);  // Poincare-Hopf on the sphere, in quarter turns
+  for (size_t i = 0; i < s.vertex.size(); ++i)
+    for (size_t j = i + 1; j < s.vertex.size(); ++j) {
+      const auto p = bumpy.point(bumpy.vertex_handle(s.vertex[i]));
+      const auto q = bumpy.point(bumpy.vertex_handle(s.vertex[j]));
+      EXPECT_GE((p - q).norm(), d.length) << s.vertex[i] << " " << s.vertex[j];
+    }
+  const QuadExtractionReport& r = state.quad_report;
+  EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quad faces, "
+                                  << state.integer_grid.rounded_measures.flipped_faces << " flips";
+  EXPECT_EQ(EulerCharacteristic(state.quads), 2);
+  EXPECT_NEAR(r.quads, 100, 30);
+  // The field and the map are the mesh's: the same UVs, measured on the mesh.
+  EXPECT_EQ(state.measures.flipped_faces, 0);
+  EXPECT_LT(state.measures.poisson_mean, 5e-3);
+}
+
+// Counts of the faces written to quads.obj, by corner count.
+std::map<size_t, int> WrittenFaces(const QuadMesh& q) {
+  std::map<size_t, int> sizes;
+  for (const auto& f : q.faces) ++sizes[f.size()];
+  return sizes;
+}
+
+// Every face the report counts is written (quads and polygons) or counted as not written
+// (degenerate, unclosed); on a closed input the written mesh has no boundary edge unless lost
+// or unmatched iso-lines explain it.
+void ExpectFacesAccountedFor(const QuadExtractionReport& r, const QuadMesh& q, bool closed) {
+  const std::map<size_t, int> sizes = WrittenFaces(q);
+  int polygons = 0;
+  for (const auto& [n, count] : sizes)
+    if (n != 4) polygons += count;
+  EXPECT_EQ(sizes.count(4) ? sizes.at(4) : 0, r.quads);
+  EXPECT_EQ(polygons, r.polygons);
+  EXPECT_EQ(r.non_quad_faces, r.polygons + r.degenerate_faces + r.unclosed_faces);
+  EXPECT_EQ(static_cast<int>(q.faces.size()), r.quads + r.polygons);
+  if (!closed) return;
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& f : q.faces)
+    for (size_t i = 0; i < f.size(); ++i) ++edges[std::minmax(f[i], f[(i + 1) % f.size()])];
+  int boundary = 0;
+  for (const auto& [e, count] : edges) boundary += count == 1;
+  // Holes in the written mesh come only from faces not written, and a walk stays unclosed
+  // only at a lost or unmatched iso-line.
+  if (r.unclosed_faces + r.degenerate_faces == 0) EXPECT_EQ(boundary, 0);
+  if (r.unclosed_faces > 0) EXPECT_GT(r.open_lines + r.unmatched_lines, 0);
+}
+
+TEST(QuadPipelineTest, EveryCountedFaceIsWrittenOrCountedAsNotWritten) {
+  // The L of three cubes: a pure quad mesh; and its map before rounding (not an integer-grid
+  // map), whose walks do not all close.
+  const std::string path = WriteMesh(test::MakeLSlabMesh(4), "ipvf_l_slab_faces");
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.0, &state));
+  ExpectFacesAccountedFor(state.quad_report, state.quads, true);
+  EXPECT_TRUE(state.quad_report.IsPureQuadMesh());
+  QuadMesh defective;
+  const QuadExtractionReport r =
+      ExtractQuads(state.mesh, state.integer_grid.seamless.param, &defective);
+  EXPECT_FALSE(r.IsPureQuadMesh());
+  EXPECT_GT(r.unclosed_faces + r.degenerate_faces + r.polygons, 0);
+  ExpectFacesAccountedFor(r, defective, true);
+}
+
+TEST(QuadPipelineTest, SharedMeshFacesAreAccountedFor) {
+  // 129110__sf (genus 24, eight singularities around each screw hole) at 1000 quads: holes
+  // smaller than a quad cannot become quads; its defects must all be counted.
+  IPVF_REQUIRE_SHARED_MESH(path, "129110__sf.obj");
+  FieldState state;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 1000, 0.25, &state));
+  EXPECT_EQ(state.integer_grid.not_integer, 0);
+  EXPECT_EQ(state.integer_grid.unresolved_relations, 0);
+  ExpectFacesAccountedFor(state.quad_report, state.quads, true);
+}
+
+std::string SampleArgs() {
+  return std::string("--mesh=") + IPVF_SOURCE_DIR +
+         "/data/inspired_mesh.obj --constraints=" + IPVF_SOURCE_DIR +
+         "/data/inspired_mesh.constraints --quiet";
+}
+
+TEST(QuadPipelineTest, TimeLimitStillWritesTheQuadMesh) {
+  const std::string out = testing::TempDir() + "/quad_time_limit";
+  fs::remove_all(out);
+  std::string log;
+  const int code = test::RunCommand(
+      IPVF_BINARY, SampleArgs() + " --quad_size=2 --quad_time_limit_s=1e-9 --output_dir=" + out,
+      &log);
+  EXPECT_TRUE(code == 0 || code == 3) << log;
+  ASSERT_TRUE(fs::exists(out + "/quads.obj")) << log;
+  std::ifstream in(out + "/report.json");
+  const nlohmann::json report = nlohmann::json::parse(in);
+  EXPECT_TRUE(report["integer_grid"]["time_limit_hit"].get<bool>());
+  EXPECT_NE(log.find("hit --quad_time_limit_s"), std::string::npos) << log;
+  EXPECT_GT(report["quads"]["quads"].get<int>(), 0);
+  // Without the limit it is not hit.
+  const int again =
+      test::RunCommand(IPVF_BINARY, SampleArgs() + " --quad_size=2 --output_dir=" + out, &log);
+  EXPECT_TRUE(again == 0 || again == 3) << log;
+  std::ifstream in2(out + "/report.json");
+  EXPECT_FALSE(nlohmann::json::parse(in2)["integer_grid"]["time_limit_hit"].get<bool>());
+}
+
+}  // namespace
+}  // namespace ipvf
