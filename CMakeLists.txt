@@ -72,12 +72,17 @@ add_library(ipvf_core STATIC
   src/mesh/mesh_validation.cc
   src/mesh/mesh_geometry.cc
   src/mesh/mesh_smoothing.cc
+  src/mesh/features.cc
+  src/mesh/curvature.cc
   src/field/frame_field.cc
   src/field/field_io.cc
   src/field/constraints.cc
+  src/field/strokes.cc
   src/field/initial_field.cc
   src/field/field_transfer.cc
+  src/field/feature_constraints.cc
   src/field/curl_measure.cc
+  src/field/curvature_constraints.cc
   src/solve/solver_options.cc
   src/solve/problem_builder.cc
   src/solve/staged_solver.cc

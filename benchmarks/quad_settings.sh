@@ -7,7 +7,8 @@
 #   benchmarks/quad_settings.sh FLAG "VALUES" "SIZES" MESH... [-- EXTRA FLAGS]
 #   e.g. benchmarks/quad_settings.sh design_smoothing "0 0.25 0.5 1" "t1000 t3000 q1" a.obj b.off
 #        benchmarks/quad_settings.sh barrier_s "0.5 0.7 0.9" "t3000" a.obj -- --w_barrier=0.01
-# SIZES: tN = --target_quads=N, qS = --quad_size=S. Needs ./build with the benchmarks and python3.
+# SIZES: tN = --target_quads=N, qS = --quad_size=S. Needs ./build with the benchmarks and python3;
+# IPVF=path runs another ipvf binary (e.g. a copy, so that ./build can be rebuilt meanwhile).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 flag=$1 values=$2 sizes=$3
@@ -16,7 +17,8 @@ meshes=()
 while [ $# -gt 0 ] && [ "$1" != "--" ]; do meshes+=("$1"); shift; done
 [ $# -gt 0 ] && shift
 extra=("$@")
-for tool in build/ipvf build/benchmarks/quad_quality; do
+ipvf=${IPVF:-build/ipvf}
+for tool in "$ipvf" build/benchmarks/quad_quality; do
   [ -x "$tool" ] || { echo "quad_settings: $tool missing: build ./build with the benchmarks" >&2; exit 1; }
 done
 out=$(mktemp -d)
@@ -32,7 +34,7 @@ for mesh in "${meshes[@]}"; do
     for value in $values; do
       d=$out/$name.$size.$value
       t0=$(date +%s.%N)
-      ./build/ipvf --mesh="$mesh" --output_dir="$d" "$size_flag" --"$flag"="$value" --quiet \
+      "$ipvf" --mesh="$mesh" --output_dir="$d" "$size_flag" --"$flag"="$value" --quiet \
         "${extra[@]}" >"$d.log" 2>&1 || true
       t1=$(date +%s.%N)
       awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }' >"$d.seconds"

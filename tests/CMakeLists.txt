@@ -14,6 +14,7 @@ add_executable(ipvf_tests
   mesh_geometry_test.cc
   field_io_test.cc
   constraints_test.cc
+  strokes_test.cc
   initial_field_test.cc
   curl_measure_test.cc
   staged_solver_test.cc
@@ -37,6 +38,8 @@ add_executable(ipvf_tests
   mesh_smoothing_test.cc
   field_transfer_test.cc
   singularity_pairs_test.cc
+  curvature_test.cc
+  curvature_constraints_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE

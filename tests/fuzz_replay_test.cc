@@ -110,7 +110,7 @@ TEST_P(FuzzReplayTest, RandomMutationsOfTheSeedsRunCleanly) {
 
 INSTANTIATE_TEST_SUITE_P(Targets, FuzzReplayTest,
                          ::testing::Values("constraints", "rawfield", "ffield", "dmat", "mesh",
-                                           "result"));
+                                           "result", "strokes"));
 
 TEST(FuzzSeedsTest, ValidSeedsAreAcceptedByTheReaders) {
   const fs::path dir = fs::path(IPVF_SOURCE_DIR) / "tests/fuzz/corpus";

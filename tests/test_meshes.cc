@@ -56,6 +56,30 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv) {
   return mesh;
 }
 
+TriMesh MakeCylinderMesh(double R, double H, int n_around, int n_along) {
+  TriMesh mesh;
+  std::vector<TriMesh::VertexHandle> v(n_around * (n_along + 1));
+  for (int j = 0; j <= n_along; ++j)
+    for (int i = 0; i < n_around; ++i) {
+      const double t = 2 * M_PI * i / n_around;
+      v[j * n_around + i] = mesh.add_vertex(
+          TriMesh::Point(R * std::cos(t), R * std::sin(t), H * j / n_along - 0.5 * H));
+    }
+  for (int j = 0; j < n_along; ++j)
+    for (int i = 0; i < n_around; ++i) {
+      const auto a = v[j * n_around + i], b = v[j * n_around + (i + 1) % n_around];
+      const auto c = v[(j + 1) * n_around + (i + 1) % n_around], d = v[(j + 1) * n_around + i];
+      if ((i + j) % 2 == 0) {
+        mesh.add_face(a, b, c);
+        mesh.add_face(a, c, d);
+      } else {
+        mesh.add_face(a, b, d);
+        mesh.add_face(b, c, d);
+      }
+    }
+  return mesh;
+}
+
 TriMesh MakeIcosphereMesh(int subdivisions) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},

@@ -30,6 +30,9 @@ TriMesh MakeTwoHoledSlabMesh(int n);
 // Genus 0: an L of three cubes (a 2 x 2 slab without (1, 1)); 10 convex corners, 2 concave.
 TriMesh MakeLSlabMesh(int n);
 
+// An open cylinder x^2 + y^2 = R^2, z in [-H/2, H/2]: n_around x n_along quads, split along
+// alternating diagonals, faces counter-clockwise seen from outside (normals outward).
+TriMesh MakeCylinderMesh(double R, double H, int n_around, int n_along);
 // A unit icosphere: `subdivisions` rounds of 4-to-1 splits of an icosahedron (new vertices at
 // the edge midpoints, projected to the sphere), 20 * 4^n faces.
 TriMesh MakeIcosphereMesh(int subdivisions);

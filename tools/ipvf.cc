@@ -54,6 +54,25 @@ DEFINE_string(design_smoothing, "auto",
               "smoothed for the quad edge length L (smoothing time c L^2, this c); auto: the "
               "smallest of 0, 0.25, 0.5, 1 whose initial field has no two singularities closer "
               "than L/2; 0: on the mesh itself.");
+DEFINE_string(strokes, "",
+              "Strokes drawn on the surface (text: 'p x y z' or 'b face u v' per point, 'stroke' "
+              "between strokes): partial constraints along them on every face they cross.");
+DEFINE_double(curvature_constraints, 0.0,
+              "Full-frame constraints along the principal curvature directions on this fraction "
+              "of the most anisotropic faces (paper Fig. 8; 0: none).");
+DEFINE_double(curvature_min_anisotropy, 0.5,
+              "--curvature_constraints: only faces with |k1 - k2| / (|k1| + |k2|) above this.");
+DEFINE_double(align_sharp_edges, 0.0,
+              "Sharp edges (dihedral angle above this many degrees; 0: off) become iso-lines: "
+              "constraints on the faces next to them, and with quads, quad edges along them.");
+DEFINE_bool(align_boundary, false,
+            "Boundary edges become iso-lines (constraints on the boundary faces, and with quads, "
+            "quad edges along the boundary).");
+DEFINE_int32(feature_min_chain_edges, 3,
+             "--align_sharp_edges: sharp chains with fewer edges are ignored (counted).");
+DEFINE_double(feature_corner_angle, 45.0,
+              "A feature curve turning by more than this many degrees at a vertex ends there "
+              "(a corner).");
 DEFINE_bool(cancel_singularity_pairs, true,
             "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
             "edge in the field designed for the quad scale.");
@@ -252,6 +271,25 @@ int main(int argc, char** argv) {
   inputs.target_quads = FLAGS_target_quads;
   inputs.design_smoothing = design_smoothing;
   inputs.cancel_pairs = FLAGS_cancel_singularity_pairs;
+  if (!(FLAGS_align_sharp_edges >= 0.0 && FLAGS_align_sharp_edges < 180.0))
+    return Fail("--align_sharp_edges must be in [0, 180) degrees (got " +
+                std::to_string(FLAGS_align_sharp_edges) + ")");
+  if (FLAGS_feature_min_chain_edges < 1) return Fail("--feature_min_chain_edges must be >= 1");
+  if (!(FLAGS_feature_corner_angle > 0.0 && FLAGS_feature_corner_angle <= 180.0))
+    return Fail("--feature_corner_angle must be in (0, 180] degrees");
+  inputs.strokes_path = FLAGS_strokes;
+  if (FLAGS_curvature_constraints != 0.0 &&
+      !(FLAGS_curvature_constraints > 0.0 && FLAGS_curvature_constraints <= 1.0))
+    return Fail("--curvature_constraints must be in (0, 1] (got " +
+                std::to_string(FLAGS_curvature_constraints) + ")");
+  if (!(FLAGS_curvature_min_anisotropy >= 0.0 && FLAGS_curvature_min_anisotropy < 1.0))
+    return Fail("--curvature_min_anisotropy must be in [0, 1)");
+  inputs.curvature_fraction = FLAGS_curvature_constraints;
+  inputs.curvature_min_anisotropy = FLAGS_curvature_min_anisotropy;
+  inputs.features.sharp_angle_deg = FLAGS_align_sharp_edges;
+  inputs.features.boundary = FLAGS_align_boundary;
+  inputs.features.min_chain_edges = FLAGS_feature_min_chain_edges;
+  inputs.features.corner_angle_deg = FLAGS_feature_corner_angle;
 
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldState state;

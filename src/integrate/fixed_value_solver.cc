@@ -60,6 +60,15 @@ void FixedValueSolver::ComplexRow(const Quantity& q, int* component, SeamlessSys
                                   Complex* kappa, Complex* constant) const {
   row->clear();
   const Parameterization& param = system_.result().param;
+  if (q.other >= 0) {
+    // A difference: a translation of the component changes nothing.
+    *component = system_.component_of_copy(q.index);
+    *row = system_.terms(q.index);
+    for (const auto& [k, a] : system_.terms(q.other)) row->emplace_back(k, -a);
+    *constant = system_.constant(q.index) - system_.constant(q.other);
+    *kappa = 0.0;
+    return;
+  }
   if (!q.translation) {
     *component = system_.component_of_copy(q.index);
     *row = system_.terms(q.index);
@@ -141,6 +150,7 @@ void FixedValueSolver::ExtendWatched(Watched* watched, int row) const {
 int FixedValueSolver::Watch(const Quantity& q) {
   Watched watched;
   watched.active = true;
+  watched.part = q.part;
   SeamlessSystem::Terms terms;
   ComplexRow(q, &watched.component, &terms, &watched.kappa, &watched.constant);
   RealRows(terms, &watched.row[0], &watched.row[1]);
@@ -161,8 +171,9 @@ void FixedValueSolver::Unwatch(int id) { watched_[id] = Watched(); }
 
 bool FixedValueSolver::Determined(int id, Complex* value) const {
   const Watched& watched = watched_[id];
-  double d[2];
+  double d[2] = {0.0, 0.0};
   for (int part = 0; part < 2; ++part) {
+    if (watched.part >= 0 && part != watched.part) continue;
     const std::vector<double>& w = watched.w[part];
     double ww = 0.0, wh = 0.0;
     for (size_t k = 0; k < w.size(); ++k) ww += w[k] * w[k], wh += w[k] * h_[k];
@@ -176,19 +187,24 @@ bool FixedValueSolver::Determined(int id, Complex* value) const {
   Complex anchor_value = 0.0;
   const int a = anchor_of_component_[watched.component];
   if (a >= 0 && watched.kappa != 0.0) anchor_value = fixed_[a].value;
-  *value = Complex(d[0], d[1]) + watched.kappa * anchor_value + watched.constant;
+  const Complex z = Complex(d[0], d[1]) + watched.kappa * anchor_value + watched.constant;
+  *value = watched.part == 0   ? Complex(z.real(), 0.0)
+           : watched.part == 1 ? Complex(z.imag(), 0.0)
+                               : z;
   return true;
 }
 
 FixedValueSolver::Added FixedValueSolver::Fix(const Quantity& q, Complex value) {
   Fixed f;
   f.quantity = q;
-  f.value = value;
+  f.value = q.part == 1   ? Complex(0.0, value.real())
+            : q.part == 0 ? Complex(value.real(), 0.0)
+                          : value;
   SeamlessSystem::Terms terms;
   ComplexRow(q, &f.component, &terms, &f.kappa, &f.constant);
   f.first_row = static_cast<int>(rows_.size());
   // The first copy of a component with nothing fixed yet sets its translation.
-  if (!q.translation && anchor_of_component_[f.component] < 0) {
+  if (!q.translation && q.other < 0 && q.part < 0 && anchor_of_component_[f.component] < 0) {
     bool component_has_rows = false;
     for (const Fixed& other : fixed_) component_has_rows |= other.component == f.component;
     if (!component_has_rows) {
@@ -203,6 +219,7 @@ FixedValueSolver::Added FixedValueSolver::Fix(const Quantity& q, Complex value) 
   RealRows(terms, &re, &im);
   bool contradicts = false;
   for (int part = 0; part < 2; ++part) {
+    if (q.part >= 0 && part != q.part) continue;
     const double d = ReducedValue(f, part == 1);
     double implied = 0.0;
     if (AppendRow(part == 0 ? re : im, d, &implied)) {
@@ -222,7 +239,10 @@ FixedValueSolver::Added FixedValueSolver::Fix(const Quantity& q, Complex value) 
 }
 
 void FixedValueSolver::SetValue(int i, Complex value) {
-  fixed_[i].value = value;
+  const int part = fixed_[i].quantity.part;
+  fixed_[i].value = part == 1   ? Complex(0.0, value.real())
+                    : part == 0 ? Complex(value.real(), 0.0)
+                                : value;
   for (const Fixed& f : fixed_) {
     if (f.real_part_row >= 0) values_[f.real_part_row] = ReducedValue(f, false);
     if (f.imag_part_row >= 0) values_[f.imag_part_row] = ReducedValue(f, true);
@@ -292,9 +312,18 @@ void FixedValueSolver::Solve(std::vector<Complex>* uv) const {
 FixedValueSolver::Complex FixedValueSolver::Value(const Parameterization& param,
                                                   const std::vector<Complex>& uv,
                                                   const Quantity& q) {
-  if (!q.translation) return uv[q.index];
-  const SeamEdge& s = param.seams[q.index];
-  return uv[s.g_side[0]] - PowI(s.shift) * uv[s.f_side[0]];
+  Complex z;
+  if (q.other >= 0) {
+    z = uv[q.index] - uv[q.other];
+  } else if (!q.translation) {
+    z = uv[q.index];
+  } else {
+    const SeamEdge& s = param.seams[q.index];
+    z = uv[s.g_side[0]] - PowI(s.shift) * uv[s.f_side[0]];
+  }
+  if (q.part == 0) return {z.real(), 0.0};
+  if (q.part == 1) return {z.imag(), 0.0};
+  return z;
 }
 
 }  // namespace ipvf

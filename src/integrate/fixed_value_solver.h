@@ -35,11 +35,16 @@ namespace ipvf {
 class FixedValueSolver {
  public:
   using Complex = std::complex<double>;
-  // A cut-mesh copy's value psi_c (translation = false, index = copy), or the translation t of
-  // a seam edge, psi_g = i^k psi_f + t (translation = true, index into Parameterization::seams).
+  // A cut-mesh copy's value psi_c (translation = false, index = copy), the translation t of a
+  // seam edge, psi_g = i^k psi_f + t (translation = true, index into Parameterization::seams), or
+  // the difference psi_index - psi_other of two copies (other >= 0). part: -1 the complex value;
+  // 0 its real part u, 1 its imaginary part v (one real row; such a quantity's value is given
+  // and returned as the real number x, as Complex(x, 0)).
   struct Quantity {
     bool translation = false;
     int index = -1;
+    int other = -1;
+    int part = -1;
   };
   enum class Added { kAdded, kImplied, kContradicts };
 
@@ -97,6 +102,7 @@ class FixedValueSolver {
   struct Watched {
     bool active = false;
     int component = -1;
+    int part = -1;
     Complex kappa, constant;
     SparseRow row[2];
     Eigen::VectorXd z[2];  // N^-1 c

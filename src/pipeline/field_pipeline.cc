@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "field/curvature_constraints.h"
 #include "field/field_io.h"
 #include "field/field_transfer.h"
+#include "field/strokes.h"
 #include "integrate/singularity_pairs.h"
 #include "mesh/mesh_smoothing.h"
 
@@ -97,6 +99,53 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
                                   inputs.constraints_dmat_level, &raw, error))
       return false;
     source = inputs.constraints_b_path;
+  }
+  // Constraints from the other sources, in order (an earlier one wins on a face): strokes,
+  // features, curvature. The user's are checked first, so that a bad file is named as such.
+  ConstraintSources& sources = state->constraint_sources;
+  sources.user = static_cast<int>(raw.size());
+  const bool generated = !inputs.strokes_path.empty() || inputs.features.sharp_angle_deg > 0.0 ||
+                         inputs.features.boundary || inputs.curvature_fraction > 0.0;
+  if (generated) {
+    std::vector<FaceConstraint> user;
+    if (!PrepareConstraints(raw, state->geometry, source, &user, error)) return false;
+    if (source.empty()) source = "generated constraints";
+  }
+  // Appends `more`, skipping the faces already constrained; returns how many were skipped.
+  auto append = [&](const std::vector<RawConstraint>& more, int* added) {
+    std::vector<bool> taken(state->geometry.num_faces(), false);
+    for (const RawConstraint& c : raw) taken[c.face] = true;
+    int skipped = 0;
+    for (const RawConstraint& c : more) {
+      if (taken[c.face]) {
+        ++skipped;
+        continue;
+      }
+      taken[c.face] = true;
+      raw.push_back(c);
+      ++*added;
+    }
+    return skipped;
+  };
+  if (!inputs.strokes_path.empty()) {
+    std::vector<Stroke> strokes;
+    std::vector<RawConstraint> along;
+    if (!ReadStrokes(inputs.strokes_path, state->mesh, &strokes, error) ||
+        !StrokeConstraints(state->mesh, state->geometry, strokes, &along, error))
+      return false;
+    sources.strokes_overlapping = append(along, &sources.strokes);
+  }
+  if (inputs.features.sharp_angle_deg > 0.0 || inputs.features.boundary) {
+    state->features = DetectFeatures(state->mesh, state->geometry, inputs.features);
+    state->feature_constraints = AddFeatureConstraints(state->mesh, state->features, &raw);
+  }
+  if (inputs.curvature_fraction > 0.0) {
+    std::vector<RawConstraint> principal;
+    if (!CurvatureConstraints(state->mesh, state->geometry, inputs.curvature_fraction,
+                              inputs.curvature_min_anisotropy, &principal, error,
+                              &sources.curvature_eligible))
+      return false;
+    sources.curvature_overlapping = append(principal, &sources.curvature);
   }
   if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
   state->constrained.assign(state->geometry.num_faces(), false);
@@ -328,6 +377,8 @@ bool ComputeIntegerGrid(const IntegerGridOptions& grid_options, FieldState* stat
   // are traced on the mesh (same faces, same UVs).
   IntegerGridOptions options = grid_options;
   options.mean_edge_length = state->geometry.mean_edge_length;
+  for (const FeatureChain& chain : state->features.chains)
+    options.aligned_chains.push_back(chain.edges);
   options.surface_area = 0.0;
   for (double a : state->geometry.face_area) options.surface_area += a;
   const TriMesh& mesh = state->solve_mesh();

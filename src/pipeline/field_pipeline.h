@@ -9,11 +9,13 @@
 
 #include "field/constraints.h"
 #include "field/curl_measure.h"
+#include "field/feature_constraints.h"
 #include "field/frame_field.h"
 #include "field/initial_field.h"
 #include "integrate/param_measures.h"
 #include "integrate/seamless_integration.h"
 #include "integrate/singularity_pairs.h"
+#include "mesh/features.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "quad/integer_grid_map.h"
@@ -44,6 +46,24 @@ struct FieldInputs {
   // On the design copy, cancel +/- singularity pairs closer than a quad edge in the initial
   // field and between solver stages (src/integrate/singularity_pairs.h).
   bool cancel_pairs = true;
+  // Feature curves (sharp edges, boundaries) the field follows (constraints on the faces next
+  // to them, src/field/feature_constraints.h) and, with quads, the quad edges follow.
+  FeatureOptions features;
+  // Strokes drawn on the surface (src/field/strokes.h): partial constraints along them.
+  std::string strokes_path;
+  // Curvature constraints (src/field/curvature_constraints.h, paper Fig. 8): full frames along
+  // the principal directions on this fraction of the most anisotropic faces (0: none).
+  double curvature_fraction = 0.0;
+  double curvature_min_anisotropy = 0.5;
+};
+
+// Where the constraints came from (constraints issue): per source, how many faces it
+// constrained, and how many of its faces another source had taken first (the order is the
+// user's file, strokes, sharp edges and boundaries, curvature; an earlier one wins).
+struct ConstraintSources {
+  int user = 0;
+  int strokes = 0, strokes_overlapping = 0;
+  int curvature = 0, curvature_overlapping = 0, curvature_eligible = 0;
 };
 
 // The paper's stopping test (§5 "Implementation details"): integrate the field and stop when the
@@ -116,8 +136,11 @@ struct FieldState {
   MeshGeometry geometry;
   std::vector<int> component_of_face;
   int num_components = 0;
-  std::vector<FaceConstraint> constraints;
-  std::vector<bool> constrained;  // per face
+  std::vector<FaceConstraint> constraints;  // the user's and the features'
+  std::vector<bool> constrained;            // per face
+  ConstraintSources constraint_sources;
+  Features features;  // the feature curves followed
+  FeatureConstraintCounts feature_constraints;
   FrameField initial_field, field;
   InitialFieldInfo initial_info;
   std::string initial_source;  // "constraints", "cross field", "file"

@@ -43,9 +43,58 @@ int CountFlips(const Parameterization& p, const std::vector<Complex>& uv) {
 struct Candidates {
   std::vector<Quantity> quantity;
   std::vector<int> phase;
-  int translations = 0, copies = 0;
+  int translations = 0, copies = 0, chains = 0;
   IntegerRelations relations;
+  // Feature alignment (constraints issue, item 3): per aligned edge, its endpoints' copies in
+  // one of its faces and the coordinate constant along it, fixed to zero difference first.
+  std::vector<Quantity> alignments;
 };
+
+// The feature edges as iso-lines: per edge, the coordinate whose gradient is most
+// perpendicular to it in one of its faces (u when grad u = alpha~ is, else v), skipped when
+// the field is more than 25 degrees off the edge there; per chain, the iso-value of its first
+// aligned edge becomes a candidate (a real quantity: one coordinate of a copy).
+void AddAlignments(const TriMesh& mesh, const MeshGeometry& geometry, const Parameterization& p,
+                   const std::vector<std::vector<int>>& chains, Candidates* out,
+                   int* skipped_edges) {
+  const double max_off = std::sin(25.0 * M_PI / 180.0);
+  for (const std::vector<int>& chain : chains) {
+    bool first = true;
+    for (int e : chain) {
+      const auto eh = mesh.edge_handle(e);
+      auto h = mesh.halfedge_handle(eh, 0);
+      if (!mesh.face_handle(h).is_valid()) h = mesh.halfedge_handle(eh, 1);
+      const int f = mesh.face_handle(h).idx();
+      const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+      int ca = -1, cb = -1, j = 0;
+      for (const auto& vh : mesh.fv_range(mesh.face_handle(h))) {
+        if (vh.idx() == a) ca = p.corner[f][j];
+        if (vh.idx() == b) cb = p.corner[f][j];
+        ++j;
+      }
+      const auto pa = mesh.point(mesh.vertex_handle(a)), pb = mesh.point(mesh.vertex_handle(b));
+      const Complex edge =
+          geometry.ToLocal(f, Eigen::Vector3d(pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]));
+      const Complex alpha = p.combed.alpha(f), beta = p.combed.beta(f);
+      const double off_u =
+          std::abs((alpha * std::conj(edge)).real()) / (std::abs(alpha) * std::abs(edge));
+      const double off_v =
+          std::abs((beta * std::conj(edge)).real()) / (std::abs(beta) * std::abs(edge));
+      const int part = off_u <= off_v ? 0 : 1;
+      if (std::min(off_u, off_v) > max_off || ca < 0 || cb < 0) {
+        ++*skipped_edges;
+        continue;
+      }
+      out->alignments.push_back({false, cb, ca, part});
+      if (first) {
+        out->quantity.push_back({false, ca, -1, part});
+        out->phase.push_back(1);
+        ++out->chains;
+        first = false;
+      }
+    }
+  }
+}
 
 Candidates FindCandidates(const TriMesh& mesh, const Parameterization& p,
                           const Singularities& singularities) {
@@ -110,6 +159,7 @@ struct PassResult {
   std::vector<Complex> uv;
   std::vector<bool> failed;
   int alternatives = 0, rows = 0;
+  int misaligned = 0;  // alignment edges the others contradicted (not imposed)
   bool time_limit_hit = false;
 };
 
@@ -134,12 +184,15 @@ class GreedyPass {
 
   PassResult Run(const std::vector<bool>& first, int* solves) {
     solves_ = solves;
+    for (const Quantity& q : candidates_.alignments)
+      out_.misaligned += solver_.Fix(q, 0.0) == FixedValueSolver::Added::kContradicts;
     Solve(&out_.uv);
     flips_ = settings_.avoid_flips ? CountFlips(p_, out_.uv) : 0;
     for (int phase = 0; phase < 3; ++phase) {
-      // With every relation resolved the free quantities take any integer values; otherwise
-      // the free translations are watched for values that force others off the integers.
-      if (phase == 1 && candidates_.relations.unresolved > 0)
+      // With every relation resolved the free quantities take any integer values; otherwise,
+      // and with feature alignment (which the relations do not know), the free translations and
+      // the chains' iso-values are watched for values that force others off the integers.
+      if (phase == 1 && (candidates_.relations.unresolved > 0 || !candidates_.alignments.empty()))
         for (size_t k = 0; k < n_; ++k)
           if (candidates_.phase[k] == 1) watch_[k] = solver_.Watch(candidates_.quantity[k]);
       while (true) {
@@ -239,6 +292,9 @@ class GreedyPass {
     std::vector<Complex> values;
     if (Fraction(z) < 1e-9 || (!settings_.avoid_flips && !q.translation)) {
       values.push_back(RoundGaussian(z));
+    } else if (q.part >= 0) {  // a real quantity: the two integers around it
+      values = {std::floor(z.real()), std::ceil(z.real())};
+      if (std::abs(values[1] - z) < std::abs(values[0] - z)) std::swap(values[0], values[1]);
     } else {
       const int radius = q.translation ? 2 : 1;
       const double u0 = std::floor(z.real()), v0 = std::floor(z.imag());
@@ -346,7 +402,10 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     combed.set(f, out.scale * combed.alpha(f), out.scale * combed.beta(f));
   const Parameterization& p0 = out.seamless.param;
 
-  const Candidates candidates = FindCandidates(mesh, p0, out.seamless.singularities);
+  Candidates candidates = FindCandidates(mesh, p0, out.seamless.singularities);
+  AddAlignments(mesh, geometry, p0, options.aligned_chains, &candidates, &out.unaligned_edges);
+  out.aligned_edges = static_cast<int>(candidates.alignments.size());
+  out.integer_chains = candidates.chains;
   out.integer_translations = candidates.translations;
   out.integer_relations = candidates.relations.relations;
   out.unresolved_relations = candidates.relations.unresolved;
@@ -380,6 +439,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
       best_flips = result_flips;
       out.alternative_roundings = result.alternatives;
       out.constraint_rows = result.rows;
+      out.unaligned_edges_contradicted = result.misaligned;
       best = std::move(result);
     }
     if (left == 0 || out.time_limit_hit) break;

@@ -56,6 +56,12 @@ struct IntegerGridOptions {
   double mean_edge_length = 0.0, surface_area = 0.0;
   // Unfold what rounding folded over (flip_repair.h), keeping every integer quantity.
   bool repair_flips = true;
+  // Feature curves the quads must follow (constraints issue, item 3): per chain its mesh edges
+  // (OpenMesh edge indices). Each edge becomes an iso-line of the map (u or v constant along
+  // it, whichever the field gives there; skipped where the field is more than 25 degrees off
+  // the edge), and each chain's iso-value is rounded to an integer with the other quantities,
+  // so that the quad mesh has edges along the chain.
+  std::vector<std::vector<int>> aligned_chains;
 };
 
 struct IntegerGridMap {
@@ -72,6 +78,10 @@ struct IntegerGridMap {
   int constraint_rows = 0;       // real Lagrange rows of the final map (2 per independent value)
   bool time_limit_hit = false;
   int integer_relations = 0, unresolved_relations = 0;  // integer_relations.h
+  // Feature alignment: edges made iso-lines, edges skipped (field off the edge), edges
+  // contradicted by the others (not imposed), chains whose iso-value was rounded.
+  int aligned_edges = 0, unaligned_edges = 0, unaligned_edges_contradicted = 0;
+  int integer_chains = 0;
   // The flip repair after rounding (rounded_measures are after it).
   FlipRepairReport flip_repair;
   bool avoid_flips = true;  // the options' value this map was rounded with

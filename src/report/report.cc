@@ -69,6 +69,28 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
   j["constraints"] = {{"faces", state.constraints.size()},
                       {"full", full},
                       {"partial", static_cast<int>(state.constraints.size()) - full}};
+  if (state.features.sharp_edges + state.features.boundary_edges > 0) {
+    const Features& f = state.features;
+    j["features"] = {{"sharp_edges", f.sharp_edges},
+                     {"boundary_edges", f.boundary_edges},
+                     {"chains", f.chains.size()},
+                     {"corners", f.corners},
+                     {"ignored_chains", f.ignored_chains},
+                     {"ignored_edges", f.ignored_edges},
+                     {"length", f.length},
+                     {"partial_constraints", state.feature_constraints.partial},
+                     {"full_constraints", state.feature_constraints.full},
+                     {"faces_with_an_earlier_constraint", state.feature_constraints.user_kept}};
+  }
+  const ConstraintSources& src = state.constraint_sources;
+  j["constraints"]["sources"] = {
+      {"user", src.user},
+      {"strokes", src.strokes},
+      {"strokes_on_faces_taken_earlier", src.strokes_overlapping},
+      {"features", state.feature_constraints.partial + state.feature_constraints.full},
+      {"curvature", src.curvature},
+      {"curvature_eligible", src.curvature_eligible},
+      {"curvature_on_faces_taken_earlier", src.curvature_overlapping}};
   j["flags"] = flags;
   j["initial_field"] = {{"source", state.initial_source},
                         {"seconds", state.initial_info.seconds},
@@ -187,6 +209,10 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                          {"integer_relations", g.integer_relations},
                          {"unresolved_relations", g.unresolved_relations},
                          {"time_limit_hit", g.time_limit_hit},
+                         {"aligned_edges", g.aligned_edges},
+                         {"unaligned_edges", g.unaligned_edges},
+                         {"alignment_contradicted", g.unaligned_edges_contradicted},
+                         {"integer_chains", g.integer_chains},
                          {"flip_repair",
                           {{"flips_before", g.flip_repair.flips_before},
                            {"flips_after", g.flip_repair.flips_after},

@@ -8,6 +8,7 @@
 
 #include "field/constraints.h"
 #include "field/field_io.h"
+#include "field/strokes.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "render/render_scene.h"
@@ -153,6 +154,22 @@ int FuzzResult(const uint8_t* data, size_t size) {
   return 0;
 }
 
+// A strokes file on the fixed mesh, traced; what StrokeConstraints returns must pass
+// PrepareConstraints (one constraint per face, vectors in the face plane, a and b not parallel),
+// so a failure there is a bug and traps.
+int FuzzStrokes(const uint8_t* data, size_t size) {
+  const std::string path = Scratch(data, size, ".strokes");
+  std::vector<Stroke> strokes;
+  std::vector<RawConstraint> raw;
+  std::vector<FaceConstraint> out;
+  std::string error;
+  if (ReadStrokes(path, Mesh().mesh, &strokes, &error) &&
+      StrokeConstraints(Mesh().mesh, Mesh().geometry, strokes, &raw, &error) &&
+      !PrepareConstraints(raw, Mesh().geometry, path, &out, &error))
+    __builtin_trap();
+  return 0;
+}
+
 Target TargetByName(const std::string& name) {
   if (name == "constraints") return FuzzConstraints;
   if (name == "rawfield") return FuzzRawField;
@@ -160,6 +177,7 @@ Target TargetByName(const std::string& name) {
   if (name == "dmat") return FuzzDmat;
   if (name == "mesh") return FuzzMesh;
   if (name == "result") return FuzzResult;
+  if (name == "strokes") return FuzzStrokes;
   return nullptr;
 }
 

@@ -19,9 +19,10 @@ int FuzzFfield(const uint8_t* data, size_t size);       // .ffield + RawFieldToF
 int FuzzDmat(const uint8_t* data, size_t size);         // ascii/binary DMAT + constraint table
 int FuzzMesh(const uint8_t* data, size_t size);         // OBJ or OFF (first byte) + validation
 int FuzzResult(const uint8_t* data, size_t size);  // ipvf_render's readers (first byte: which file)
+int FuzzStrokes(const uint8_t* data, size_t size);  // strokes file + tracing + PrepareConstraints
 
-// The target of a name above ("constraints", "rawfield", "ffield", "dmat", "mesh", "result"),
-// or null.
+// The target of a name above ("constraints", "rawfield", "ffield", "dmat", "mesh", "result",
+// "strokes"), or null.
 using Target = int (*)(const uint8_t*, size_t);
 Target TargetByName(const std::string& name);
 

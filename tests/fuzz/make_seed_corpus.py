@@ -77,3 +77,7 @@ write("result", "param_obj", b"\x00" + param.encode())
 write("result", "sings", b"\x01" + b"4 2\n6 1\n12 -1\n")
 write("result", "seams", b"\x02" + b"0 1\n1 2\n6 7\n")
 write("result", "quads", b"\x03" + b"v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n")
+# strokes (on the fixed 4 x 4 fuzz grid): 3-D points, face id + barycentric, and bad lines
+write("strokes", "points", '# a polyline of 3-D points on the fixed 4 x 4 fuzz grid\np 0.300000 0.400000 -0.015500\np 1.700000 1.200000 0.084500\np 2.600000 2.900000 0.193000\np 3.800000 3.500000 0.547000\nstroke\np 0.200000 3.700000 -0.173000\np 3.900000 0.300000 0.755500\n')
+write("strokes", "barycentric", '# two crossing strokes, face id + barycentric (u, v of vertices 1 and 2)\nb 0 0.2 0.3\nb 9 0.25 0.25\nb 22 0.3 0.3\nb 31 0.1 0.6\n\nstroke\nb 6 0.3 0.3\np 2.2 1.9 0.147000\nb 25 0.5 0.25\n')
+write("strokes", "bad", 'p 1 2\nb 40 0.1 0.1\nb 3 0.9 0.9\np nan 0 0\nstroke extra\nq 1 2 3\nstroke\np 1 1 0\n')

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(constraints rawfield ffield dmat mesh result)
+[ ${#targets[@]} -eq 0 ] && targets=(constraints rawfield ffield dmat mesh result strokes)
 for t in "${targets[@]}"; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/"$t"/* "$work"/

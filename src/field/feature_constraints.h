@@ -1,0 +1,30 @@
+// Constraints from feature curves (constraints issue, items 1-2): every face next to a kept
+// feature edge (a sharp edge: the faces on both sides; a boundary edge: its face) gets the
+// edge's direction as an iso-line constraint, so that the edge becomes an iso-line of u or v.
+// A face next to one feature direction gets a partial constraint (alpha only); a face next to
+// two directions more than 20 degrees apart (a corner: the face touches two chains) gets a
+// full constraint with both. Earlier constraints win: a face that already has one (the user's,
+// a stroke's) keeps it, and the overlap is counted.
+#ifndef IPVF_FIELD_FEATURE_CONSTRAINTS_H_
+#define IPVF_FIELD_FEATURE_CONSTRAINTS_H_
+
+#include <vector>
+
+#include "field/constraints.h"
+#include "mesh/features.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf {
+
+struct FeatureConstraintCounts {
+  int partial = 0, full = 0;  // added
+  int user_kept = 0;          // faces next to a feature that had a constraint already
+};
+
+// Appends the feature constraints to *constraints (which holds the earlier ones, if any).
+FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Features& features,
+                                              std::vector<RawConstraint>* constraints);
+
+}  // namespace ipvf
+
+#endif  // IPVF_FIELD_FEATURE_CONSTRAINTS_H_

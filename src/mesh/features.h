@@ -1,0 +1,48 @@
+// Feature curves of a mesh (constraints issue, items 1-2): sharp edges (dihedral angle above a
+// threshold) and boundary edges, joined into chains.
+//
+// A chain is a maximal path of feature edges through vertices where exactly two feature edges
+// meet and the curve turns by less than `corner_angle_deg`; it ends at corners (three or more
+// feature edges, or a sharper turn: the corners of a cube, a boundary's sharp turns) and at
+// open ends. A closed loop without a corner is one closed chain. Sharp chains shorter than
+// `min_chain_edges` edges are ignored and counted (a bevel or a scan's noise, not a feature);
+// boundary chains are always kept (the boundary is there whatever its length).
+#ifndef IPVF_MESH_FEATURES_H_
+#define IPVF_MESH_FEATURES_H_
+
+#include <vector>
+
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+
+namespace ipvf {
+
+struct FeatureOptions {
+  double sharp_angle_deg = 0.0;  // dihedral angle (between the face normals) above it: sharp; 0 off
+  bool boundary = false;         // boundary edges are features
+  int min_chain_edges = 3;       // shorter sharp chains are ignored
+  double corner_angle_deg = 45.0;  // a chain turning by more than this at a vertex ends there
+};
+
+struct FeatureChain {
+  std::vector<int> edges;     // OpenMesh edge indices, in order along the chain
+  std::vector<int> vertices;  // edges.size() + 1 vertices (closed: the first repeated last)
+  bool boundary = false;
+  bool closed = false;
+};
+
+struct Features {
+  std::vector<bool> feature_edge;  // per OpenMesh edge: in a kept chain
+  std::vector<FeatureChain> chains;
+  int sharp_edges = 0, boundary_edges = 0;    // detected
+  int ignored_chains = 0, ignored_edges = 0;  // sharp chains too short to keep
+  int corners = 0;                            // vertices where chains end at a corner
+  double length = 0.0;                        // of the kept chains
+};
+
+Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
+                        const FeatureOptions& options);
+
+}  // namespace ipvf
+
+#endif  // IPVF_MESH_FEATURES_H_
