@@ -14,3 +14,7 @@ ipvf_warnings(hausdorff)
 add_executable(quad_quality quad_quality.cc)
 target_link_libraries(quad_quality PRIVATE ipvf_core gflags)
 ipvf_warnings(quad_quality)
+
+add_executable(feature_alignment feature_alignment.cc)
+target_link_libraries(feature_alignment PRIVATE ipvf_core gflags)
+ipvf_warnings(feature_alignment)
