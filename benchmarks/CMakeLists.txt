@@ -18,3 +18,15 @@ ipvf_warnings(quad_quality)
 add_executable(feature_alignment feature_alignment.cc)
 target_link_libraries(feature_alignment PRIVATE ipvf_core gflags)
 ipvf_warnings(feature_alignment)
+
+add_executable(mesh_variants mesh_variants.cc)
+target_link_libraries(mesh_variants PRIVATE ipvf_core gflags OpenMeshTools)
+ipvf_warnings(mesh_variants)
+
+add_executable(field_stats field_stats.cc)
+target_link_libraries(field_stats PRIVATE ipvf_core gflags)
+ipvf_warnings(field_stats)
+
+add_executable(edit_constraints edit_constraints.cc)
+target_link_libraries(edit_constraints PRIVATE ipvf_core gflags)
+ipvf_warnings(edit_constraints)

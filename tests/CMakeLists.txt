@@ -40,6 +40,8 @@ add_executable(ipvf_tests
   singularity_pairs_test.cc
   curvature_test.cc
   curvature_constraints_test.cc
+  features_test.cc
+  feature_constraints_test.cc
 )
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE

@@ -141,5 +141,25 @@ TEST(ConstraintsDmatTableTest, SharedPerFaceTable) {
   EXPECT_EQ(raw.size(), 84u);  // the faces flagged 1, as inspired_mesh_b.dmat lists
 }
 
+TEST_F(ConstraintsTest, WrittenConstraintsReadBackEqual) {
+  std::vector<RawConstraint> raw(2);
+  raw[0].face = 3;
+  raw[0].a = Eigen::Vector3d(0.1, -2.0 / 3.0, 1e-17);
+  raw[1].face = 0;
+  raw[1].full = true;
+  raw[1].a = Eigen::Vector3d(1.0, 0.0, 0.0);
+  raw[1].b = Eigen::Vector3d(M_PI, -1e300, 0.0);
+  std::vector<RawConstraint> back;
+  std::string error;
+  ASSERT_TRUE(ParseConstraintsText(Write(FormatConstraintsText(raw)), &back, &error)) << error;
+  ASSERT_EQ(back.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(back[k].face, raw[k].face);
+    EXPECT_EQ(back[k].full, raw[k].full);
+    EXPECT_EQ(back[k].a, raw[k].a);  // %.17g: bit-exact
+    if (raw[k].full) EXPECT_EQ(back[k].b, raw[k].b);
+  }
+}
+
 }  // namespace
 }  // namespace ipvf

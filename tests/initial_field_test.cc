@@ -132,5 +132,39 @@ TEST(InitialFieldTest, RepairOrientationFlipsAndNudges) {
   EXPECT_NEAR(std::abs(field.beta(1)), 2.0, 1e-15);
 }
 
+TEST(PerturbFieldTest, MovesEachFreeVectorByTheFractionOfItsLengthReproducibly) {
+  const int n = 500;
+  FrameField field(n), again(n);
+  for (int f = 0; f < n; ++f) {
+    const Complex a = std::polar(1.0 + f % 3, 0.01 * f);
+    field.set(f, a, Complex(0.0, 1.0) * a * 0.5);
+    again.set(f, field.alpha(f), field.beta(f));
+  }
+  const FrameField before = field;
+  std::vector<bool> keep(n, false);
+  keep[7] = keep[123] = true;
+  EXPECT_EQ(PerturbField(0.5, 42, keep, &field), n - 2);
+  EXPECT_EQ(PerturbField(0.5, 42, keep, &again), n - 2);
+  EXPECT_EQ(field.data(), again.data());  // same seed, same field
+  double mean_turn = 0.0;
+  for (int f = 0; f < n; ++f) {
+    if (keep[f]) {
+      EXPECT_EQ(field.alpha(f), before.alpha(f));
+      EXPECT_EQ(field.beta(f), before.beta(f));
+      continue;
+    }
+    EXPECT_NEAR(std::abs(field.alpha(f) - before.alpha(f)), 0.5 * std::abs(before.alpha(f)), 1e-12);
+    EXPECT_NEAR(std::abs(field.beta(f) - before.beta(f)), 0.5 * std::abs(before.beta(f)), 1e-12);
+    EXPECT_GT(field.orientation(f), 0.0);
+    mean_turn += std::abs(std::arg(field.alpha(f) / before.alpha(f)));
+  }
+  // Directions uniform: alpha turns by atan2(0.5 sin t, 1 + 0.5 cos t), 0.328 rad on average.
+  mean_turn /= n - 2;
+  EXPECT_NEAR(mean_turn, 0.328, 0.03);
+  FrameField other = before;
+  PerturbField(0.5, 43, keep, &other);
+  EXPECT_NE(other.data(), field.data());
+}
+
 }  // namespace
 }  // namespace ipvf

@@ -80,6 +80,26 @@ TriMesh MakeCylinderMesh(double R, double H, int n_around, int n_along) {
   return mesh;
 }
 
+TriMesh MakeDiskMesh(int rings, int sectors) {
+  TriMesh mesh;
+  const auto center = mesh.add_vertex(TriMesh::Point(0, 0, 0));
+  // ring[k - 1][j]: ring k, vertex j.
+  std::vector<std::vector<TriMesh::VertexHandle>> ring(rings);
+  for (int k = 1; k <= rings; ++k)
+    for (int j = 0; j < sectors; ++j) {
+      const double r = double(k) / rings, t = 2 * M_PI * j / sectors;
+      ring[k - 1].push_back(mesh.add_vertex(TriMesh::Point(r * std::cos(t), r * std::sin(t), 0)));
+    }
+  for (int j = 0; j < sectors; ++j) mesh.add_face(center, ring[0][j], ring[0][(j + 1) % sectors]);
+  for (int k = 0; k + 1 < rings; ++k)
+    for (int j = 0; j < sectors; ++j) {
+      const int jn = (j + 1) % sectors;
+      mesh.add_face(ring[k][j], ring[k + 1][j], ring[k + 1][jn]);
+      mesh.add_face(ring[k][j], ring[k + 1][jn], ring[k][jn]);
+    }
+  return mesh;
+}
+
 TriMesh MakeIcosphereMesh(int subdivisions) {
   const double g = (1.0 + std::sqrt(5.0)) / 2.0;
   std::vector<Eigen::Vector3d> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
@@ -171,6 +191,11 @@ TriMesh MakePolycubeSlabMesh(int kX, int kY, const std::function<bool(int, int)>
         }
     }
   return mesh;
+}
+
+TriMesh MakeCubeMesh(int n) {
+  return MakePolycubeSlabMesh(
+      1, 1, [](int, int) { return true; }, n);
 }
 
 TriMesh MakeTwoHoledSlabMesh(int n) {

@@ -24,6 +24,9 @@ TriMesh MakeTorusMesh(double R, double r, int nu, int nv);
 // cubes [x, x + 1] x [y, y + 1] are there), every cube face split into n x n squares of two
 // triangles. Convex corners have 3 faces (index +1/4), concave ones 5 (index -1/4).
 TriMesh MakePolycubeSlabMesh(int nx, int ny, const std::function<bool(int, int)>& solid, int n);
+// The unit cube [0, 1]^3 (closed, shared vertices, normals outward), every face split into
+// n x n squares of two triangles: MakePolycubeSlabMesh of one cube. 12 edges of length 1.
+TriMesh MakeCubeMesh(int n);
 // Genus 2: a 5 x 3 slab with the cubes (1, 1) and (3, 1) removed (two square holes); 8 convex
 // corners, 16 concave.
 TriMesh MakeTwoHoledSlabMesh(int n);
@@ -33,6 +36,10 @@ TriMesh MakeLSlabMesh(int n);
 // An open cylinder x^2 + y^2 = R^2, z in [-H/2, H/2]: n_around x n_along quads, split along
 // alternating diagonals, faces counter-clockwise seen from outside (normals outward).
 TriMesh MakeCylinderMesh(double R, double H, int n_around, int n_along);
+// The unit disk in the plane z = 0, normals +z: a center vertex and `rings` rings of `sectors`
+// vertices (ring k at radius k / rings, vertex j at angle 2 pi j / sectors); a fan of triangles
+// around the center, the quads between rings split into two. Boundary: the outer ring.
+TriMesh MakeDiskMesh(int rings, int sectors);
 // A unit icosphere: `subdivisions` rounds of 4-to-1 splits of an icosahedron (new vertices at
 // the edge midpoints, projected to the sphere), 20 * 4^n faces.
 TriMesh MakeIcosphereMesh(int subdivisions);

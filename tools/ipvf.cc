@@ -57,6 +57,10 @@ DEFINE_string(design_smoothing, "auto",
 DEFINE_string(strokes, "",
               "Strokes drawn on the surface (text: 'p x y z' or 'b face u v' per point, 'stroke' "
               "between strokes): partial constraints along them on every face they cross.");
+DEFINE_double(init_noise, 0.0,
+              "Noise in the initial guess (paper Fig. 10): each free face's vectors move by this "
+              "fraction of their length in a random direction; in [0, 1), 0 none.");
+DEFINE_uint32(init_noise_seed, 1, "Seed of --init_noise.");
 DEFINE_double(curvature_constraints, 0.0,
               "Full-frame constraints along the principal curvature directions on this fraction "
               "of the most anisotropic faces (paper Fig. 8; 0: none).");
@@ -285,6 +289,10 @@ int main(int argc, char** argv) {
   if (!(FLAGS_curvature_min_anisotropy >= 0.0 && FLAGS_curvature_min_anisotropy < 1.0))
     return Fail("--curvature_min_anisotropy must be in [0, 1)");
   inputs.curvature_fraction = FLAGS_curvature_constraints;
+  if (!(FLAGS_init_noise >= 0.0 && FLAGS_init_noise < 1.0))
+    return Fail("--init_noise must be in [0, 1) (got " + std::to_string(FLAGS_init_noise) + ")");
+  inputs.init_noise = FLAGS_init_noise;
+  inputs.init_noise_seed = FLAGS_init_noise_seed;
   inputs.curvature_min_anisotropy = FLAGS_curvature_min_anisotropy;
   inputs.features.sharp_angle_deg = FLAGS_align_sharp_edges;
   inputs.features.boundary = FLAGS_align_boundary;
@@ -356,6 +364,9 @@ int main(int argc, char** argv) {
             dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
             &error) &&
         ipvf::WriteFileAtomically(dir + "quads.obj", ipvf::FormatQuadObj(state.quads), &error);
+  if (written && !state.generated_constraints.empty())
+    written = ipvf::WriteFileAtomically(
+        dir + "constraints.txt", ipvf::FormatConstraintsText(state.generated_constraints), &error);
   written = written && ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) &&
             ipvf::WriteFileAtomically(dir + "report.json",
                                       ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
@@ -420,6 +431,7 @@ int main(int argc, char** argv) {
         q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
     extra_files = ", igm.obj, quads.obj" + extra_files;
   }
+  if (!state.generated_constraints.empty()) extra_files = ", constraints.txt" + extra_files;
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
       "report.json, run.flags%s)\n",

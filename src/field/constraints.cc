@@ -1,6 +1,7 @@
 #include "field/constraints.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -202,6 +203,22 @@ bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometr
     }
   }
   return true;
+}
+
+std::string FormatConstraintsText(const std::vector<RawConstraint>& raw) {
+  std::string out =
+      "# face_id ax ay az [bx by bz]: iso-line directions, world coordinates (ipvf "
+      "--constraints)\n";
+  char line[512];
+  for (const RawConstraint& c : raw) {
+    int n = std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g", c.face, c.a.x(), c.a.y(),
+                          c.a.z());
+    if (c.full)
+      n += std::snprintf(line + n, sizeof line - n, " %.17g %.17g %.17g", c.b.x(), c.b.y(),
+                         c.b.z());
+    out.append(line, n).push_back('\n');
+  }
+  return out;
 }
 
 }  // namespace ipvf

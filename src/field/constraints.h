@@ -61,6 +61,10 @@ bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometr
                         const std::string& source, std::vector<FaceConstraint>* out,
                         std::string* error);
 
+// The text format above, one line per constraint in the given order (%.17g: reads back equal),
+// with a comment line first; ParseConstraintsText reads it.
+std::string FormatConstraintsText(const std::vector<RawConstraint>& raw);
+
 }  // namespace ipvf
 
 #endif  // IPVF_FIELD_CONSTRAINTS_H_

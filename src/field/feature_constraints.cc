@@ -8,6 +8,7 @@ FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Feature
                                               std::vector<RawConstraint>* constraints) {
   FeatureConstraintCounts counts;
   const int nf = static_cast<int>(mesh.n_faces());
+  if (features.feature_edge.size() != mesh.n_edges()) return counts;  // not this mesh's
   std::vector<bool> user(nf, false);
   for (const RawConstraint& c : *constraints)
     if (c.face >= 0 && c.face < nf) user[c.face] = true;
@@ -28,17 +29,22 @@ FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Feature
       ++counts.user_kept;
       continue;
     }
-    // The first direction, and the first one more than 20 degrees from it (as lines).
-    const Eigen::Vector3d& a = directions[f][0];
+    // The two directions furthest apart (as lines; the first pair on ties, so that whether
+    // the face gets a full constraint does not depend on the order of its edges).
+    const std::vector<Eigen::Vector3d>& ds = directions[f];
+    const Eigen::Vector3d* a = &ds[0];
     const Eigen::Vector3d* b = nullptr;
-    for (const Eigen::Vector3d& d : directions[f])
-      if (std::abs(d.dot(a)) < cos_apart) {
-        b = &d;
-        break;
-      }
+    double best = cos_apart;
+    for (size_t i = 0; i < ds.size(); ++i)
+      for (size_t j = i + 1; j < ds.size(); ++j)
+        if (std::abs(ds[i].dot(ds[j])) < best) {
+          best = std::abs(ds[i].dot(ds[j]));
+          a = &ds[i];
+          b = &ds[j];
+        }
     RawConstraint c;
     c.face = f;
-    c.a = a;
+    c.a = *a;
     c.full = b != nullptr;
     if (b) c.b = *b;
     constraints->push_back(c);

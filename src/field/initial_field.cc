@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <random>
 
 namespace ipvf {
 namespace {
@@ -314,6 +315,27 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
   }
   info->seconds = Seconds(start);
   return true;
+}
+
+int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep,
+                 FrameField* field) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+  int perturbed = 0;
+  for (int f = 0; f < field->num_faces(); ++f) {
+    if (f < static_cast<int>(keep.size()) && keep[f]) continue;
+    const std::complex<double> a = field->alpha(f), b = field->beta(f);
+    for (int attempt = 0; attempt < 16; ++attempt) {
+      const std::complex<double> na = a + fraction * std::abs(a) * std::polar(1.0, angle(rng));
+      const std::complex<double> nb = b + fraction * std::abs(b) * std::polar(1.0, angle(rng));
+      if ((nb * std::conj(na)).imag() > 0.0) {
+        field->set(f, na, nb);
+        ++perturbed;
+        break;
+      }
+    }
+  }
+  return perturbed;
 }
 
 }  // namespace ipvf

@@ -35,6 +35,7 @@ struct InitialFieldInfo {
   int cross_field_components = 0;  // solved by the Knöppel eigenvector
   int power_iterations = 0;
   int nudged_faces = 0;  // degenerate roots replaced by a local cross
+  int perturbed_faces = 0;  // PerturbField (--init_noise)
   double seconds = 0.0;
 };
 
@@ -56,6 +57,16 @@ std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_f
 // is reversed; where alpha and beta are (nearly) parallel, replaces beta by i alpha |beta|/|alpha|.
 // Returns the number of faces changed in the second way.
 int RepairOrientation(FrameField* field);
+
+// Noise in the initial guess (paper §6 "Robustness to the initial guess", Fig. 10: "we add 50%
+// noise to the starting point"): on every face not marked in `keep` (constrained faces keep
+// their value), alpha and beta each move by a vector of length fraction * |vector| in a
+// uniformly random direction (std::mt19937 seeded with `seed`, so a run is reproducible). A
+// draw that would reverse the frame's order (Eq. 15) is drawn again, up to 16 times, then the
+// face is left unperturbed. Returns the number of faces perturbed. The paper does not say how
+// its noise is distributed; this is our reading of "50%".
+int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep,
+                 FrameField* field);
 
 }  // namespace ipvf
 

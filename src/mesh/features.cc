@@ -31,81 +31,101 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
     if (geometry.face_n[f].dot(geometry.face_n[g]) < cos_sharp)
       kind[eh.idx()] = 1, ++out.sharp_edges;
   }
-  // Per vertex, its feature edges; a vertex ends chains (a corner) unless exactly two of the
-  // same kind meet there and the curve turns by less than the corner angle.
-  std::vector<std::vector<int>> at(nv);
-  for (int e = 0; e < ne; ++e)
-    if (kind[e] != 0) {
-      const auto eh = mesh.edge_handle(e);
-      at[mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)).idx()].push_back(e);
-      at[mesh.to_vertex_handle(mesh.halfedge_handle(eh, 0)).idx()].push_back(e);
-    }
-  auto other_end = [&](int e, int v) {
-    const auto h = mesh.halfedge_handle(mesh.edge_handle(e), 0);
-    const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
-    return a == v ? b : a;
-  };
-  const double cos_corner = std::cos(options.corner_angle_deg * M_PI / 180.0);
-  std::vector<bool> corner(nv, false);
-  for (int v = 0; v < nv; ++v) {
-    if (at[v].empty()) continue;
-    if (at[v].size() != 2 || kind[at[v][0]] != kind[at[v][1]]) {
-      corner[v] = true;
-      continue;
-    }
-    // Straight on: the two edges leave v in opposite directions (turning angle 0).
-    const Eigen::Vector3d p = Point(mesh, v);
-    const Eigen::Vector3d a = (Point(mesh, other_end(at[v][0], v)) - p).normalized();
-    const Eigen::Vector3d b = (Point(mesh, other_end(at[v][1], v)) - p).normalized();
-    corner[v] = -a.dot(b) < cos_corner;
-  }
-  // Walk the chains.
-  std::vector<bool> walked(ne, false);
-  for (int e0 = 0; e0 < ne; ++e0) {
-    if (kind[e0] == 0 || walked[e0]) continue;
-    const auto h = mesh.halfedge_handle(mesh.edge_handle(e0), 0);
-    // Go backwards from e0's start to the chain's first vertex, then forwards along it.
-    int v = mesh.from_vertex_handle(h).idx(), e = e0;
-    for (int guard = 0; guard < ne && !corner[v]; ++guard) {
-      const int next = at[v][0] == e ? at[v][1] : at[v][0];
-      if (next == e0) break;  // a closed loop: start anywhere
-      e = next;
-      v = other_end(e, v);
-    }
-    FeatureChain chain;
-    chain.boundary = kind[e0] == 2;
-    // v is the first vertex and e the first edge (or v a vertex of a closed loop and e its edge).
-    const int start = v;
-    chain.vertices.push_back(v);
-    for (int guard = 0; guard <= ne; ++guard) {
-      walked[e] = true;
-      chain.edges.push_back(e);
-      v = other_end(e, v);
-      chain.vertices.push_back(v);
-      if (corner[v]) break;
-      if (v == start) {
-        chain.closed = true;
-        break;
+  // Corners and chains from the edges in `kind`; run twice when short sharp chains are
+  // ignored: their edges are removed and the rest walked again, so that an ignored chain does
+  // not end (split) the chains it touches.
+  std::vector<int> ignored;
+  auto walk = [&]() {
+    // Per vertex, its feature edges; a vertex ends chains (a corner) unless exactly two of the
+    // same kind meet there and the curve turns by less than the corner angle.
+    std::vector<std::vector<int>> at(nv);
+    for (int e = 0; e < ne; ++e)
+      if (kind[e] != 0) {
+        const auto eh = mesh.edge_handle(e);
+        at[mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)).idx()].push_back(e);
+        at[mesh.to_vertex_handle(mesh.halfedge_handle(eh, 0)).idx()].push_back(e);
       }
-      e = at[v][0] == e ? at[v][1] : at[v][0];
-      if (walked[e]) break;
+    auto other_end = [&](int e, int v) {
+      const auto h = mesh.halfedge_handle(mesh.edge_handle(e), 0);
+      const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+      return a == v ? b : a;
+    };
+    const double cos_corner = std::cos(options.corner_angle_deg * M_PI / 180.0);
+    std::vector<bool> corner(nv, false);
+    for (int v = 0; v < nv; ++v) {
+      if (at[v].empty()) continue;
+      if (at[v].size() != 2 || kind[at[v][0]] != kind[at[v][1]]) {
+        corner[v] = true;
+        continue;
+      }
+      // Straight on: the two edges leave v in opposite directions (turning angle 0).
+      const Eigen::Vector3d p = Point(mesh, v);
+      const Eigen::Vector3d a = (Point(mesh, other_end(at[v][0], v)) - p).normalized();
+      const Eigen::Vector3d b = (Point(mesh, other_end(at[v][1], v)) - p).normalized();
+      corner[v] = -a.dot(b) < cos_corner;
     }
-    if (!chain.boundary && static_cast<int>(chain.edges.size()) < options.min_chain_edges) {
-      ++out.ignored_chains;
-      out.ignored_edges += static_cast<int>(chain.edges.size());
-      continue;
+    // Walk the chains.
+    std::vector<bool> walked(ne, false);
+    for (int e0 = 0; e0 < ne; ++e0) {
+      if (kind[e0] == 0 || walked[e0]) continue;
+      const auto h = mesh.halfedge_handle(mesh.edge_handle(e0), 0);
+      // Go backwards from e0's start to the chain's first vertex, then forwards along it.
+      int v = mesh.from_vertex_handle(h).idx(), e = e0;
+      for (int guard = 0; guard < ne && !corner[v]; ++guard) {
+        const int next = at[v][0] == e ? at[v][1] : at[v][0];
+        if (next == e0) break;  // a closed loop: start anywhere
+        e = next;
+        v = other_end(e, v);
+      }
+      FeatureChain chain;
+      chain.boundary = kind[e0] == 2;
+      // v is the first vertex and e the first edge (or v a vertex of a closed loop and e its edge).
+      const int start = v;
+      chain.vertices.push_back(v);
+      for (int guard = 0; guard <= ne; ++guard) {
+        walked[e] = true;
+        chain.edges.push_back(e);
+        v = other_end(e, v);
+        chain.vertices.push_back(v);
+        if (corner[v]) break;
+        if (v == start) {
+          chain.closed = true;
+          break;
+        }
+        e = at[v][0] == e ? at[v][1] : at[v][0];
+        if (walked[e]) break;
+      }
+      if (!chain.boundary && static_cast<int>(chain.edges.size()) < options.min_chain_edges) {
+        ++out.ignored_chains;
+        out.ignored_edges += static_cast<int>(chain.edges.size());
+        ignored.insert(ignored.end(), chain.edges.begin(), chain.edges.end());
+        continue;
+      }
+      for (int ce : chain.edges) {
+        out.feature_edge[ce] = true;
+        out.length += mesh.calc_edge_length(mesh.edge_handle(ce));
+      }
+      out.chains.push_back(std::move(chain));
     }
-    for (int ce : chain.edges) {
-      out.feature_edge[ce] = true;
-      out.length += mesh.calc_edge_length(mesh.edge_handle(ce));
+    for (int v = 0; v < nv; ++v) {
+      if (!corner[v]) continue;
+      bool kept = false;
+      for (int e : at[v]) kept |= out.feature_edge[e];
+      out.corners += kept;
     }
-    out.chains.push_back(std::move(chain));
-  }
-  for (int v = 0; v < nv; ++v) {
-    if (!corner[v]) continue;
-    bool kept = false;
-    for (int e : at[v]) kept |= out.feature_edge[e];
-    out.corners += kept;
+  };
+  walk();
+  if (!ignored.empty()) {
+    for (int e : ignored) kind[e] = 0;
+    const int ignored_chains = out.ignored_chains, ignored_edges = out.ignored_edges;
+    out.feature_edge.assign(ne, false);
+    out.chains.clear();
+    out.corners = 0;
+    out.length = 0.0;
+    ignored.clear();
+    walk();  // merged chains are only longer: none is ignored now
+    out.ignored_chains = ignored_chains;
+    out.ignored_edges = ignored_edges;
   }
   return out;
 }

@@ -148,6 +148,7 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
     sources.curvature_overlapping = append(principal, &sources.curvature);
   }
   if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
+  if (generated) state->generated_constraints = raw;
   state->constrained.assign(state->geometry.num_faces(), false);
   for (const FaceConstraint& c : state->constraints) state->constrained[c.face] = true;
 
@@ -261,6 +262,9 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
             CountSingularities(state->mesh, state->geometry, field);
     }
   }
+  if (inputs.init_noise > 0.0)
+    state->initial_info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,
+                                                       state->constrained, &state->initial_field);
   state->initial_source = !inputs.init_field_path.empty()      ? "file"
                           : state->solve_constraints().empty() ? "cross field"
                                                                : "constraints";

@@ -55,6 +55,10 @@ struct FieldInputs {
   // the principal directions on this fraction of the most anisotropic faces (0: none).
   double curvature_fraction = 0.0;
   double curvature_min_anisotropy = 0.5;
+  // Noise in the initial guess (paper Fig. 10; PerturbField in src/field/initial_field.h): a
+  // fraction of each free face's vector lengths, seeded; 0 none.
+  double init_noise = 0.0;
+  unsigned init_noise_seed = 1;
 };
 
 // Where the constraints came from (constraints issue): per source, how many faces it
@@ -137,6 +141,9 @@ struct FieldState {
   std::vector<int> component_of_face;
   int num_components = 0;
   std::vector<FaceConstraint> constraints;  // the user's and the features'
+  // With strokes, features or curvature constraints: all constraints as the solve uses them
+  // (every source, the text format's convention), written to constraints.txt; else empty.
+  std::vector<RawConstraint> generated_constraints;
   std::vector<bool> constrained;            // per face
   ConstraintSources constraint_sources;
   Features features;  // the feature curves followed

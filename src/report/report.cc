@@ -97,6 +97,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
                         {"cross_field_components", state.initial_info.cross_field_components},
                         {"power_iterations", state.initial_info.power_iterations},
                         {"nudged_faces", state.initial_info.nudged_faces},
+                        {"perturbed_faces", state.initial_info.perturbed_faces},
                         {"diagnostics", Diagnostics(state.initial_diagnostics)}};
   json stages = json::array();
   for (size_t i = 0; i < state.solve.stages.size(); ++i) {
