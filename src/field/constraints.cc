@@ -211,11 +211,11 @@ std::string FormatConstraintsText(const std::vector<RawConstraint>& raw) {
       "--constraints)\n";
   char line[512];
   for (const RawConstraint& c : raw) {
-    int n = std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g", c.face, c.a.x(), c.a.y(),
-                          c.a.z());
+    int n =
+        std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g", c.face, c.a.x(), c.a.y(), c.a.z());
     if (c.full)
-      n += std::snprintf(line + n, sizeof line - n, " %.17g %.17g %.17g", c.b.x(), c.b.y(),
-                         c.b.z());
+      n +=
+          std::snprintf(line + n, sizeof line - n, " %.17g %.17g %.17g", c.b.x(), c.b.y(), c.b.z());
     out.append(line, n).push_back('\n');
   }
   return out;

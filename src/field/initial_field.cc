@@ -317,8 +317,7 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
   return true;
 }
 
-int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep,
-                 FrameField* field) {
+int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep, FrameField* field) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
   int perturbed = 0;
