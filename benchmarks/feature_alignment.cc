@@ -174,8 +174,10 @@ int main(int argc, char** argv) {
         "| sharp edges | length | within %.3g quad edges | mean misalignment | max | quad edge |\n"
         "|---:|---:|---:|---:|---:|---:|\n",
         FLAGS_tolerance);
-  std::printf("| %d | %.4g | %.1f%% | %.3f | %.3f | %.4g |\n", sharp, length,
-              length > 0 ? 100.0 * within / length : 100.0, length > 0 ? sum / length : 0.0, worst,
-              quad_edge);
+  if (length > 0.0)
+    std::printf("| %d | %.4g | %.1f%% | %.3f | %.3f | %.4g |\n", sharp, length,
+                100.0 * within / length, sum / length, worst, quad_edge);
+  else  // nothing to follow: no share to report
+    std::printf("| 0 | 0 | no sharp edges | – | – | %.4g |\n", quad_edge);
   return 0;
 }

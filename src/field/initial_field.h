@@ -34,7 +34,7 @@ struct InitialFieldInfo {
   int constrained_components = 0;
   int cross_field_components = 0;  // solved by the Knöppel eigenvector
   int power_iterations = 0;
-  int nudged_faces = 0;  // degenerate roots replaced by a local cross
+  int nudged_faces = 0;     // degenerate roots replaced by a local cross
   int perturbed_faces = 0;  // PerturbField (--init_noise)
   double seconds = 0.0;
 };
@@ -65,8 +65,7 @@ int RepairOrientation(FrameField* field);
 // draw that would reverse the frame's order (Eq. 15) is drawn again, up to 16 times, then the
 // face is left unperturbed. Returns the number of faces perturbed. The paper does not say how
 // its noise is distributed; this is our reading of "50%".
-int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep,
-                 FrameField* field);
+int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep, FrameField* field);
 
 }  // namespace ipvf
 

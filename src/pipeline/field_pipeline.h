@@ -144,7 +144,7 @@ struct FieldState {
   // With strokes, features or curvature constraints: all constraints as the solve uses them
   // (every source, the text format's convention), written to constraints.txt; else empty.
   std::vector<RawConstraint> generated_constraints;
-  std::vector<bool> constrained;            // per face
+  std::vector<bool> constrained;  // per face
   ConstraintSources constraint_sources;
   Features features;  // the feature curves followed
   FeatureConstraintCounts feature_constraints;
