@@ -71,6 +71,27 @@ TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
   EXPECT_EQ(max_vt_index, vt);
 }
 
+TEST(EndToEndTest, StopCurlRunsOnUntilEveryEdgeIsCurlFree) {
+  // The paper's test stops the sample at 65 iterations with a largest curl of 0.12 (measured);
+  // with --stop_curl the run goes on until that is below the threshold too.
+  const std::string out = testing::TempDir() + "/e2e_stop_curl";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(RunIpvf(SampleArgs() + " --stop_curl=1e-4 --output_dir=" + out, &log), 0) << log;
+  const auto report = ReadJson(out + "/report.json");
+  EXPECT_TRUE(report["stopping_test"]["met"].get<bool>());
+  EXPECT_EQ(report["stopping_test"]["curl_max"].get<double>(), 1e-4);
+  const auto& result = report["result"];
+  EXPECT_LT(result["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>(), 1e-4);
+  EXPECT_GT(result["iterations"].get<int>(), 65);
+  EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0);
+  EXPECT_LT(report["integration"]["poisson_mean"].get<double>(), 1e-3);
+  // A negative threshold is a flag error: one line naming it, nothing written.
+  EXPECT_NE(RunIpvf(SampleArgs() + " --stop_curl=-1 --output_dir=" + out + "_bad", &log), 0);
+  EXPECT_NE(log.find("--stop_curl"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out + "_bad"));
+}
+
 TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   // The core issue's figures, with the stopping test off and 100 iterations.
   const std::string out = testing::TempDir() + "/e2e_solver";

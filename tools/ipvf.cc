@@ -113,6 +113,9 @@ DEFINE_int32(max_iterations, 500,
 DEFINE_bool(stopping_test, true,
             "Integrate after every stage and stop when no face is flipped and the mean Poisson "
             "error is below --stop_poisson_error (paper §5).");
+DEFINE_double(stop_curl, 0.0,
+              "Strict stopping test: also the largest relative order-preserving curl (edges "
+              "between two constrained faces left out) below this; 0: the paper's test alone.");
 DEFINE_double(stop_poisson_error, 1e-3,
               "Mean Poisson error threshold of the stopping test (paper: 1e-3; 5e-3 = no visible "
               "misalignment).");
@@ -213,6 +216,8 @@ int main(int argc, char** argv) {
   if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
     return Fail("--constraints_dmat_level must be 1 or 2 (got " +
                 std::to_string(FLAGS_constraints_dmat_level) + ")");
+  if (!(FLAGS_stop_curl >= 0.0) || !std::isfinite(FLAGS_stop_curl))
+    return Fail("--stop_curl must be >= 0 (got " + std::to_string(FLAGS_stop_curl) + ")");
   if (!(FLAGS_stop_poisson_error > 0.0) || !std::isfinite(FLAGS_stop_poisson_error))
     return Fail("--stop_poisson_error must be > 0 (got " +
                 std::to_string(FLAGS_stop_poisson_error) + ")");
@@ -336,6 +341,7 @@ int main(int argc, char** argv) {
   ipvf::StoppingTest stopping;
   stopping.enabled = FLAGS_stopping_test;
   stopping.poisson_error = FLAGS_stop_poisson_error;
+  stopping.curl_max = FLAGS_stop_curl;
   ipvf::SolveField(options, stopping, &state, progress);
 
   std::string grid_error;

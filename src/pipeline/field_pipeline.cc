@@ -310,10 +310,13 @@ IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField
 
 namespace {
 
-// Paper §5 "Implementation details": no inversions and a small mean Poisson residual.
-bool MeetsStoppingTest(const IntegrationSummary& integration, const StoppingTest& stopping) {
+// Paper §5 "Implementation details": no inversions and a small mean Poisson residual; with
+// --stop_curl, also a curl-free field on every edge (constrained pairs left out).
+bool MeetsStoppingTest(const IntegrationSummary& integration, const CurlStats& curl,
+                       const StoppingTest& stopping) {
   return integration.ok && integration.measures.flipped_faces == 0 &&
-         integration.measures.poisson_mean < stopping.poisson_error;
+         integration.measures.poisson_mean < stopping.poisson_error &&
+         (stopping.curl_max <= 0.0 || curl.max_unconstrained_pairs < stopping.curl_max);
 }
 
 }  // namespace
@@ -323,6 +326,7 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
   state->field = state->initial_field;
   state->stage_diagnostics.clear();
   state->stopping_test_met = false;
+  state->stop_curl = stopping.curl_max;
   StagedSolver solver(options);
   auto observer = [&](const StageReport& s, const FrameField& field) {
     state->stage_diagnostics.push_back(Diagnose(*state, field));
@@ -330,7 +334,7 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
     bool met = false;
     if (stopping.enabled) {
       d.integration = IntegrateAndMeasure(*state, field, &state->integration, &state->measures);
-      met = MeetsStoppingTest(d.integration, stopping);
+      met = MeetsStoppingTest(d.integration, d.curl, stopping);
     }
     if (progress) {
       char line[512];
@@ -365,8 +369,10 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
   if (!stopping.enabled || state->stage_diagnostics.size() != state->solve.stages.size() ||
       state->solve.stages.empty()) {
     const FrameField& result = state->solve.stages.empty() ? state->initial_field : state->field;
-    state->stopping_test_met = MeetsStoppingTest(
-        IntegrateAndMeasure(*state, result, &state->integration, &state->measures), stopping);
+    const IntegrationSummary integration =
+        IntegrateAndMeasure(*state, result, &state->integration, &state->measures);
+    state->stopping_test_met =
+        MeetsStoppingTest(integration, Diagnose(*state, result).curl, stopping);
   }
 }
 

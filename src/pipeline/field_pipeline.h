@@ -75,6 +75,10 @@ struct ConstraintSources {
 struct StoppingTest {
   bool enabled = true;
   double poisson_error = 1e-3;  // the paper's; it also reports 5e-3 as "no visible misalignment"
+  // Strict test (speed issue, item 1): also the largest relative order-preserving curl, edges
+  // between two constrained faces left out (report: curl_max_excluding_constrained_pairs),
+  // below this; 0: off (the paper's test alone).
+  double curl_max = 0.0;
 };
 
 struct IntegrationSummary {
@@ -158,6 +162,7 @@ struct FieldState {
   IntegrationResult integration;
   ParamMeasures measures;
   bool stopping_test_met = false;
+  double stop_curl = 0.0;  // StoppingTest::curl_max of the run (0: the paper's test alone)
   // The integer-grid map of the returned field (ComputeIntegerGrid; quad issue), when asked.
   bool has_integer_grid = false;
   IntegerGridMap integer_grid;

@@ -314,8 +314,10 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
   }
   j["stopping_test"] = {
       {"met", state.stopping_test_met},
-      {"ended_by", state.stopping_test_met ? "stopping test (no flips, Poisson error)"
-                                           : state.solve.termination}};
+      {"ended_by", !state.stopping_test_met ? state.solve.termination
+                   : state.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
+                                            : "stopping test (no flips, Poisson error)"}};
+  if (state.stop_curl > 0.0) j["stopping_test"]["curl_max"] = state.stop_curl;
   return j.dump(2) + "\n";
 }
 
