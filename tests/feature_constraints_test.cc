@@ -303,5 +303,46 @@ TEST(FeatureConstraintsTest, FullConstraintDoesNotDependOnEdgeOrder) {
   }
 }
 
+// A sawtooth boundary (every other bottom vertex moved out by 0.6 cell: the boundary turns by
+// about 62 degrees at each tooth) seen at the triangle scale and at the scale of 3 cells: with
+// the window the bottom is one side, not 11 corners, and its faces follow the side's direction.
+TEST(FeatureConstraintsTest, AWindowFollowsAZigzagBoundaryAtItsScale) {
+  const int n = 12;
+  const double h = 1.0 / n;
+  TriMesh mesh = test::MakeGridMesh(n, 4, [](double, double) { return 0.0; });
+  for (const auto& vh : mesh.vertices()) {
+    auto p = mesh.point(vh);
+    const int i = static_cast<int>(std::lround(p[0] / h));
+    if (std::abs(p[1]) < 1e-12 && i % 2 == 1) p[1] = -0.6 * h;
+    mesh.set_point(vh, p);
+  }
+  FeatureOptions options;
+  options.boundary = true;
+  const Features fine = Detect(mesh, options);
+  options.window = 3.0 * h;
+  const Features coarse = Detect(mesh, options);
+  EXPECT_EQ(fine.corners, 4 + (n - 1));  // the grid's corners and every tooth
+  EXPECT_EQ(coarse.corners, 4);
+  EXPECT_EQ(coarse.chains.size(), 4u);
+  std::vector<RawConstraint> fine_c, coarse_c;
+  AddFeatureConstraints(mesh, fine, &fine_c);
+  AddFeatureConstraints(mesh, coarse, &coarse_c);
+  ASSERT_EQ(fine_c.size(), coarse_c.size());  // the same faces, other directions
+  const Vec3 x(1.0, 0.0, 0.0);
+  int bottom = 0;
+  for (const auto& [face, c] : ByFace(coarse_c)) {
+    const RawConstraint& f = ByFace(fine_c).at(face);
+    Vec3 centroid = Vec3::Zero();
+    for (const auto& vh : mesh.fv_range(mesh.face_handle(face))) centroid += P(mesh, vh) / 3.0;
+    if (centroid.y() > 0.125 || centroid.x() < 3.0 * h || centroid.x() > 1.0 - 3.0 * h)
+      continue;  // the bottom row of cells (0.25 high), away from the grid's corners
+    ++bottom;
+    EXPECT_FALSE(c.full);
+    EXPECT_GT(AbsCos(c.a, x), std::cos(12.0 * M_PI / 180.0)) << "face " << face;
+    EXPECT_LT(AbsCos(f.a, x), std::cos(25.0 * M_PI / 180.0)) << "face " << face;  // each tooth's
+  }
+  EXPECT_GE(bottom, n - 6);
+}
+
 }  // namespace
 }  // namespace ipvf

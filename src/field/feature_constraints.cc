@@ -1,5 +1,6 @@
 #include "field/feature_constraints.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ipvf {
@@ -12,15 +13,45 @@ FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Feature
   std::vector<bool> user(nf, false);
   for (const RawConstraint& c : *constraints)
     if (c.face >= 0 && c.face < nf) user[c.face] = true;
-  // Per face, the directions of its feature edges (unit; sign free: a direction).
+  // Per face, the directions of its feature edges (unit; sign free: a direction): each edge's
+  // own, or with a window the chord of its chain between the points at arclength `window`
+  // before and after the edge's midpoint (clamped to the chain's ends, which are corners or
+  // open ends; wrapped on a closed chain).
   std::vector<std::vector<Eigen::Vector3d>> directions(nf);
-  for (const auto& eh : mesh.edges()) {
-    if (!features.feature_edge[eh.idx()]) continue;
-    const auto h = eh.h0();
-    const auto a = mesh.point(h.from()), b = mesh.point(h.to());
-    const Eigen::Vector3d d = Eigen::Vector3d(b[0] - a[0], b[1] - a[1], b[2] - a[2]).normalized();
-    for (const auto& side : {eh.h0(), eh.h1()})
-      if (side.face().is_valid()) directions[side.face().idx()].push_back(d);
+  auto point = [&](int v) {
+    const auto p = mesh.point(mesh.vertex_handle(v));
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  for (const FeatureChain& chain : features.chains) {
+    const int n = static_cast<int>(chain.edges.size());
+    std::vector<double> s(n + 1, 0.0);  // arclength at chain.vertices[i]
+    for (int i = 0; i < n; ++i)
+      s[i + 1] = s[i] + (point(chain.vertices[i + 1]) - point(chain.vertices[i])).norm();
+    const double total = s[n];
+    // The point at arclength t along the chain.
+    auto at = [&](double t) {
+      if (chain.closed && total > 0.0) t -= total * std::floor(t / total);
+      t = std::clamp(t, 0.0, total);
+      const int i = static_cast<int>(std::upper_bound(s.begin(), s.end(), t) - s.begin()) - 1;
+      if (i >= n) return point(chain.vertices[n]);
+      const double l = s[i + 1] - s[i], w = l > 0.0 ? (t - s[i]) / l : 0.0;
+      return ((1.0 - w) * point(chain.vertices[i]) + w * point(chain.vertices[i + 1])).eval();
+    };
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d own = point(chain.vertices[i + 1]) - point(chain.vertices[i]);
+      Eigen::Vector3d d = own;
+      if (features.window > 0.0 && !(chain.closed && total <= 2.0 * features.window)) {
+        const double mid = 0.5 * (s[i] + s[i + 1]);
+        d = at(mid + features.window) - at(mid - features.window);
+        if (d.dot(own) <= 0.0 || d.norm() < 1e-3 * own.norm()) d = own;
+      }
+      d.normalize();
+      const auto eh = mesh.edge_handle(chain.edges[i]);
+      for (int k = 0; k < 2; ++k) {
+        const auto face = mesh.face_handle(mesh.halfedge_handle(eh, k));
+        if (face.is_valid()) directions[face.idx()].push_back(d);
+      }
+    }
   }
   const double cos_apart = std::cos(20.0 * M_PI / 180.0);
   for (int f = 0; f < nf; ++f) {

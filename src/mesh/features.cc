@@ -16,6 +16,7 @@ Eigen::Vector3d Point(const TriMesh& mesh, int v) {
 Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
                         const FeatureOptions& options) {
   Features out;
+  out.window = options.window;
   const int ne = static_cast<int>(mesh.n_edges()), nv = static_cast<int>(mesh.n_vertices());
   out.feature_edge.assign(ne, false);
   // 0: no feature, 1: sharp, 2: boundary.
@@ -52,17 +53,53 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
     };
     const double cos_corner = std::cos(options.corner_angle_deg * M_PI / 180.0);
     std::vector<bool> corner(nv, false);
+    // Per vertex where two feature edges of one kind meet: the cosine of the angle between the
+    // two ways the curve leaves it (-1 straight on), measured at the window's scale (the points
+    // at arclength `window` along each side), and the vertices passed on the way.
+    std::vector<double> straight(nv, 1.0);
+    std::vector<std::vector<int>> near(nv);
     for (int v = 0; v < nv; ++v) {
       if (at[v].empty()) continue;
       if (at[v].size() != 2 || kind[at[v][0]] != kind[at[v][1]]) {
         corner[v] = true;
         continue;
       }
-      // Straight on: the two edges leave v in opposite directions (turning angle 0).
       const Eigen::Vector3d p = Point(mesh, v);
-      const Eigen::Vector3d a = (Point(mesh, other_end(at[v][0], v)) - p).normalized();
-      const Eigen::Vector3d b = (Point(mesh, other_end(at[v][1], v)) - p).normalized();
-      corner[v] = -a.dot(b) < cos_corner;
+      auto ahead = [&](int e) {
+        int u = v;
+        double walked = 0.0;
+        Eigen::Vector3d q = p;
+        for (int guard = 0; guard < ne; ++guard) {
+          const int w = other_end(e, u);
+          q = Point(mesh, w);
+          walked += (q - Point(mesh, u)).norm();
+          if (w == v) break;
+          near[v].push_back(w);
+          if (walked >= options.window || at[w].size() != 2 || kind[at[w][0]] != kind[at[w][1]])
+            break;
+          e = at[w][0] == e ? at[w][1] : at[w][0];
+          u = w;
+        }
+        return q;
+      };
+      const Eigen::Vector3d a = (ahead(at[v][0]) - p).normalized();
+      const Eigen::Vector3d b = (ahead(at[v][1]) - p).normalized();
+      straight[v] = a.dot(b);
+      corner[v] = -straight[v] < cos_corner;
+    }
+    // With a window, the vertices near a corner see its turn too: only the sharpest turn within
+    // the window is a corner (the first vertex id on a tie), and none next to a junction.
+    if (options.window > 0.0) {
+      std::vector<bool> kept = corner;
+      for (int v = 0; v < nv; ++v) {
+        if (!corner[v] || at[v].size() != 2 || kind[at[v][0]] != kind[at[v][1]]) continue;
+        for (int w : near[v]) {
+          const bool junction = at[w].size() != 2 || kind[at[w][0]] != kind[at[w][1]];
+          if (junction || straight[w] > straight[v] || (straight[w] == straight[v] && w < v))
+            kept[v] = false;
+        }
+      }
+      corner = kept;
     }
     // Walk the chains.
     std::vector<bool> walked(ne, false);

@@ -6,7 +6,10 @@
 // feature edges, or a sharper turn: the corners of a cube, a boundary's sharp turns) and at
 // open ends. A closed loop without a corner is one closed chain. Sharp chains shorter than
 // `min_chain_edges` edges are ignored and counted (a bevel or a scan's noise, not a feature);
-// boundary chains are always kept (the boundary is there whatever its length).
+// boundary chains are always kept (the boundary is there whatever its length). The turn at a
+// vertex is measured between the points at arclength `window` along the curve on either side
+// (through vertices where two feature edges of the same kind meet), or the next vertices when
+// that is farther.
 #ifndef IPVF_MESH_FEATURES_H_
 #define IPVF_MESH_FEATURES_H_
 
@@ -22,6 +25,10 @@ struct FeatureOptions {
   bool boundary = false;         // boundary edges are features
   int min_chain_edges = 3;       // shorter sharp chains are ignored
   double corner_angle_deg = 45.0;  // a chain turning by more than this at a vertex ends there
+  // The length over which the curve's direction is taken (0: the edges at a vertex). With
+  // quads, half the quad edge: a zigzag finer than a quad is not a corner there, and the
+  // constraints follow the curve's direction at that scale (AddFeatureConstraints).
+  double window = 0.0;
 };
 
 struct FeatureChain {
@@ -38,6 +45,7 @@ struct Features {
   int ignored_chains = 0, ignored_edges = 0;  // sharp chains too short to keep
   int corners = 0;                            // vertices where chains end at a corner
   double length = 0.0;                        // of the kept chains
+  double window = 0.0;                        // FeatureOptions::window
 };
 
 Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,

@@ -16,6 +16,14 @@ namespace ipvf {
 
 namespace {
 
+// The quad edge length L asked for: sqrt(area / target_quads), or quad_size mean edge lengths.
+double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry) {
+  if (inputs.target_quads <= 0) return inputs.quad_size * geometry.mean_edge_length;
+  double area = 0.0;
+  for (double a : geometry.face_area) area += a;
+  return std::sqrt(area / static_cast<double>(inputs.target_quads));
+}
+
 // Builds the design copy (DesignMesh) for quad edge length `length` and smoothing factor
 // `factor` (factor 0: the mesh itself, no copy); halves the smoothing time while the copy has
 // faces too degenerate for a frame (up to 8 times), and falls back to the mesh itself after
@@ -136,7 +144,11 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
     sources.strokes_overlapping = append(along, &sources.strokes);
   }
   if (inputs.features.sharp_angle_deg > 0.0 || inputs.features.boundary) {
-    state->features = DetectFeatures(state->mesh, state->geometry, inputs.features);
+    FeatureOptions options = inputs.features;
+    // With quads, curves are followed at the quad scale: half a quad edge (QuadEdgeLength).
+    if (inputs.quad_size > 0.0 || inputs.target_quads > 0)
+      options.window = 0.5 * QuadEdgeLength(inputs, state->geometry);
+    state->features = DetectFeatures(state->mesh, state->geometry, options);
     state->feature_constraints = AddFeatureConstraints(state->mesh, state->features, &raw);
   }
   if (inputs.curvature_fraction > 0.0) {
@@ -197,11 +209,7 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
     // whose initial field has no two singularities closer than half a quad edge, else the one
     // with the fewest such), each with its copy, the constraints carried to it, its initial
     // field and the close +/- pairs cancelled.
-    double area = 0.0;
-    for (double a : state->geometry.face_area) area += a;
-    const double length = inputs.target_quads > 0
-                              ? std::sqrt(area / static_cast<double>(inputs.target_quads))
-                              : inputs.quad_size * state->geometry.mean_edge_length;
+    const double length = QuadEdgeLength(inputs, state->geometry);
     std::vector<double> factors = {inputs.design_smoothing};
     if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
     int best_close = -1;
