@@ -14,9 +14,9 @@ FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Feature
   for (const RawConstraint& c : *constraints)
     if (c.face >= 0 && c.face < nf) user[c.face] = true;
   // Per face, the directions of its feature edges (unit; sign free: a direction): each edge's
-  // own, or with a window the chord of its chain between the points at arclength `window`
-  // before and after the edge's midpoint (clamped to the chain's ends, which are corners or
-  // open ends; wrapped on a closed chain).
+  // own, or for an edge shorter than the window the chord of its chain between the points at
+  // arclength `window` before and after the edge's midpoint (clamped to the chain's ends, which
+  // are corners or open ends; wrapped on a closed chain).
   std::vector<std::vector<Eigen::Vector3d>> directions(nf);
   auto point = [&](int v) {
     const auto p = mesh.point(mesh.vertex_handle(v));
@@ -40,7 +40,9 @@ FeatureConstraintCounts AddFeatureConstraints(const TriMesh& mesh, const Feature
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector3d own = point(chain.vertices[i + 1]) - point(chain.vertices[i]);
       Eigen::Vector3d d = own;
-      if (features.window > 0.0 && !(chain.closed && total <= 2.0 * features.window)) {
+      // Edges shorter than the window are finer than the quad scale: the chain's chord over
+      // the window; longer ones keep their own direction.
+      if (own.norm() < features.window && !(chain.closed && total <= 2.0 * features.window)) {
         const double mid = 0.5 * (s[i] + s[i + 1]);
         d = at(mid + features.window) - at(mid - features.window);
         if (d.dot(own) <= 0.0 || d.norm() < 1e-3 * own.norm()) d = own;

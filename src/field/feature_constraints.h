@@ -1,8 +1,9 @@
 // Constraints from feature curves (constraints issue, items 1-2): every face next to a kept
 // feature edge (a sharp edge: the faces on both sides; a boundary edge: its face) gets the
 // edge's direction as an iso-line constraint, so that the edge becomes an iso-line of u or v;
-// with Features::window > 0 (quads), the chain's direction over that length around the edge,
-// so that a curve zigzagging at the triangle scale gives one direction at the quad scale.
+// with Features::window > 0 (quads), an edge shorter than the window takes the chain's direction
+// over that length around it, so that a curve zigzagging finer than the quads gives one
+// direction at the quad scale.
 // A face next to one feature direction gets a partial constraint (alpha only); a face next to
 // two directions more than 20 degrees apart (a corner: the face touches two chains) gets a
 // full constraint with both. Earlier constraints win: a face that already has one (the user's,

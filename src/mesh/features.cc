@@ -55,7 +55,8 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
     std::vector<bool> corner(nv, false);
     // Per vertex where two feature edges of one kind meet: the cosine of the angle between the
     // two ways the curve leaves it (-1 straight on), measured at the window's scale (the points
-    // at arclength `window` along each side), and the vertices passed on the way.
+    // at arclength `window` along each side, or the next vertex when that is farther), and the
+    // vertices closer than `window` along the curve.
     std::vector<double> straight(nv, 1.0);
     std::vector<std::vector<int>> near(nv);
     for (int v = 0; v < nv; ++v) {
@@ -74,7 +75,7 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
           q = Point(mesh, w);
           walked += (q - Point(mesh, u)).norm();
           if (w == v) break;
-          near[v].push_back(w);
+          if (walked < options.window) near[v].push_back(w);
           if (walked >= options.window || at[w].size() != 2 || kind[at[w][0]] != kind[at[w][1]])
             break;
           e = at[w][0] == e ? at[w][1] : at[w][0];
