@@ -287,8 +287,8 @@ TEST(FeatureConstraintsTest, TwoDirectionsMustBeTwentyDegreesApartForAFullConstr
 // The header: "a face next to two directions more than 20 degrees apart ... gets a full
 // constraint". A triangle with base angles 11 degrees has its two short edges 22 degrees apart
 // (as lines) and the base 11 degrees from each: full, whichever vertex the face lists first.
-// FAILS (module): only pairs with the face's first feature direction are compared, so when the
-// base comes first (rotation 0) the face gets a partial constraint.
+// (A regression test: only pairs with the face's first feature direction were once compared, so
+// with the base first (rotation 0) the face got a partial constraint.)
 TEST(FeatureConstraintsTest, FullConstraintDoesNotDependOnEdgeOrder) {
   for (int rotation = 0; rotation < 3; ++rotation) {
     SCOPED_TRACE("rotation " + std::to_string(rotation));

@@ -228,9 +228,8 @@ TEST(FeaturesTest, SharpChainEndingOnTheBoundarySplitsIt) {
 // kept chain), so it must not make corners of the kept chains: a fold of an 8 x 2 grid has a
 // 2-edge crease, ignored at min_chain_edges = 3; the boundary must come out as without sharp
 // edges: 4 sides (8, 2, 8, 2 edges), 4 corners.
-// FAILS (module): corners are decided from all detected feature edges before short chains are
-// dropped, so the ignored crease's ends still split the bottom and top sides (6 chains, 6
-// corners).
+// (A regression test: corners were once decided from all detected feature edges before short
+// chains were dropped, so the ignored crease's ends split the bottom and top sides: 6 chains.)
 TEST(FeaturesTest, IgnoredSharpChainDoesNotSplitTheBoundary) {
   const double s = std::tan(20.0 * M_PI / 180.0);
   const TriMesh mesh =
