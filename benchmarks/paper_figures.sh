@@ -18,7 +18,8 @@
 #  Fig. 9  non-orthogonal and partial: the base constraints skewed to 60 degrees; the angle
 #          between the u and v iso-lines on the constrained faces against 60. Then the partial
 #          constraints alone (a only), starting from the skewed result, as the paper does: the
-#          smoothness energy (Eq. 18 at w_s = 1, from the field) and singularities.
+#          smoothness energy (Eq. 18 at w_s = 1, from the field) and singularities. And two
+#          crossing loops of strokes (--strokes; the fourth column).
 #  Fig. 10 noise in the initial guess: no constraints, --init_noise=0 against 0.5: still
 #          integrable, no flips; the extra singularities (the paper: about 200 more).
 #  Fig. 11 the angle parameter s: the base constraints with --barrier_s=0.1 and 0.9: mean
@@ -129,6 +130,49 @@ for variant in fig9_skewed fig9_partial; do
   [ "$variant" = fig9_partial ] && label="partial constraints only, from the skewed result"
   echo "| 9 | $label | partial: smoother | smoothness energy $(smoothness "$variant"); $(figures "$variant") |"
 done
+
+# Fig. 9, fourth column: two sets of strokes that cross: two loops around the mesh (through the
+# mesh vertices nearest to 48 points on each of the circles through its centroid in the xy and xz
+# planes, at the mean vertex distance), partial constraints along each and full ones where they
+# cross.
+python3 - "$mesh" "$out/strokes.txt" <<'PY'
+import math, sys
+path = sys.argv[1]
+lines = [l.split("#", 1)[0].split() for l in open(path)]
+lines = [l for l in lines if l]
+if path.lower().endswith(".off"):
+    head = lines[0]
+    counts, rest = (head[1:4], lines[1:]) if len(head) > 1 else (lines[1][:3], lines[2:])
+    points = [list(map(float, l[:3])) for l in rest[:int(counts[0])]]
+else:
+    points = [list(map(float, l[1:4])) for l in lines if l[0] == "v"]
+c = [sum(p[k] for p in points) / len(points) for k in range(3)]
+r = sum(math.dist(p, c) for p in points) / len(points)
+with open(sys.argv[2], "w") as f:
+    f.write("# two loops around the mesh, crossing twice (benchmarks/paper_figures.sh)\n")
+    for plane in ((0, 1), (0, 2)):
+        f.write("stroke\n")
+        last = None
+        for i in range(49):
+            q = list(c)
+            q[plane[0]] += r * math.cos(2 * math.pi * i / 48)
+            q[plane[1]] += r * math.sin(2 * math.pi * i / 48)
+            v = min(points, key=lambda p: math.dist(p, q))  # a surface point near the circle
+            if v is not last:
+                f.write("p %.17g %.17g %.17g\n" % tuple(v))
+            last = v
+PY
+run fig9_strokes --mesh="$mesh" --strokes="$out/strokes.txt"
+strokes=$(python3 - "$out/fig9_strokes/report.json" <<'PY'
+import json, sys
+try:
+    r = json.load(open(sys.argv[1]))
+except (OSError, ValueError):
+    print("no report"); sys.exit(0)
+print(f"{r['constraints']['sources']['strokes']} faces constrained by the strokes")
+PY
+)
+echo "| 9 | two crossing loops of strokes (partial constraints, full where they cross) | supported | $strokes; $(figures fig9_strokes) |"
 
 # Fig. 10
 run fig10_smooth --mesh="$mesh"
