@@ -6,35 +6,26 @@
 #include <chrono>
 #include <cmath>
 
+#include "integrate/substitution_table.h"
+
 namespace ipvf {
 namespace {
 
 using Complex = std::complex<double>;
 using LinearTerm = std::pair<int, Complex>;  // variable, coefficient
 
-// Exact elimination of complex-linear equalities sum_j c_j x_j = 0: every eliminated variable
-// is kept as a combination of the variables still free (eagerly updated, so expressions only
-// ever refer to free variables).
+// Exact elimination of complex-linear equalities sum_j c_j x_j = 0 (src/integrate/
+// substitution_table.h keeps the expressions); this class picks the pivots and detects
+// redundant and contradictory rows.
 class Eliminator {
  public:
   // Variables [first_translation, constant) are translations, preferred as pivots; the
   // variable `constant` stands for the number 1 and is never eliminated.
   Eliminator(int num_variables, int first_translation, int constant)
-      : expr_(num_variables),
-        eliminated_(num_variables, false),
-        users_(num_variables),
-        first_translation_(first_translation),
-        constant_(constant) {}
+      : table_(num_variables), first_translation_(first_translation), constant_(constant) {}
 
   void AddConstraint(const std::vector<LinearTerm>& row) {
-    std::vector<LinearTerm> acc;
-    for (const auto& [var, c] : row) {
-      if (!eliminated_[var]) {
-        Accumulate(&acc, var, c);
-      } else {
-        for (const auto& [w, d] : expr_[var]) Accumulate(&acc, w, c * d);
-      }
-    }
+    const std::vector<LinearTerm> acc = table_.Reduce(row);
     double largest = 0.0;
     for (const auto& t : acc) largest = std::max(largest, std::abs(t.second));
     std::vector<LinearTerm> kept;
@@ -63,48 +54,15 @@ class Eliminator {
     std::vector<LinearTerm> e;
     for (const auto& [w, c] : kept)
       if (w != pivot) e.emplace_back(w, -c / pivot_coefficient);
-    eliminated_[pivot] = true;
-    expr_[pivot] = e;
-    for (int x : users_[pivot]) Substitute(x, pivot);
-    users_[pivot].clear();
-    for (const auto& [w, c] : e) users_[w].push_back(pivot);
+    table_.Eliminate(pivot, std::move(e));
   }
 
-  bool eliminated(int var) const { return eliminated_[var]; }
+  bool eliminated(int var) const { return table_.eliminated(var); }
   bool inconsistent() const { return inconsistent_; }
-  const std::vector<LinearTerm>& expression(int var) const { return expr_[var]; }
+  const std::vector<LinearTerm>& expression(int var) const { return table_.expression(var); }
 
  private:
-  static void Accumulate(std::vector<LinearTerm>* acc, int var, Complex c) {
-    for (auto& t : *acc)
-      if (t.first == var) {
-        t.second += c;
-        return;
-      }
-    acc->emplace_back(var, c);
-  }
-  // Replaces the (now eliminated) variable p in x's expression by p's expression.
-  void Substitute(int x, int p) {
-    std::vector<LinearTerm>& ex = expr_[x];
-    Complex c(0.0, 0.0);
-    bool found = false;
-    for (size_t i = 0; i < ex.size(); ++i)
-      if (ex[i].first == p) {
-        c = ex[i].second;
-        ex.erase(ex.begin() + static_cast<long>(i));
-        found = true;
-        break;
-      }
-    if (!found) return;
-    for (const auto& [w, d] : expr_[p]) {
-      Accumulate(&ex, w, c * d);
-      users_[w].push_back(x);
-    }
-  }
-
-  std::vector<std::vector<LinearTerm>> expr_;
-  std::vector<bool> eliminated_;
-  std::vector<std::vector<int>> users_;
+  SubstitutionTable<Complex> table_;
   int first_translation_;
   int constant_;
   bool inconsistent_ = false;

@@ -5,6 +5,8 @@
 #include <tuple>
 #include <utility>
 
+#include "integrate/substitution_table.h"
+
 namespace ipvf {
 namespace {
 
@@ -35,33 +37,18 @@ GaussianInt PowerOfI(int k) {
 // Beyond this the relations are not the small ones the seams give: left unresolved.
 constexpr long long kLargest = 1LL << 30;
 
-using Row = std::vector<std::pair<int, GaussianInt>>;
+using Table = SubstitutionTable<GaussianInt>;
+using Row = Table::Row;
 
-void Accumulate(Row* row, int var, GaussianInt c) {
-  for (auto& t : *row)
-    if (t.first == var) {
-      t.second = t.second + c;
-      return;
-    }
-  row->emplace_back(var, c);
-}
-
-// Exact elimination with eager substitution (as the integration's Eliminator, over Z[i]).
+// Exact elimination over Z[i] (src/integrate/substitution_table.h keeps the expressions; the
+// integration's Eliminator does the same over complex doubles).
 class GaussianEliminator {
  public:
-  explicit GaussianEliminator(int num_variables)
-      : expr_(num_variables), eliminated_(num_variables, false), users_(num_variables) {}
+  explicit GaussianEliminator(int num_variables) : table_(num_variables) {}
 
   // The row with every eliminated variable replaced by its expression; false on overflow.
   bool Reduce(const Row& row, Row* out) const {
-    out->clear();
-    for (const auto& [var, c] : row) {
-      if (!eliminated_[var]) {
-        Accumulate(out, var, c);
-      } else {
-        for (const auto& [w, d] : expr_[var]) Accumulate(out, w, c * d);
-      }
-    }
+    *out = table_.Reduce(row);
     out->erase(
         std::remove_if(out->begin(), out->end(), [](const auto& t) { return t.second.zero(); }),
         out->end());
@@ -82,37 +69,13 @@ class GaussianEliminator {
       Divide(c, a, &q);
       e.emplace_back(w, Negate(q));
     }
-    eliminated_[pivot] = true;
-    expr_[pivot] = e;
-    for (int x : users_[pivot]) Substitute(x, pivot);
-    users_[pivot].clear();
-    for (const auto& [w, c] : e) users_[w].push_back(pivot);
+    table_.Eliminate(pivot, std::move(e));
   }
 
-  bool eliminated(int var) const { return eliminated_[var]; }
+  bool eliminated(int var) const { return table_.eliminated(var); }
 
  private:
-  void Substitute(int x, int p) {
-    Row& ex = expr_[x];
-    GaussianInt c;
-    bool found = false;
-    for (size_t i = 0; i < ex.size(); ++i)
-      if (ex[i].first == p) {
-        c = ex[i].second;
-        ex.erase(ex.begin() + static_cast<long>(i));
-        found = true;
-        break;
-      }
-    if (!found) return;
-    for (const auto& [w, d] : expr_[p]) {
-      Accumulate(&ex, w, c * d);
-      users_[w].push_back(x);
-    }
-  }
-
-  std::vector<Row> expr_;
-  std::vector<bool> eliminated_;
-  std::vector<std::vector<int>> users_;
+  Table table_;
 };
 
 }  // namespace
