@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "field/field_io.h"
+#include "integrate/param_io.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 
@@ -128,86 +129,33 @@ bool ReadFaceList(const std::string& path, int num_faces, std::vector<bool>* sel
   return true;
 }
 
-// A 1-based OBJ index as 0-based, or -1 when it is not a number in [1, 2^31).
-int Index(const char* text) {
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text, &end, 10);
-  if (end == text || errno != 0 || value < 1 || value > 2147483647L ||
-      (*end != '\0' && *end != '/'))
-    return -1;
-  return static_cast<int>(value - 1);
-}
-
-// ipvf's param.obj (src/integrate/param_io.h): per mesh face its 3 vertex ids and corner (u, v),
-// rotated to the mesh face's corner order. ipvf's library has no reader for it (the render
-// library's is private to it), hence this one, which checks the faces against the mesh.
+// ipvf's param.obj (ReadParamObj, src/integrate/param_io.h), checked against the mesh: per
+// mesh face its corner (u, v), rotated to the mesh face's corner order.
 bool ReadParamUv(const std::string& path, const ipvf::TriMesh& mesh,
                  std::vector<std::array<Eigen::Vector2d, 3>>* corner_uv, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open";
-    return false;
-  }
-  std::vector<Eigen::Vector2d> uv;
-  int num_vertices = 0;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    std::istringstream fields(line);
-    std::string tag;
-    if (!(fields >> tag) || tag[0] == '#') continue;
-    if (tag == "v") {
-      ++num_vertices;
-    } else if (tag == "vt") {
-      Eigen::Vector2d t;
-      if (!(fields >> t.x() >> t.y()) || !t.allFinite()) {
-        *error = where + "a texture coordinate needs 2 finite numbers";
-        return false;
-      }
-      uv.push_back(t);
-    } else if (tag == "f") {
-      const int f = static_cast<int>(corner_uv->size());
-      std::vector<std::string> corners;
-      for (std::string corner; fields >> corner;) corners.push_back(corner);
-      if (corners.size() != 3) {
-        *error = where + "a face needs 3 corners (ipvf's param.obj has triangles only)";
-        return false;
-      }
-      if (f >= static_cast<int>(mesh.n_faces())) {
-        *error = where + "more faces than the mesh's " + std::to_string(mesh.n_faces());
-        return false;
-      }
-      std::array<int, 3> v{}, t{};
-      for (int k = 0; k < 3; ++k) {
-        const size_t slash = corners[k].find('/');
-        v[k] = Index(corners[k].c_str());
-        t[k] = slash == std::string::npos ? -1 : Index(corners[k].c_str() + slash + 1);
-        if (v[k] < 0 || v[k] >= num_vertices || t[k] < 0 || t[k] >= static_cast<int>(uv.size())) {
-          *error = where + "face corner '" + corners[k] +
-                   "' needs a vertex and a texture coordinate defined above";
-          return false;
-        }
-      }
-      std::array<int, 3> m{};
-      int k = 0;
-      for (const auto& vh : mesh.fv_range(mesh.face_handle(f))) m[k++] = vh.idx();
-      int shift = -1;
-      for (int s = 0; s < 3 && shift < 0; ++s)
-        if (v[s] == m[0] && v[(s + 1) % 3] == m[1] && v[(s + 2) % 3] == m[2]) shift = s;
-      if (shift < 0) {
-        *error = where + "face " + std::to_string(f) + " is not the mesh's face " +
-                 std::to_string(f) + " (" + std::to_string(m[0]) + " " + std::to_string(m[1]) +
-                 " " + std::to_string(m[2]) + ", 0-based)";
-        return false;
-      }
-      corner_uv->push_back({uv[t[shift]], uv[t[(shift + 1) % 3]], uv[t[(shift + 2) % 3]]});
-    }
-  }
-  if (corner_uv->size() != mesh.n_faces()) {
-    *error = path + ": has " + std::to_string(corner_uv->size()) + " faces, the mesh has " +
+  ipvf::ParamObj param;
+  if (!ipvf::ReadParamObj(path, &param, error)) return false;
+  if (param.faces.size() != mesh.n_faces()) {
+    *error = path + ": has " + std::to_string(param.faces.size()) + " faces, the mesh has " +
              std::to_string(mesh.n_faces());
     return false;
+  }
+  for (int f = 0; f < static_cast<int>(param.faces.size()); ++f) {
+    const std::array<int, 3>& v = param.faces[f];
+    std::array<int, 3> m{};
+    int k = 0;
+    for (const auto& vh : mesh.fv_range(mesh.face_handle(f))) m[k++] = vh.idx();
+    int shift = -1;
+    for (int s = 0; s < 3 && shift < 0; ++s)
+      if (v[s] == m[0] && v[(s + 1) % 3] == m[1] && v[(s + 2) % 3] == m[2]) shift = s;
+    if (shift < 0) {
+      *error = path + ": face " + std::to_string(f) + " is not the mesh's face " +
+               std::to_string(f) + " (" + std::to_string(m[0]) + " " + std::to_string(m[1]) + " " +
+               std::to_string(m[2]) + ", 0-based)";
+      return false;
+    }
+    const auto& t = param.corner_uv[f];
+    corner_uv->push_back({t[shift], t[(shift + 1) % 3], t[(shift + 2) % 3]});
   }
   return true;
 }

@@ -1,6 +1,10 @@
 #include "integrate/param_io.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstdlib>
+
+#include "util/line_reader.h"
 
 namespace ipvf {
 
@@ -41,6 +45,77 @@ std::string FormatSeams(const TriMesh& mesh, const CutGraph& cut) {
     if (cut.seam[eh.idx()])
       out += std::to_string(eh.v0().idx()) + " " + std::to_string(eh.v1().idx()) + "\n";
   return out;
+}
+
+namespace {
+
+// A 1-based OBJ index as 0-based, or -1 when it is not a number in [1, 2^31).
+int Index(const char* text) {
+  char* end = nullptr;
+  errno = 0;
+  const long value = std::strtol(text, &end, 10);
+  if (end == text || errno != 0 || value < 1 || value > 2147483647L) return -1;
+  return static_cast<int>(value - 1);
+}
+
+}  // namespace
+
+bool ReadParamObj(const std::string& path, ParamObj* scene, std::string* error) {
+  LineReader reader(path);
+  if (!reader.ok()) {
+    *error = path + ": cannot open";
+    return false;
+  }
+  std::vector<Eigen::Vector2d> uv;
+  std::vector<std::array<int, 3>> face_uv;
+  std::istringstream fields;
+  while (reader.Next(&fields)) {
+    std::string tag;
+    fields >> tag;
+    if (tag == "v") {
+      Eigen::Vector3d p;
+      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
+        *error = reader.Where() + "a vertex needs 3 finite numbers";
+        return false;
+      }
+      scene->vertices.push_back(p);
+    } else if (tag == "vt") {
+      Eigen::Vector2d t;
+      if (!(fields >> t.x() >> t.y()) || !t.allFinite()) {
+        *error = reader.Where() + "a texture coordinate needs 2 finite numbers";
+        return false;
+      }
+      uv.push_back(t);
+    } else if (tag == "f") {
+      std::vector<std::string> corners;
+      for (std::string corner; fields >> corner;) corners.push_back(corner);
+      if (corners.size() != 3) {
+        *error = reader.Where() + "ipvf's param.obj has triangles only";
+        return false;
+      }
+      std::array<int, 3> f{}, ft{};
+      for (int k = 0; k < 3; ++k) {
+        const std::string& corner = corners[k];
+        const size_t slash = corner.find('/');
+        f[k] = Index(corner.c_str());
+        ft[k] = slash == std::string::npos ? -1 : Index(corner.c_str() + slash + 1);
+        if (f[k] < 0 || f[k] >= static_cast<int>(scene->vertices.size()) || ft[k] < 0 ||
+            ft[k] >= static_cast<int>(uv.size())) {
+          *error = reader.Where() + "face corner '" + corner +
+                   "' needs a vertex and a texture coordinate defined above";
+          return false;
+        }
+      }
+      scene->faces.push_back(f);
+      face_uv.push_back(ft);
+    }
+  }
+  if (scene->faces.empty()) {
+    *error = path + ": no faces";
+    return false;
+  }
+  for (const auto& ft : face_uv) scene->corner_uv.push_back({uv[ft[0]], uv[ft[1]], uv[ft[2]]});
+  return true;
 }
 
 }  // namespace ipvf

@@ -8,7 +8,10 @@
 #ifndef IPVF_INTEGRATE_PARAM_IO_H_
 #define IPVF_INTEGRATE_PARAM_IO_H_
 
+#include <Eigen/Core>
+#include <array>
 #include <string>
+#include <vector>
 
 #include "integrate/seamless_integration.h"
 
@@ -17,6 +20,17 @@ namespace ipvf {
 std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param);
 std::string FormatSings(const Singularities& singularities);
 std::string FormatSeams(const TriMesh& mesh, const CutGraph& cut);
+
+// param.obj as read back: its vertices, its (triangle) faces, and per face the (u, v) of its
+// three corners. The readers of ipvf_render and benchmarks/field_stats.
+struct ParamObj {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> faces;
+  std::vector<std::array<Eigen::Vector2d, 3>> corner_uv;
+};
+// False with "path:line: problem" on a malformed file (a face that is not a triangle, a corner
+// without a vertex and a texture coordinate defined above it, non-finite numbers, no faces).
+bool ReadParamObj(const std::string& path, ParamObj* out, std::string* error);
 
 }  // namespace ipvf
 

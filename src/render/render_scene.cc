@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "field/field_io.h"
+#include "integrate/param_io.h"
 #include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
+#include "util/line_reader.h"
 
 namespace ipvf {
 
@@ -70,99 +72,6 @@ RenderScene SceneFromState(const FieldState& state) {
 }
 
 namespace {
-
-// A line-by-line reader of the small text formats ipvf writes, with line numbers in messages.
-class LineReader {
- public:
-  explicit LineReader(const std::string& path) : path_(path), in_(path) {}
-  bool ok() const { return static_cast<bool>(in_); }
-  // The next line that is neither empty nor a comment.
-  bool Next(std::istringstream* fields) {
-    std::string line;
-    while (std::getline(in_, line)) {
-      ++number_;
-      const size_t start = line.find_first_not_of(" \t\r");
-      if (start == std::string::npos || line[start] == '#') continue;
-      fields->clear();
-      fields->str(line);
-      return true;
-    }
-    return false;
-  }
-  std::string Where() const { return path_ + ":" + std::to_string(number_) + ": "; }
-
- private:
-  std::string path_;
-  std::ifstream in_;
-  int number_ = 0;
-};
-
-// A 1-based OBJ index as 0-based, or -1 when it is not a number in [1, 2^31).
-int Index(const char* text) {
-  char* end = nullptr;
-  errno = 0;
-  const long value = std::strtol(text, &end, 10);
-  if (end == text || errno != 0 || value < 1 || value > 2147483647L) return -1;
-  return static_cast<int>(value - 1);
-}
-
-bool ReadParamObj(const std::string& path, RenderScene* scene, std::string* error) {
-  LineReader reader(path);
-  if (!reader.ok()) {
-    *error = path + ": cannot open";
-    return false;
-  }
-  std::vector<Eigen::Vector2d> uv;
-  std::vector<std::array<int, 3>> face_uv;
-  std::istringstream fields;
-  while (reader.Next(&fields)) {
-    std::string tag;
-    fields >> tag;
-    if (tag == "v") {
-      Eigen::Vector3d p;
-      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
-        *error = reader.Where() + "a vertex needs 3 finite numbers";
-        return false;
-      }
-      scene->vertices.push_back(p);
-    } else if (tag == "vt") {
-      Eigen::Vector2d t;
-      if (!(fields >> t.x() >> t.y()) || !t.allFinite()) {
-        *error = reader.Where() + "a texture coordinate needs 2 finite numbers";
-        return false;
-      }
-      uv.push_back(t);
-    } else if (tag == "f") {
-      std::vector<std::string> corners;
-      for (std::string corner; fields >> corner;) corners.push_back(corner);
-      if (corners.size() != 3) {
-        *error = reader.Where() + "ipvf's param.obj has triangles only";
-        return false;
-      }
-      std::array<int, 3> f{}, ft{};
-      for (int k = 0; k < 3; ++k) {
-        const std::string& corner = corners[k];
-        const size_t slash = corner.find('/');
-        f[k] = Index(corner.c_str());
-        ft[k] = slash == std::string::npos ? -1 : Index(corner.c_str() + slash + 1);
-        if (f[k] < 0 || f[k] >= static_cast<int>(scene->vertices.size()) || ft[k] < 0 ||
-            ft[k] >= static_cast<int>(uv.size())) {
-          *error = reader.Where() + "face corner '" + corner +
-                   "' needs a vertex and a texture coordinate defined above";
-          return false;
-        }
-      }
-      scene->faces.push_back(f);
-      face_uv.push_back(ft);
-    }
-  }
-  if (scene->faces.empty()) {
-    *error = path + ": no faces";
-    return false;
-  }
-  for (const auto& ft : face_uv) scene->corner_uv.push_back({uv[ft[0]], uv[ft[1]], uv[ft[2]]});
-  return true;
-}
 
 bool ReadSings(const std::string& path, int num_vertices, RenderScene* scene, std::string* error) {
   LineReader reader(path);
@@ -239,7 +148,7 @@ bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path
     if (!ReadTriMesh(mesh_path, &mesh, error)) return false;
     *scene = SceneFromMesh(mesh);
     if (has_param) {
-      RenderScene param;
+      ParamObj param;
       if (!ReadParamObj((d / "param.obj").string(), &param, error)) return false;
       if (param.faces != scene->faces) {
         *error = (d / "param.obj").string() + ": its faces are not those of " + mesh_path;
@@ -248,7 +157,11 @@ bool ReadSceneFromResultDir(const std::string& dir, const std::string& mesh_path
       scene->corner_uv = std::move(param.corner_uv);
     }
   } else if (has_param) {
-    if (!ReadParamObj((d / "param.obj").string(), scene, error)) return false;
+    ParamObj param;
+    if (!ReadParamObj((d / "param.obj").string(), &param, error)) return false;
+    scene->vertices = std::move(param.vertices);
+    scene->faces = std::move(param.faces);
+    scene->corner_uv = std::move(param.corner_uv);
   } else {
     *error = dir + ": no param.obj (give the mesh with --mesh)";
     return false;
