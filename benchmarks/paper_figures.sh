@@ -2,7 +2,7 @@
 # The paper's experiments (Diamanti et al. 2015, §6, Fig. 7-11) from the command line, one
 # markdown table row each, next to the paper's claim; every run writes its pictures (--render)
 # and its whole result folder under OUT.
-#   benchmarks/paper_figures.sh [MESH [OUT]]   default: ../shared/meshes/bumpy.off, out/paper_figures
+#   benchmarks/paper_figures.sh [MESH [OUT]]   MESH an OBJ or OFF; default: ../shared/meshes/bumpy.off, out/paper_figures
 # NCONSTRAINTS=20 (the curvature frames, as in the authors' own examples). Needs ./build with the
 # benchmarks (edit_constraints, mesh_variants, field_stats) and python3. Default flags otherwise
 # (the paper's weights and schedule; the stopping test on).
@@ -35,9 +35,12 @@ for tool in build/ipvf $bin/edit_constraints $bin/mesh_variants $bin/field_stats
 done
 [ -f "$mesh" ] || { echo "paper_figures: $mesh: no such mesh" >&2; exit 1; }
 mkdir -p "$out"
-# Triangles of the mesh (OBJ f records or OFF faces, polygons fanned), for the constraint fraction.
-faces=$(python3 - "$mesh" <<'PY'
-import sys
+# One read of the mesh (OBJ or OFF): its triangles (polygons fanned), for the constraint
+# fraction, and the strokes of Fig. 9's fourth column, written to $out/strokes.txt: two loops
+# around the mesh through the mesh vertices nearest to 48 points on each of the circles through
+# its centroid in the xy and xz planes, at the mean vertex distance.
+faces=$(python3 - "$mesh" "$out/strokes.txt" <<'PY'
+import math, sys
 path = sys.argv[1]
 lines = [l.split("#", 1)[0].split() for l in open(path)]
 lines = [l for l in lines if l]
@@ -45,9 +48,27 @@ if path.lower().endswith(".off"):
     head = lines[0]
     counts, rest = (head[1:4], lines[1:]) if len(head) > 1 else (lines[1][:3], lines[2:])
     nv, nf = int(counts[0]), int(counts[1])
-    print(sum(int(l[0]) - 2 for l in rest[nv:nv + nf]))
+    points = [list(map(float, l[:3])) for l in rest[:nv]]
+    triangles = sum(int(l[0]) - 2 for l in rest[nv:nv + nf])
 else:
-    print(sum(len(l) - 3 for l in lines if l[0] == "f"))
+    points = [list(map(float, l[1:4])) for l in lines if l[0] == "v"]
+    triangles = sum(len(l) - 3 for l in lines if l[0] == "f")
+print(triangles)
+c = [sum(p[k] for p in points) / len(points) for k in range(3)]
+r = sum(math.dist(p, c) for p in points) / len(points)
+with open(sys.argv[2], "w") as f:
+    f.write("# two loops around the mesh, crossing twice (benchmarks/paper_figures.sh)\n")
+    for plane in ((0, 1), (0, 2)):
+        f.write("stroke\n")
+        last = None
+        for i in range(49):
+            q = list(c)
+            q[plane[0]] += r * math.cos(2 * math.pi * i / 48)
+            q[plane[1]] += r * math.sin(2 * math.pi * i / 48)
+            v = min(points, key=lambda p: math.dist(p, q))  # a surface point near the circle
+            if v is not last:
+                f.write("p %.17g %.17g %.17g\n" % tuple(v))
+            last = v
 PY
 )
 fraction=$(awk -v n="$n" -v f="$faces" 'BEGIN { printf "%.10g", n / f }')
@@ -131,37 +152,8 @@ for variant in fig9_skewed fig9_partial; do
   echo "| 9 | $label | partial: smoother | smoothness energy $(smoothness "$variant"); $(figures "$variant") |"
 done
 
-# Fig. 9, fourth column: two sets of strokes that cross: two loops around the mesh (through the
-# mesh vertices nearest to 48 points on each of the circles through its centroid in the xy and xz
-# planes, at the mean vertex distance), partial constraints along each and full ones where they
-# cross.
-python3 - "$mesh" "$out/strokes.txt" <<'PY'
-import math, sys
-path = sys.argv[1]
-lines = [l.split("#", 1)[0].split() for l in open(path)]
-lines = [l for l in lines if l]
-if path.lower().endswith(".off"):
-    head = lines[0]
-    counts, rest = (head[1:4], lines[1:]) if len(head) > 1 else (lines[1][:3], lines[2:])
-    points = [list(map(float, l[:3])) for l in rest[:int(counts[0])]]
-else:
-    points = [list(map(float, l[1:4])) for l in lines if l[0] == "v"]
-c = [sum(p[k] for p in points) / len(points) for k in range(3)]
-r = sum(math.dist(p, c) for p in points) / len(points)
-with open(sys.argv[2], "w") as f:
-    f.write("# two loops around the mesh, crossing twice (benchmarks/paper_figures.sh)\n")
-    for plane in ((0, 1), (0, 2)):
-        f.write("stroke\n")
-        last = None
-        for i in range(49):
-            q = list(c)
-            q[plane[0]] += r * math.cos(2 * math.pi * i / 48)
-            q[plane[1]] += r * math.sin(2 * math.pi * i / 48)
-            v = min(points, key=lambda p: math.dist(p, q))  # a surface point near the circle
-            if v is not last:
-                f.write("p %.17g %.17g %.17g\n" % tuple(v))
-            last = v
-PY
+# Fig. 9, fourth column: two sets of strokes that cross (written at the start), partial
+# constraints along each and full ones where they cross.
 run fig9_strokes --mesh="$mesh" --strokes="$out/strokes.txt"
 strokes=$(python3 - "$out/fig9_strokes/report.json" <<'PY'
 import json, sys

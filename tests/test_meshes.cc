@@ -12,6 +12,22 @@
 #include <vector>
 
 namespace ipvf::test {
+namespace {
+
+// The quad a, b, c, d (counter-clockwise) as two triangles, split along a-c or along b-d
+// (alternating splits keep grids free of a preferred diagonal).
+void AddCell(TriMesh* mesh, TriMesh::VertexHandle a, TriMesh::VertexHandle b,
+             TriMesh::VertexHandle c, TriMesh::VertexHandle d, bool split_ac) {
+  if (split_ac) {
+    mesh->add_face(a, b, c);
+    mesh->add_face(a, c, d);
+  } else {
+    mesh->add_face(a, b, d);
+    mesh->add_face(b, c, d);
+  }
+}
+
+}  // namespace
 
 TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>& height) {
   TriMesh mesh;
@@ -23,15 +39,8 @@ TriMesh MakeGridMesh(int nx, int ny, const std::function<double(double, double)>
     }
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const auto a = v[j * (nx + 1) + i], b = v[j * (nx + 1) + i + 1];
-      const auto c = v[(j + 1) * (nx + 1) + i + 1], d = v[(j + 1) * (nx + 1) + i];
-      if ((i + j) % 2 == 0) {
-        mesh.add_face(a, b, c);
-        mesh.add_face(a, c, d);
-      } else {
-        mesh.add_face(a, b, d);
-        mesh.add_face(b, c, d);
-      }
+      AddCell(&mesh, v[j * (nx + 1) + i], v[j * (nx + 1) + i + 1], v[(j + 1) * (nx + 1) + i + 1],
+              v[(j + 1) * (nx + 1) + i], (i + j) % 2 == 0);
     }
   return mesh;
 }
@@ -67,15 +76,9 @@ TriMesh MakeCylinderMesh(double R, double H, int n_around, int n_along) {
     }
   for (int j = 0; j < n_along; ++j)
     for (int i = 0; i < n_around; ++i) {
-      const auto a = v[j * n_around + i], b = v[j * n_around + (i + 1) % n_around];
-      const auto c = v[(j + 1) * n_around + (i + 1) % n_around], d = v[(j + 1) * n_around + i];
-      if ((i + j) % 2 == 0) {
-        mesh.add_face(a, b, c);
-        mesh.add_face(a, c, d);
-      } else {
-        mesh.add_face(a, b, d);
-        mesh.add_face(b, c, d);
-      }
+      AddCell(&mesh, v[j * n_around + i], v[j * n_around + (i + 1) % n_around],
+              v[(j + 1) * n_around + (i + 1) % n_around], v[(j + 1) * n_around + i],
+              (i + j) % 2 == 0);
     }
   return mesh;
 }
