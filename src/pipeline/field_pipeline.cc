@@ -213,6 +213,7 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
     std::vector<double> factors = {inputs.design_smoothing};
     if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
     int best_close = -1;
+    int on_mesh = -1;  // singularities of the initial field on the mesh itself, once known
     for (double factor : factors) {
       DesignMesh design;
       BuildDesignMesh(*state, length, factor, &design);
@@ -242,6 +243,11 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
       } else {
         design.singularities_on_copy = CountSingularities(m, g, field);
       }
+      // Without a copy this is the initial field on the mesh itself: its count before any
+      // cancellation is the one the report gives as the mesh's (not computed again below).
+      if (!copy)
+        on_mesh =
+            inputs.cancel_pairs ? design.pairs.singularities_before : design.singularities_on_copy;
       const int close = CloseSingularities(m, g, field, state->mesh, 0.5 * length);
       design.ladder = state->design.ladder;
       design.ladder.push_back({factor, design.t, design.singularities_on_copy, close});
@@ -261,11 +267,13 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
           "the mesh smoothed for the quad scale has degenerate faces; the field is designed on "
           "the mesh itself");
     // Singularities of the initial field on the mesh itself, before any of the design.
-    {
+    if (on_mesh >= 0) {
+      state->design.singularities_on_mesh = on_mesh;
+    } else {
       FrameField field;
       InitialFieldInfo info;
-      std::vector<FaceConstraint> on_mesh = state->constraints;
-      if (initial_field(nullptr, &field, &info, &on_mesh))
+      std::vector<FaceConstraint> constraints = state->constraints;
+      if (initial_field(nullptr, &field, &info, &constraints))
         state->design.singularities_on_mesh =
             CountSingularities(state->mesh, state->geometry, field);
     }
