@@ -23,9 +23,7 @@ ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& g
       uv[j] = param.uv[param.corner[f][j]];
       ++j;
     }
-    const std::complex<double> d1 = uv[1] - uv[0], d2 = uv[2] - uv[0];
-    const double signed_area = d1.real() * d2.imag() - d1.imag() * d2.real();
-    if (!(signed_area > 0.0)) {
+    if (!(TwiceUvArea(param, param.uv, f) > 0.0)) {
       if (m.flipped_faces == 0) m.first_flipped_face = f;
       ++m.flipped_faces;
       m.face_flipped[f] = true;

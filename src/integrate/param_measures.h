@@ -11,6 +11,7 @@
 #ifndef IPVF_INTEGRATE_PARAM_MEASURES_H_
 #define IPVF_INTEGRATE_PARAM_MEASURES_H_
 
+#include <complex>
 #include <vector>
 
 #include "integrate/seamless_integration.h"
@@ -29,6 +30,24 @@ struct ParamMeasures {
 
 ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& geometry,
                                       const Parameterization& param);
+
+// Twice the signed UV area of face f with the corner (u, v) in `uv` (indexed like param.uv):
+// > 0 for a face that keeps its orientation, <= 0 for a flipped (or degenerate) one.
+inline double TwiceUvArea(const Parameterization& param,
+                          const std::vector<std::complex<double>>& uv, int f) {
+  const auto& c = param.corner[f];
+  const std::complex<double> a = uv[c[1]] - uv[c[0]], b = uv[c[2]] - uv[c[0]];
+  return a.real() * b.imag() - a.imag() * b.real();
+}
+
+// The faces with TwiceUvArea <= 0 (NaN included).
+inline int CountFlippedFaces(const Parameterization& param,
+                             const std::vector<std::complex<double>>& uv) {
+  int flips = 0;
+  for (int f = 0; f < static_cast<int>(param.corner.size()); ++f)
+    flips += !(TwiceUvArea(param, uv, f) > 0.0);
+  return flips;
+}
 
 }  // namespace ipvf
 

@@ -8,17 +8,12 @@
 #include <deque>
 
 #include "cost_functions/uv_fold_term.h"
+#include "integrate/param_measures.h"
 
 namespace ipvf {
 namespace {
 
 using Complex = std::complex<double>;
-
-double SignedArea(const Parameterization& p, int f) {
-  const auto& c = p.corner[f];
-  const Complex a = p.uv[c[1]] - p.uv[c[0]], b = p.uv[c[2]] - p.uv[c[0]];
-  return 0.5 * (a.real() * b.imag() - a.imag() * b.real());
-}
 
 // Every copy as rotation * psi(representative copy of its vertex) + offset, through the seam
 // transitions of the current map (exact for it).
@@ -82,11 +77,7 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
   const auto start = std::chrono::steady_clock::now();
   FlipRepairReport report;
   const int nf = static_cast<int>(mesh.n_faces()), nv = static_cast<int>(mesh.n_vertices());
-  auto count_flips = [&]() {
-    int flips = 0;
-    for (int f = 0; f < nf; ++f) flips += !(SignedArea(*param, f) > 0.0);
-    return flips;
-  };
+  auto count_flips = [&]() { return CountFlippedFaces(*param, param->uv); };
   report.flips_before = report.flips_after = count_flips();
   if (report.flips_before == 0) return report;
 
@@ -105,7 +96,7 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
     std::vector<int> ring(nv, -1);
     std::deque<int> queue;
     for (int f = 0; f < nf; ++f)
-      if (!(SignedArea(*param, f) > 0.0))
+      if (!(TwiceUvArea(*param, param->uv, f) > 0.0))
         for (int v : face_vertex[f])
           if (ring[v] < 0) ring[v] = 0, queue.push_back(v);
     const int rings = options.rings + round;
@@ -199,7 +190,7 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
               }
         }
       unfolded = true;
-      for (int f : faces) unfolded &= SignedArea(*param, f) > 0.0;
+      for (int f : faces) unfolded &= TwiceUvArea(*param, param->uv, f) > 0.0;
     }
     ++report.rounds;
     report.moved_vertices = std::max(report.moved_vertices, moved);

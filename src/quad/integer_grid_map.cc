@@ -29,15 +29,6 @@ int Find(std::vector<int>* parent, int i) {
   return i;
 }
 
-int CountFlips(const Parameterization& p, const std::vector<Complex>& uv) {
-  int flips = 0;
-  for (const auto& c : p.corner) {
-    const Complex a = uv[c[1]] - uv[c[0]], b = uv[c[2]] - uv[c[0]];
-    flips += !(a.real() * b.imag() - a.imag() * b.real() > 0.0);
-  }
-  return flips;
-}
-
 // The quantities to make integer, in the order of the phases: 0 the free copies of singular
 // vertices, 1 the free translations, 2 the ones that follow from those (integer_relations.h).
 struct Candidates {
@@ -187,7 +178,7 @@ class GreedyPass {
     for (const Quantity& q : candidates_.alignments)
       out_.misaligned += solver_.Fix(q, 0.0) == FixedValueSolver::Added::kContradicts;
     Solve(&out_.uv);
-    flips_ = settings_.avoid_flips ? CountFlips(p_, out_.uv) : 0;
+    flips_ = settings_.avoid_flips ? CountFlippedFaces(p_, out_.uv) : 0;
     for (int phase = 0; phase < 3; ++phase) {
       // With every relation resolved the free quantities take any integer values; otherwise,
       // and with feature alignment (which the relations do not know), the free translations and
@@ -271,7 +262,7 @@ class GreedyPass {
       out_.uv.swap(next);
       return;
     }
-    const int next_flips = settings_.avoid_flips ? CountFlips(p_, next) : 0;
+    const int next_flips = settings_.avoid_flips ? CountFlippedFaces(p_, next) : 0;
     if (!contradiction && next_flips <= flips_ && !ForcesOff()) {
       out_.uv.swap(next);
       flips_ = next_flips;
@@ -316,7 +307,7 @@ class GreedyPass {
       if (i > 0) solver_.SetValue(index, values[i]);
       if (ForcesOff()) continue;
       Solve(&next);
-      const int f = settings_.avoid_flips ? CountFlips(p_, next) : 0;
+      const int f = settings_.avoid_flips ? CountFlippedFaces(p_, next) : 0;
       if (best < 0 || f < best_flips) {
         best = static_cast<int>(i);
         best_flips = f;
@@ -328,7 +319,7 @@ class GreedyPass {
       best = 0;
       solver_.SetValue(index, values[0]);
       Solve(&best_uv);
-      best_flips = settings_.avoid_flips ? CountFlips(p_, best_uv) : 0;
+      best_flips = settings_.avoid_flips ? CountFlippedFaces(p_, best_uv) : 0;
     } else {
       solver_.SetValue(index, values[best]);
     }
@@ -431,7 +422,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   for (int pass = 0; pass < 4; ++pass) {
     PassResult result = GreedyPass(system, candidates, settings).Run(first, &out.solves);
     const int left = static_cast<int>(std::count(result.failed.begin(), result.failed.end(), true));
-    const int result_flips = CountFlips(p0, result.uv);
+    const int result_flips = CountFlippedFaces(p0, result.uv);
     out.time_limit_hit |= result.time_limit_hit;
     if (out.not_integer < 0 || left < out.not_integer ||
         (left == out.not_integer && result_flips < best_flips)) {
