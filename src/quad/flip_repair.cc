@@ -119,6 +119,7 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
     }
     if (moved == 0) break;
     double fold_scale = 1.0;
+    double mean_target = 0.0;  // the region's mean target UV area (below)
     ceres::Problem::Options problem_options;
     problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
     ceres::Problem problem(problem_options);
@@ -155,6 +156,7 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
       const double target =
           area * std::imag(param->combed.beta(f) * std::conj(param->combed.alpha(f)));
       c.min_area = options.min_area_fraction * std::max(target, 0.0);
+      mean_target += std::max(target, 0.0);
       c.fold_scale = &fold_scale;
       problem.AddResidualBlock(UvFaceFunctor::Create(c), nullptr, blocks[0], blocks[1], blocks[2]);
     }
@@ -162,11 +164,6 @@ FlipRepairReport RepairFlips(const TriMesh& mesh, const MeshGeometry& geometry,
       if (in_problem[v] && !variable[v]) problem.SetParameterBlockConstant(psi[v].data());
     // The fold residual scaled to the Poisson residual's size: a unit UV-area deficit weighs
     // like a gradient error of 1 / sqrt(mean target area); then 10x, 100x, ...
-    double mean_target = 0.0;
-    for (int f : faces)
-      mean_target +=
-          geometry.face_area[f] *
-          std::max(0.0, std::imag(param->combed.beta(f) * std::conj(param->combed.alpha(f))));
     mean_target /= std::max<size_t>(1, faces.size());
     ceres::Solver::Options solver_options;
     solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
