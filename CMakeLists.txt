@@ -74,6 +74,7 @@ add_library(ipvf_core STATIC
   src/mesh/mesh_smoothing.cc
   src/mesh/features.cc
   src/mesh/curvature.cc
+  src/mesh/edge_paths.cc
   src/field/frame_field.cc
   src/field/field_io.cc
   src/field/constraints.cc

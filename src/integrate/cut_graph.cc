@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
-#include <queue>
+
+#include "mesh/edge_paths.h"
 
 namespace ipvf {
 
@@ -79,28 +80,11 @@ CutGraph ComputeCutGraph(const TriMesh& mesh, const std::vector<int>& singular_v
   }
   std::vector<double> distance(num_vertices, std::numeric_limits<double>::infinity());
   std::vector<int> parent_edge(num_vertices, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  std::vector<int> sources;
   for (int v = 0; v < num_vertices; ++v)
-    if (on_cut[v]) {
-      distance[v] = 0.0;
-      heap.emplace(0.0, v);
-    }
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (d > distance[v]) continue;
-    const auto vh = OpenMesh::make_smart(mesh.vertex_handle(v), mesh);
-    for (const auto& heh : vh.outgoing_halfedges()) {
-      const int w = heh.to().idx();
-      const double nd = d + mesh.calc_edge_length(heh);
-      if (nd < distance[w]) {
-        distance[w] = nd;
-        parent_edge[w] = heh.edge().idx();
-        heap.emplace(nd, w);
-      }
-    }
-  }
+    if (on_cut[v]) sources.push_back(v);
+  EdgePathDistances(mesh, sources, std::numeric_limits<double>::infinity(), &distance, nullptr,
+                    &parent_edge);
   std::vector<int> order = singular_vertices;
   std::sort(order.begin(), order.end(), [&](int a, int b) { return distance[a] < distance[b]; });
   std::vector<bool> seam_path(num_edges, false);

@@ -8,41 +8,16 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <queue>
 #include <tuple>
 #include <utility>
 
 #include "integrate/matchings.h"
+#include "mesh/edge_paths.h"
 
 namespace ipvf {
 namespace {
 
 using Complex = std::complex<double>;
-
-// Edge-path distances from `source`, up to `limit` (vertices beyond stay infinite).
-void Dijkstra(const TriMesh& mesh, int source, double limit, std::vector<double>* dist,
-              std::vector<int>* touched, std::vector<int>* parent = nullptr) {
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  (*dist)[source] = 0.0;
-  touched->push_back(source);
-  queue.push({0.0, source});
-  while (!queue.empty()) {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > (*dist)[v]) continue;
-    const auto vh = mesh.vertex_handle(v);
-    for (const auto& h : mesh.voh_range(vh)) {
-      const int w = h.to().idx();
-      const double nd = d + mesh.calc_edge_length(h);
-      if (nd > limit || nd >= (*dist)[w]) continue;
-      if ((*dist)[w] == INFINITY) touched->push_back(w);
-      (*dist)[w] = nd;
-      if (parent) (*parent)[w] = v;
-      queue.push({nd, w});
-    }
-  }
-}
 
 // The angle of a frame as a cross: alpha's for a cross (beta = i alpha); in general the
 // direction halfway between alpha and beta turned back by an eighth of a turn.
@@ -129,7 +104,7 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
   for (int a : s.vertex) {
     if (index[a] != 1) continue;
     touched.clear();
-    Dijkstra(mesh, a, distance, &dist, &touched);
+    EdgePathDistances(mesh, {a}, distance, &dist, &touched);
     for (int v : touched)
       if (index[v] == -1) pairs.emplace_back(dist[v], a, v);
     for (int v : touched) dist[v] = INFINITY;
@@ -145,7 +120,7 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
   out.close_pairs = static_cast<int>(chosen.size());
 
   std::vector<double> da(nv, INFINITY), db(nv, INFINITY);
-  std::vector<int> touched_a, touched_b, parent(nv, -1);
+  std::vector<int> touched_a, touched_b, parent_edge(nv, -1);
   // The region's margin around the pair: a quad edge, and at least two mesh edges.
   const double margin = std::max(distance, 2.0 * geometry.mean_edge_length);
   for (const auto& [d, a, b] : chosen) {
@@ -154,8 +129,8 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
     const double limit = d + 2.0 * margin;
     touched_a.clear();
     touched_b.clear();
-    Dijkstra(mesh, a, limit, &da, &touched_a, &parent);
-    Dijkstra(mesh, b, limit, &db, &touched_b);
+    EdgePathDistances(mesh, {a}, limit, &da, &touched_a, &parent_edge);
+    EdgePathDistances(mesh, {b}, limit, &db, &touched_b);
     std::vector<bool> in_region(nv, false);
     for (int v : touched_a) in_region[v] = da[v] + db[v] <= limit;
     in_region[a] = in_region[b] = true;
@@ -164,8 +139,12 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
       if (in_region[v] && v != a && v != b && index[v] != 0) clean = false;
     // The path from b back to a (shortest, inside the region by construction).
     std::vector<int> path = {b};
-    while (path.back() != a && parent[path.back()] >= 0 && path.size() <= touched_a.size())
-      path.push_back(parent[path.back()]);
+    while (path.back() != a && parent_edge[path.back()] >= 0 && path.size() <= touched_a.size()) {
+      const auto eh = mesh.edge_handle(parent_edge[path.back()]);
+      const int v0 = mesh.to_vertex_handle(mesh.halfedge_handle(eh, 0)).idx();
+      const int v1 = mesh.from_vertex_handle(mesh.halfedge_handle(eh, 0)).idx();
+      path.push_back(v0 == path.back() ? v1 : v0);
+    }
     clean &= path.back() == a;
     std::vector<int> unknown_of_face(nf, -1);
     int unknowns = 0;
@@ -179,7 +158,7 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
         if (!(inside || ring) || fixed[fh.idx()]) continue;
         unknown_of_face[fh.idx()] = unknowns++;
       }
-    for (int v : touched_a) da[v] = INFINITY, parent[v] = -1;
+    for (int v : touched_a) da[v] = INFINITY, parent_edge[v] = -1;
     for (int v : touched_b) db[v] = INFINITY;
     if (!clean || unknowns == 0) continue;
     const FrameField saved = *field;
