@@ -3,10 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "field/field_io.h"
+#include "util/line_reader.h"
 
 namespace ipvf {
 namespace {
@@ -16,8 +15,6 @@ bool ParseDouble(const std::string& token, double* value) {
   *value = std::strtod(token.c_str(), &end);
   return end != token.c_str() && *end == '\0';
 }
-
-std::string At(const std::string& path, int line) { return path + ":" + std::to_string(line); }
 
 // One DMAT row as a raw constraint (level 2: both vectors; 1: the first only). False if `id` is
 // not a non-negative integer face id; the caller names the file and row.
@@ -36,24 +33,17 @@ bool DmatRowConstraint(double id, const Eigen::Vector3d& a, const Eigen::Vector3
 
 bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* out,
                           std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
+  TokenLineReader reader(path);
+  if (!reader.ok()) {
     *error = path + ": cannot open file";
     return false;
   }
   out->clear();
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const size_t hash = line.find('#');
-    if (hash != std::string::npos) line.resize(hash);
-    std::istringstream ls(line);
-    std::vector<std::string> tokens;
-    for (std::string t; ls >> t;) tokens.push_back(t);
-    if (tokens.empty()) continue;
+  std::vector<std::string> tokens;
+  while (reader.Next(&tokens)) {
+    const int line_number = reader.line();
     if (tokens.size() != 4 && tokens.size() != 7) {
-      *error = At(path, line_number) +
+      *error = FileLine(path, line_number) +
                ": expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
                std::to_string(tokens.size()) + " columns";
       return false;
@@ -61,17 +51,17 @@ bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* o
     double values[7];
     for (size_t k = 0; k < tokens.size(); ++k) {
       if (!ParseDouble(tokens[k], &values[k])) {
-        *error = At(path, line_number) + ": '" + tokens[k] + "' is not a number";
+        *error = FileLine(path, line_number) + ": '" + tokens[k] + "' is not a number";
         return false;
       }
       if (!std::isfinite(values[k])) {
-        *error = At(path, line_number) + ": NaN or Inf value";
+        *error = FileLine(path, line_number) + ": NaN or Inf value";
         return false;
       }
     }
     if (values[0] != std::floor(values[0]) || values[0] < 0 || values[0] > 2e9) {
-      *error =
-          At(path, line_number) + ": face id '" + tokens[0] + "' is not a non-negative integer";
+      *error = FileLine(path, line_number) + ": face id '" + tokens[0] +
+               "' is not a non-negative integer";
       return false;
     }
     RawConstraint c;
@@ -146,7 +136,7 @@ bool PrepareConstraints(const std::vector<RawConstraint>& raw, const MeshGeometr
   double length_sum = 0.0;
   int length_count = 0;
   for (const RawConstraint& c : raw) {
-    const std::string where = At(source, c.line);
+    const std::string where = FileLine(source, c.line);
     if (c.face < 0 || c.face >= num_faces) {
       *error = where + ": face id " + std::to_string(c.face) + " is out of range (the mesh has " +
                std::to_string(num_faces) + " faces)";

@@ -7,9 +7,9 @@
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <limits>
-#include <sstream>
+
+#include "util/line_reader.h"
 
 namespace ipvf {
 namespace {
@@ -21,8 +21,6 @@ constexpr double kMinPiece = 1e-9;       // of the face's mean edge length
 constexpr double kMinSampleStep = 1e-6;  // of the chord: at most a million samples per segment
 
 Vec3 ToEigen(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
-
-std::string At(const std::string& path, int line) { return path + ":" + std::to_string(line); }
 
 std::string Fmt(double x) {
   char buffer[32];
@@ -202,23 +200,19 @@ class StrokeReader {
   }
 
   bool Read() {
-    std::ifstream in(path_);
-    if (!in) return Fail(path_ + ": cannot open file");
+    TokenLineReader reader(path_);
+    if (!reader.ok()) return Fail(path_ + ": cannot open file");
     if (index_.num_faces() == 0) return Fail(path_ + ": the mesh has no faces");
     out_->clear();
-    std::string text;
-    while (std::getline(in, text)) {
-      ++line_;
-      const size_t hash = text.find('#');
-      if (hash != std::string::npos) text.resize(hash);
-      std::istringstream ls(text);
-      std::vector<std::string> tokens;
-      for (std::string t; ls >> t;) tokens.push_back(t);
-      if (tokens.empty()) continue;
+    std::vector<std::string> tokens;
+    while (reader.Next(&tokens)) {
+      line_ = reader.line();
       if (!ReadLine(tokens)) return false;
     }
+    line_ = reader.line();
     if (!FinishStroke()) return false;
-    if (out_->empty()) return Fail(At(path_, std::max(line_, 1)) + ": no strokes in the file");
+    if (out_->empty())
+      return Fail(FileLine(path_, std::max(line_, 1)) + ": no strokes in the file");
     return true;
   }
 
@@ -227,7 +221,9 @@ class StrokeReader {
     *error_ = message;
     return false;
   }
-  bool FailHere(const std::string& problem) { return Fail(At(path_, line_) + ": " + problem); }
+  bool FailHere(const std::string& problem) {
+    return Fail(FileLine(path_, line_) + ": " + problem);
+  }
 
   bool ReadLine(const std::vector<std::string>& tokens) {
     const std::string& key = tokens[0];
@@ -299,14 +295,15 @@ class StrokeReader {
     open_ = false;
     const int n = static_cast<int>(current_.points.size());
     if (n < 2)
-      return Fail(At(path_, current_.line) + ": stroke has " + std::to_string(n) +
+      return Fail(FileLine(path_, current_.line) + ": stroke has " + std::to_string(n) +
                   (n == 1 ? " point" : " points") + "; a stroke needs at least 2");
     const Vec3 first = index_.Position(current_.points[0]);
     double extent = 0;
     for (const SurfacePoint& p : current_.points)
       extent = std::max(extent, (index_.Position(p) - first).norm());
     if (!(extent > 1e-12 * diagonal_))
-      return Fail(At(path_, current_.line) + ": stroke has zero length (its points coincide)");
+      return Fail(FileLine(path_, current_.line) +
+                  ": stroke has zero length (its points coincide)");
     current_.source = path_;
     out_->push_back(std::move(current_));
     current_ = Stroke();
@@ -500,7 +497,7 @@ bool CheckStroke(const Stroke& stroke, int num_faces, std::string* error) {
     if (p.face < 0 || p.face >= num_faces || !p.bary.allFinite() ||
         !(p.bary.minCoeff() >= -kBarycentricTolerance) ||
         !(std::fabs(p.bary.sum() - 1.0) <= 3 * kBarycentricTolerance)) {
-      *error = At(stroke.source, p.line) + ": point (face " + std::to_string(p.face) +
+      *error = FileLine(stroke.source, p.line) + ": point (face " + std::to_string(p.face) +
                ", weights " + Fmt(p.bary[0]) + " " + Fmt(p.bary[1]) + " " + Fmt(p.bary[2]) +
                ") is not on the mesh (" + std::to_string(num_faces) + " faces)";
       return false;
@@ -547,7 +544,7 @@ bool StrokeConstraints(const TriMesh& mesh, const MeshGeometry& geometry,
                                 }),
                  pieces.end());
     if (pieces.empty()) {
-      *error = At(stroke.source, stroke.line) + ": stroke has zero length";
+      *error = FileLine(stroke.source, stroke.line) + ": stroke has zero length";
       return false;
     }
     for (size_t begin = 0; begin < pieces.size();) {

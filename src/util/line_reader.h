@@ -1,11 +1,13 @@
-// Line-by-line reading of the small text formats ipvf writes (param.obj, .sings, seams.txt),
-// with line numbers in messages.
+// Line-by-line reading of ipvf's text formats, with line numbers in messages: LineReader for
+// the files ipvf writes (param.obj, .sings, seams.txt), TokenLineReader for the ones users
+// write (constraints, strokes).
 #ifndef IPVF_UTIL_LINE_READER_H_
 #define IPVF_UTIL_LINE_READER_H_
 
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace ipvf {
 
@@ -32,6 +34,38 @@ class LineReader {
   std::string path_;
   std::ifstream in_;
   int number_ = 0;
+};
+
+// "path:line", the prefix of a message about that line.
+inline std::string FileLine(const std::string& path, int line) {
+  return path + ":" + std::to_string(line);
+}
+
+// Lines as whitespace-separated tokens: `#` starts a comment to the end of the line, and lines
+// with no token are skipped. line() is the number of the line last read (1-based; at the end,
+// the number of lines in the file).
+class TokenLineReader {
+ public:
+  explicit TokenLineReader(const std::string& path) : in_(path) {}
+  bool ok() const { return static_cast<bool>(in_); }
+  bool Next(std::vector<std::string>* tokens) {
+    std::string text;
+    while (std::getline(in_, text)) {
+      ++line_;
+      const size_t hash = text.find('#');
+      if (hash != std::string::npos) text.resize(hash);
+      std::istringstream ls(text);
+      tokens->clear();
+      for (std::string t; ls >> t;) tokens->push_back(t);
+      if (!tokens->empty()) return true;
+    }
+    return false;
+  }
+  int line() const { return line_; }
+
+ private:
+  std::ifstream in_;
+  int line_ = 0;
 };
 
 }  // namespace ipvf
