@@ -8,6 +8,11 @@
 // two directions more than 20 degrees apart (a corner: the face touches two chains) gets a
 // full constraint with both. Earlier constraints win: a face that already has one (the user's,
 // a stroke's) keeps it, and the overlap is counted.
+// These are Eq. 23 constraints like the user's (partial: alpha only, §5): the closeness term
+// pulls alpha to the unit edge direction, its length included (PrepareConstraints scales all
+// constraints by one common factor). The paper has no feature constraints; that a length is
+// imposed along a whole curve is the suspected cause of the extra singularities on
+// demosthenes-low-res's aligned boundary (benchmarks/README.md).
 #ifndef IPVF_FIELD_FEATURE_CONSTRAINTS_H_
 #define IPVF_FIELD_FEATURE_CONSTRAINTS_H_
 

@@ -8,6 +8,9 @@
 // uv_fold_term.h) with Ceres, raising the penalty until no face there is folded, and widening
 // the region when that is not enough. What it cannot unfold (e.g. a face between two
 // singularities rounded to the same integer point) is left and counted.
+// Departure from the paper: §6 "Integer rounding" applies Bommes et al. 2009's rounding and
+// reports the inversions it introduces (Fig. 12); it does not repair them. The repair is ours,
+// so that a quad mesh comes out (docs/quads.md section 3).
 #ifndef IPVF_QUAD_FLIP_REPAIR_H_
 #define IPVF_QUAD_FLIP_REPAIR_H_
 
