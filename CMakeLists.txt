@@ -52,8 +52,14 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 add_library(ipvf_blas INTERFACE)
 target_link_libraries(ipvf_blas INTERFACE "-Wl,--no-as-needed" ${OPENBLAS_LIBRARY} "-Wl,--as-needed")
 
+# -Wmaybe-uninitialized is off for GCC: all 18 of its hits in a full build (GCC 12) are at
+# std::allocator::construct (new_allocator.h:175); the ones traced come from OpenMesh's
+# PropertyT::push_back() appending a default-constructed VectorT (three uninitialized doubles by
+# design), inlined into our files, where no pragma or SYSTEM include reaches them.
+# -Wuninitialized (definite uses) stays on.
 function(ipvf_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endfunction()
 
 # Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
@@ -69,6 +75,7 @@ ipvf_warnings(ipvf_cost_functions)
 
 add_library(ipvf_core STATIC
   src/mesh/tri_mesh.cc
+  src/mesh/mesh_io.cc
   src/mesh/mesh_validation.cc
   src/mesh/mesh_geometry.cc
   src/mesh/mesh_smoothing.cc
@@ -105,6 +112,7 @@ add_library(ipvf_core STATIC
   src/quad/quad_extraction.cc
   src/util/atomic_file.cc
   src/util/blas_threads.cc
+  src/util/ply_format.cc
 )
 target_include_directories(ipvf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
                                      PRIVATE ${CHOLMOD_INCLUDE_DIR})

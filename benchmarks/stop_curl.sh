@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The strict stopping test (speed issue, item 1): each mesh with default flags and with
 # --stop_curl=X for each X, one whole run each; per run the iterations, seconds (report.json's
-# result.total_seconds), the largest curl off constrained pairs, the Poisson error mean / max,
+# result.total_seconds), Cholesky factorizations, the largest curl off constrained pairs, the Poisson error mean / max,
 # flips, singularities and whether the test was met. Markdown on stdout.
 #   benchmarks/stop_curl.sh "1e-3 1e-4" MESH... [-- EXTRA FLAGS]
-# IPVF=path for another ipvf binary.
+# IPVF=path for another ipvf binary; NO_OFF=1 leaves out the run with the paper's test alone.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 values=$1
@@ -17,11 +17,11 @@ ipvf=${IPVF:-build/ipvf}
 [ -x "$ipvf" ] || { echo "stop_curl: $ipvf missing: build ./build" >&2; exit 1; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-echo "| mesh | faces | --stop_curl | met | iterations | seconds | curl max | Poisson mean / max | flipped | singularities |"
-echo "|---|---:|---|---|---:|---:|---:|---|---:|---:|"
+echo "| mesh | faces | --stop_curl | met | iterations | factorizations | seconds | curl max | Poisson mean / max | flipped | singularities |"
+echo "|---|---:|---|---|---:|---:|---:|---:|---|---:|---:|"
 for mesh in "${meshes[@]}"; do
   name=$(basename "${mesh%.*}")
-  for value in 0 $values; do
+  for value in $([ "${NO_OFF:-0}" = 1 ] || echo 0) $values; do
     d=$out/$name.$value
     "$ipvf" --mesh="$mesh" --output_dir="$d" --stop_curl="$value" --quiet "${extra[@]}" >"$d.log" 2>&1 || true
     python3 - "$d/report.json" "$name" "$value" <<'PY'
@@ -30,10 +30,11 @@ name, value = sys.argv[2], sys.argv[3]
 try:
     r = json.load(open(sys.argv[1]))
 except (OSError, ValueError):
-    print(f"| {name} | – | {value} | no report | | | | | | |"); sys.exit(0)
+    print(f"| {name} | – | {value} | no report | | | | | | | |"); sys.exit(0)
 res, i = r["result"], r["integration"]
 print(f"| {name} | {r['mesh'].get('faces', '–')} | {'off (paper test)' if value == '0' else value} | "
-      f"{'yes' if r['stopping_test']['met'] else 'no'} | {res['iterations']} | {res['total_seconds']:.1f} | "
+      f"{'yes' if r['stopping_test']['met'] else 'no'} | {res['iterations']} | {res.get('factorizations', '–')} | "
+      f"{res['total_seconds']:.1f} | "
       f"{res['diagnostics']['curl_max_excluding_constrained_pairs']:.1e} | "
       f"{i['poisson_mean']:.1e} / {i['poisson_max']:.1e} | {i['flipped_faces']} | {i['singularities']} |")
 PY

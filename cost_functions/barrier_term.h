@@ -7,7 +7,8 @@
 // phi_s is C^1 at s (b_s(s) = 1, b_s'(s) = 0). Where x <= 0 the residual is undefined and
 // Evaluate returns false, so Ceres rejects the step that got there (ceres/cost_function.h).
 // phi_s acts on the raw x = |alpha||beta| sin(theta), so s is measured in squared field length
-// (NOTES.md item 6); the initial field is normalized to unit mean length for that reason.
+// (docs/paper_notes.md item 6); the initial field is normalized to unit mean length for that
+// reason.
 #ifndef IPVF_COST_FUNCTIONS_BARRIER_TERM_H_
 #define IPVF_COST_FUNCTIONS_BARRIER_TERM_H_
 

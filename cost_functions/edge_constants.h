@@ -19,7 +19,7 @@ struct EdgeConstants {
   std::complex<double> e_g{1.0, 0.0};
   // Levi-Civita transport from f's frame to g's frame, Eq. 6/18: a vector v_f in f
   // equals v_g = v_f * t_fg in g, with t_fg = conj(e_f) * e_g for unit edge vectors
-  // (NOTES.md item 3).
+  // (docs/paper_notes.md item 3).
   std::complex<double> t_fg{1.0, 0.0};
 };
 

@@ -7,7 +7,7 @@
 namespace ipvf {
 
 // Re(v * conj(e)) for v = (v_re, v_im) and a unit edge e = (e_re, e_im): the 3-D dot
-// product <v, e> of Eq. 1/8 (NOTES.md item 2).
+// product <v, e> of Eq. 1/8 (docs/paper_notes.md item 2).
 template <typename T>
 inline T EdgeProjection(const T& v_re, const T& v_im, double e_re, double e_im) {
   return v_re * e_re + v_im * e_im;

@@ -4,8 +4,9 @@
 //   c0 = x^2 y^2,  c2 = -(x^2 + y^2)                                          (Eq. 11)
 // and the two residuals are [scale0 (c0_f - c0_g), scale2 (c2_f - c2_g)].
 // Eq. 19 weights Delta c0 by w_p^2 and Delta c2 by w_p in the energy, i.e. scale0 = w_p and
-// scale2 = sqrt(w_p) (NOTES.md item 7; the conversion is in src/solve/problem_builder.cc).
-// Each face uses the edge in its own frame: no transport (paper, after Eq. 10).
+// scale2 = sqrt(w_p) (docs/paper_notes.md item 7; the conversion is in
+// src/solve/problem_builder.cc). Each face uses the edge in its own frame: no transport (paper,
+// after Eq. 10).
 #ifndef IPVF_COST_FUNCTIONS_POLYCURL_TERM_H_
 #define IPVF_COST_FUNCTIONS_POLYCURL_TERM_H_
 

@@ -2,8 +2,8 @@
 // the four order-preserving matchings (Lemma 4.2). With x = <alpha, e>, y = <beta, e> and the
 // curl quotient q = x / y (Eq. 12), the quotient polynomial (r - q)(r + 1/q) of Eq. 13 is
 // r^2 + (1/q - q) r - 1. DEPARTURE FROM THE PRINTED PAPER: Eq. 13/14/20/21 print the
-// coefficient as q + 1/q; the correct one is 1/q - q (NOTES.md item 1: an admissible cyclic
-// shift maps q to -1/q, which keeps q - 1/q and flips q + 1/q, so "+" would penalize valid
+// coefficient as q + 1/q; the correct one is 1/q - q (docs/paper_notes.md item 1: an admissible
+// cyclic shift maps q to -1/q, which keeps q - 1/q and flips q + 1/q, so "+" would penalize valid
 // matchings; both public implementations use "-"). Multiplying by the common denominator
 // x_f y_f x_g y_g gives the division-free residual
 //   scale * [ (x_f^2 - y_f^2) x_g y_g - (x_g^2 - y_g^2) x_f y_f ].

@@ -19,9 +19,12 @@ add_executable(ipvf_tests
   curl_measure_test.cc
   staged_solver_test.cc
   gauss_newton_test.cc
+  problem_builder_test.cc
+  mesh_io_test.cc
   mesh_validation_test.cc
   fuzz_replay_test.cc
   atomic_file_test.cc
+  ply_format_test.cc
   fuzz/fuzz_targets.cc
   matchings_test.cc
   cut_graph_test.cc

@@ -26,7 +26,8 @@ namespace {
 using test::Face;
 using namespace test;  // NOLINT: the shared term-test helpers
 
-constexpr double kScale = 10.0;       // sqrt(w_cn) for the code's w_cn = 100 (NOTES.md item 10)
+constexpr double kScale =
+    10.0;  // sqrt(w_cn) for the code's w_cn = 100 (docs/paper_notes.md item 10)
 constexpr double kTolerance = 1e-10;  // hand-coded vs autodiff, relative
 constexpr int kNumRandomPoints = 50;
 

@@ -157,7 +157,9 @@ TEST_F(ConstraintsTest, WrittenConstraintsReadBackEqual) {
     EXPECT_EQ(back[k].face, raw[k].face);
     EXPECT_EQ(back[k].full, raw[k].full);
     EXPECT_EQ(back[k].a, raw[k].a);  // %.17g: bit-exact
-    if (raw[k].full) EXPECT_EQ(back[k].b, raw[k].b);
+    if (raw[k].full) {
+      EXPECT_EQ(back[k].b, raw[k].b);
+    }
   }
 }
 

@@ -160,7 +160,7 @@ inline Face RandomFace(std::mt19937* rng, double magnitude = 1.0) {
 inline Complex Alpha(const Face& z) { return {z[0], z[1]}; }
 inline Complex Beta(const Face& z) { return {z[2], z[3]}; }
 
-// x = <v, e> = Re(v conj(e)) (Eq. 8, NOTES.md item 2).
+// x = <v, e> = Re(v conj(e)) (Eq. 8, docs/paper_notes.md item 2).
 inline double Project(Complex v, Complex e) { return (v * std::conj(e)).real(); }
 
 // An edge and the two faces' fields: one evaluation point of an edge term.

@@ -197,8 +197,9 @@ TEST(CurvatureConstraintsTest, TorusTakesTheMostAnisotropicFacesInOrder) {
       EXPECT_GT((1 / r - k2) / (1 / r + std::abs(k2)), 0.6 - 1e-2) << "face " << c.face;
     }
     for (int f = 0; f < static_cast<int>(mesh.n_faces()); ++f)
-      if (!taken[f] && Anisotropy(curvature[f]) > 0.6)
+      if (!taken[f] && Anisotropy(curvature[f]) > 0.6) {
         EXPECT_LE(Anisotropy(curvature[f]), least_taken + 1e-12) << "face " << f;
+      }
   }
 }
 

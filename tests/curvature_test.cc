@@ -322,7 +322,9 @@ TEST(CurvatureTest, TorusConvergesToTheClosedForm) {
       const FaceCurvature& c = e.curvature[fh.idx()];
       const Eigen::Vector3d& n = e.geometry.face_n[fh.idx()];
       d2_angle[i] = std::max(d2_angle[i], LineAngle(c.d2, x.d2 - x.d2.dot(n) * n));
-      if (std::abs(x.k2) > 0.1) EXPECT_EQ(c.k2 > 0, x.k2 > 0) << "face " << fh.idx();
+      if (std::abs(x.k2) > 0.1) {
+        EXPECT_EQ(c.k2 > 0, x.k2 > 0) << "face " << fh.idx();
+      }
     }
   }
   EXPECT_LT(d2_angle[0], 1.3 * 1.5e-2);

@@ -103,7 +103,7 @@ TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   EXPECT_TRUE(result["ok"].get<bool>());
   EXPECT_EQ(result["iterations"].get<int>(), 100);
   EXPECT_EQ(result["diagnostics"]["reversed_faces"].get<int>(), 0);
-  // Largest order-preserving curl falls >= 100x on every edge (NOTES.md item 17: the
+  // Largest order-preserving curl falls >= 100x on every edge (docs/paper_notes.md item 17: the
   // constrained-pair floor is ~2.5e-3 of the field length).
   const double before = report["initial_field"]["diagnostics"]["curl_max"].get<double>();
   const double after = result["diagnostics"]["curl_max"].get<double>();

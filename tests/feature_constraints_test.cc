@@ -330,8 +330,9 @@ TEST(FeatureConstraintsTest, AWindowFollowsAZigzagBoundaryAtItsScale) {
   ASSERT_EQ(fine_c.size(), coarse_c.size());  // the same faces, other directions
   const Vec3 x(1.0, 0.0, 0.0);
   int bottom = 0;
+  const auto fine_by_face = ByFace(fine_c);
   for (const auto& [face, c] : ByFace(coarse_c)) {
-    const RawConstraint& f = ByFace(fine_c).at(face);
+    const RawConstraint& f = fine_by_face.at(face);
     Vec3 centroid = Vec3::Zero();
     for (const auto& vh : mesh.fv_range(mesh.face_handle(face))) centroid += P(mesh, vh) / 3.0;
     if (centroid.y() > 0.125 || centroid.x() < 3.0 * h || centroid.x() > 1.0 - 3.0 * h)

@@ -83,7 +83,9 @@ TEST(FlipRepairTest, FixedVerticesStayAndTheOthersMoveAroundThem) {
   EXPECT_EQ(r.flips_after, 0);
   EXPECT_GT(r.moved_vertices, 0);
   for (size_t c = 0; c < p.uv.size(); ++c)
-    if (p.vertex_of[c] == v) EXPECT_EQ(p.uv[c], target[c]);
+    if (p.vertex_of[c] == v) {
+      EXPECT_EQ(p.uv[c], target[c]);
+    }
 }
 
 TEST(FlipRepairTest, WhatCannotBeUnfoldedIsCounted) {

@@ -17,6 +17,7 @@
 
 #include "field/constraints.h"
 #include "fuzz/fuzz_targets.h"
+#include "mesh/tri_mesh.h"
 #include "render/render_scene.h"
 
 namespace ipvf {
@@ -119,6 +120,22 @@ TEST(FuzzSeedsTest, ValidSeedsAreAcceptedByTheReaders) {
   EXPECT_TRUE(ParseConstraintsText((dir / "constraints/seed_full").string(), &raw, &error))
       << error;
   EXPECT_EQ(raw.size(), 7u);
+  // The mesh seeds of every format read as the fixed 32-face grid.
+  for (const char* name :
+       {"seed_grid_obj", "seed_grid_off", "seed_grid_ply", "seed_grid_binary_ply"}) {
+    std::ifstream seed(dir / "mesh" / name, std::ios::binary);
+    const std::string data((std::istreambuf_iterator<char>(seed)),
+                           std::istreambuf_iterator<char>());
+    ASSERT_FALSE(data.empty()) << name;
+    static const char* const kExtensions[3] = {".obj", ".off", ".ply"};
+    const fs::path path =
+        fs::path(testing::TempDir()) / (std::string(name) + kExtensions[data[0] % 3]);
+    std::ofstream(path, std::ios::binary) << data.substr(1);
+    TriMesh mesh;
+    ASSERT_TRUE(ReadTriMesh(path.string(), &mesh, &error)) << name << ": " << error;
+    EXPECT_EQ(mesh.n_faces(), 32u) << name;
+    EXPECT_EQ(mesh.n_vertices(), 25u) << name;
+  }
   // The result seeds are valid folders for ipvf_render's readers.
   const fs::path folder = fs::path(testing::TempDir()) / "fuzz_seed_result";
   fs::create_directories(folder);

@@ -79,7 +79,9 @@ void ExpectDeterminedOnesFollow(const TriMesh& mesh, double scale) {
     }
   EXPECT_GT(free, 0);
   for (size_t c = 0; c < p.uv.size(); ++c)
-    if (integral[c]) EXPECT_LT(Fraction(uv[c]), 1e-7) << "singular copy " << c;
+    if (integral[c]) {
+      EXPECT_LT(Fraction(uv[c]), 1e-7) << "singular copy " << c;
+    }
   for (size_t i = 0; i < p.seams.size(); ++i)
     for (int j = 0; j < 2; ++j)
       EXPECT_LT(

@@ -58,6 +58,10 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"unparsable_index.obj", "line 4: unparsable face index 'x'"},
         ErrorCase{"short_vertex.obj", "line 1: a vertex needs 3 numbers"},
         ErrorCase{"truncated.off", "line 5: the file ends after 3 of 4 vertices"},
+        ErrorCase{"index_out_of_range.ply",
+                  "PLY face 0 (line 13): vertex index 3 is out of range (3 vertices)"},
+        ErrorCase{"truncated.ply", "PLY: the file ends after 1 of 2 face items"},
+        ErrorCase{"no_z.ply", "PLY: the vertex element has no x, y and z properties"},
         ErrorCase{"moebius.obj",
                   "the mesh is not orientable (first conflict at the edge between vertices 2-3, "
                   "face 2 (line 20))"}),

@@ -187,7 +187,8 @@ TEST(PolyCurlTermTest, InvariantUnderSwapAndSignFlipsOnEitherFace) {
   }
 }
 
-// NOTES.md item 4: the curl polynomials are even in e, so the edge orientation is irrelevant.
+// docs/paper_notes.md item 4: the curl polynomials are even in e, so the edge orientation is
+// irrelevant.
 TEST(PolyCurlTermTest, InvariantUnderEdgeOrientation) {
   std::mt19937 rng(6);
   for (int k = 0; k < 10; ++k) {

@@ -1,8 +1,8 @@
 // Tests of the PolyQuotient term, Eq. 12-14 and 20-21 (cost_functions/polyquotient_term.h),
 // in three layers: hand-coded Jacobian == autodiff; ceres::GradientChecker; math invariants
 // (Lemma 4.2: with the curl at zero, the residual vanishes exactly for the four
-// order-preserving matchings, and the sign of the quotient coefficient is 1/q - q, NOTES.md
-// item 1).
+// order-preserving matchings, and the sign of the quotient coefficient is 1/q - q,
+// docs/paper_notes.md item 1).
 #include "cost_functions/polyquotient_term.h"
 
 #include <gtest/gtest.h>
@@ -101,7 +101,7 @@ double PolyCurlAt(const EdgeConstants& edge, const Face& z_f, const Face& z_g, i
 }
 
 // The residual as PRINTED in Eq. 20-21 (coefficient q + 1/q): kept only to show that it is
-// wrong (NOTES.md item 1).
+// wrong (docs/paper_notes.md item 1).
 double PrintedPlusQuotient(double x_f, double y_f, double x_g, double y_g) {
   return kScale * ((x_f * x_f + y_f * y_f) * x_g * y_g - (x_g * x_g + y_g * y_g) * x_f * y_f);
 }
@@ -193,7 +193,7 @@ TEST(PolyQuotientTermTest, VanishesExactlyForOrderPreservingMatchingsOfCurlFreeP
   }
 }
 
-// NOTES.md item 1: the valid cyclic shift (alpha_g, beta_g) -> (beta_g, -alpha_g) maps
+// docs/paper_notes.md item 1: the valid cyclic shift (alpha_g, beta_g) -> (beta_g, -alpha_g) maps
 // q -> -1/q, which keeps 1/q - q and flips q + 1/q. The printed "+" form therefore penalizes
 // this order-preserving matching by -2 (x^2 + y^2) x y, while the minus form vanishes.
 TEST(PolyQuotientTermTest, PrintedPlusSignWouldPenalizeValidCyclicShift) {
@@ -266,7 +266,8 @@ TEST(PolyQuotientTermTest, GradientsOfPiecewiseLinearFunctionsOnCurvedMeshes) {
   }
 }
 
-// NOTES.md item 4: the residual is even in e on each face, so edge orientation is irrelevant.
+// docs/paper_notes.md item 4: the residual is even in e on each face, so edge orientation is
+// irrelevant.
 TEST(PolyQuotientTermTest, InvariantUnderEdgeOrientation) {
   std::mt19937 rng(6);
   for (int k = 0; k < 10; ++k) {

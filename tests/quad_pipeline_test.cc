@@ -105,8 +105,12 @@ void ExpectFacesAccountedFor(const QuadExtractionReport& r, const QuadMesh& q, b
   for (const auto& [e, count] : edges) boundary += count == 1;
   // Holes in the written mesh come only from faces not written, and a walk stays unclosed
   // only at a lost or unmatched iso-line.
-  if (r.unclosed_faces + r.degenerate_faces == 0) EXPECT_EQ(boundary, 0);
-  if (r.unclosed_faces > 0) EXPECT_GT(r.open_lines + r.unmatched_lines, 0);
+  if (r.unclosed_faces + r.degenerate_faces == 0) {
+    EXPECT_EQ(boundary, 0);
+  }
+  if (r.unclosed_faces > 0) {
+    EXPECT_GT(r.open_lines + r.unmatched_lines, 0);
+  }
 }
 
 TEST(QuadPipelineTest, EveryCountedFaceIsWrittenOrCountedAsNotWritten) {

@@ -2,7 +2,7 @@
 //   ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC]
 //        [--init_field=F.rawfield] [--flagfile=configs/paper.flags]
 // Writes D/initial_field.rawfield, D/field.rawfield, D/param.obj, D/singularities.sings,
-// D/seams.txt, D/report.json, D/run.flags.
+// D/seams.txt, D/report.json, D/run.flags (and D/param.ply unless --nowrite_ply).
 // Exit codes: 0 the stopping test was met (no flipped face, mean Poisson error below
 // --stop_poisson_error); 1 bad input or flags (nothing written); 2 numerical failure (the best
 // field so far is written and report.json says so); 3 the run ended (--max_iterations or
@@ -83,6 +83,9 @@ DEFINE_bool(cancel_singularity_pairs, true,
 DEFINE_double(quad_time_limit_s, 300.0,
               "Rounding budget in seconds: past it, what is left is rounded to the nearest "
               "integers at once and the quads are extracted from that (<= 0: no limit).");
+DEFINE_bool(write_ply, true,
+            "Also write param.ply (and quads.ply with the quad flags): the same meshes as ASCII "
+            "PLY with per-corner texture coordinates, which MeshLab reads.");
 DEFINE_bool(render, false,
             "Also write pictures (field.png, param.png, uv.png, uv.svg, thumbnail.png; "
             "OSMesa, no display needed).");
@@ -143,6 +146,9 @@ DEFINE_int32(max_cg_iterations, 10,
              "--minimizer=gauss_newton: CG iterations before refactorizing.");
 DEFINE_double(cg_tolerance, 1e-2,
               "--minimizer=gauss_newton: CG stops at |N d + g| <= cg_tolerance |g|.");
+DEFINE_double(max_step_growth, 1.0,
+              "--minimizer=gauss_newton: after a full step accepted at once, try 2x, 4x, ... up "
+              "to this factor while the cost falls (1 = off).");
 DEFINE_int32(blas_threads, 1,
              "OpenBLAS threads for CHOLMOD (0 = OpenBLAS default). 1 measured fastest on 2 cores: "
              "see benchmarks/README.md.");
@@ -175,6 +181,7 @@ ipvf::SolverOptions OptionsFromFlags() {
   o.reuse_factorization = FLAGS_reuse_factorization;
   o.max_cg_iterations = FLAGS_max_cg_iterations;
   o.cg_tolerance = FLAGS_cg_tolerance;
+  o.max_step_growth = FLAGS_max_step_growth;
   return o;
 }
 
@@ -364,12 +371,18 @@ int main(int argc, char** argv) {
                                         ipvf::FormatSings(integration.singularities), &error) &&
               ipvf::WriteFileAtomically(dir + "seams.txt",
                                         ipvf::FormatSeams(state.mesh, integration.cut), &error);
+  if (written && integration.ok && FLAGS_write_ply)
+    written = ipvf::WriteFileAtomically(
+        dir + "param.ply", ipvf::FormatParamPly(state.mesh, integration.param), &error);
   if (written && state.has_integer_grid)
     written =
         ipvf::WriteFileAtomically(
             dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
             &error) &&
         ipvf::WriteFileAtomically(dir + "quads.obj", ipvf::FormatQuadObj(state.quads), &error);
+  if (written && state.has_integer_grid && FLAGS_write_ply)
+    written =
+        ipvf::WriteFileAtomically(dir + "quads.ply", ipvf::FormatQuadPly(state.quads), &error);
   if (written && !state.generated_constraints.empty())
     written = ipvf::WriteFileAtomically(
         dir + "constraints.txt", ipvf::FormatConstraintsText(state.generated_constraints), &error);
@@ -435,8 +448,10 @@ int main(int argc, char** argv) {
         q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces, q.open_lines,
         q.unmatched_lines, q.non_manifold_edges,
         q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
-    extra_files = ", igm.obj, quads.obj" + extra_files;
+    extra_files =
+        std::string(", igm.obj, quads.obj") + (FLAGS_write_ply ? ", quads.ply" : "") + extra_files;
   }
+  if (integration.ok && FLAGS_write_ply) extra_files = ", param.ply" + extra_files;
   if (!state.generated_constraints.empty()) extra_files = ", constraints.txt" + extra_files;
   std::printf(
       "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "

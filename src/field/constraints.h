@@ -3,8 +3,8 @@
 // Users give the directions that the parameterization's iso-lines should follow. The
 // optimized field is the gradient field, so every constraint vector is projected to its
 // face plane and rotated by +pi/2 about the face normal before it reaches the solver
-// (paper §5 "Note", NOTES.md item 5). A full constraint gives both vectors (alpha, beta);
-// a partial one gives only alpha and leaves beta free.
+// (paper §5 "Note", docs/paper_notes.md item 5). A full constraint gives both vectors (alpha,
+// beta); a partial one gives only alpha and leaves beta free.
 //
 // Input formats:
 //  - text (--constraints): one line per constrained face, `face_id ax ay az` (partial) or

@@ -20,8 +20,8 @@ namespace ipvf {
 struct CurlStats {
   double max = 0.0, mean = 0.0;
   int argmax_edge = -1;  // OpenMesh edge index of the worst edge
-  // The same over edges that do not join two constrained faces (NOTES.md item 17: adjacent
-  // constraints that disagree leave a floor no curl-free field can go under).
+  // The same over edges that do not join two constrained faces (docs/paper_notes.md item 17:
+  // adjacent constraints that disagree leave a floor no curl-free field can go under).
   double max_unconstrained_pairs = 0.0, mean_unconstrained_pairs = 0.0;
   int num_edges = 0;
 };

@@ -15,8 +15,8 @@
 // factorization; per face alpha = (c/|c|)^(1/4) (unit length, the eigenvector's direction only)
 // and beta = i alpha.
 //
-// Finally each component is scaled to unit mean length (barrier scale, NOTES.md item 6), and
-// the constraints on it by the same factor, so that z^(0) still meets them exactly.
+// Finally each component is scaled to unit mean length (barrier scale, docs/paper_notes.md item 6),
+// and the constraints on it by the same factor, so that z^(0) still meets them exactly.
 #ifndef IPVF_FIELD_INITIAL_FIELD_H_
 #define IPVF_FIELD_INITIAL_FIELD_H_
 

@@ -1,10 +1,12 @@
 #include "integrate/param_io.h"
 
 #include <cerrno>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
 
 #include "util/line_reader.h"
+#include "util/ply_format.h"
 
 namespace ipvf {
 
@@ -30,6 +32,26 @@ std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param) {
     out += '\n';
   }
   return out;
+}
+
+std::string FormatParamPly(const TriMesh& mesh, const Parameterization& param) {
+  PlyMesh ply;
+  ply.comment = "ipvf seamless parameterization: texcoord = (u, v) per face corner";
+  for (const auto& vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    ply.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto& fh : mesh.faces()) {
+    std::vector<int>& face = ply.faces.emplace_back();
+    std::vector<Eigen::Vector2d>& uv = ply.corner_uv.emplace_back();
+    int j = 0;
+    for (const auto& vh : fh.vertices()) {
+      face.push_back(vh.idx());
+      const std::complex<double>& t = param.uv[param.corner[fh.idx()][j++]];
+      uv.emplace_back(t.real(), t.imag());
+    }
+  }
+  return FormatPly(ply);
 }
 
 std::string FormatSings(const Singularities& s) {

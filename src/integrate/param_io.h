@@ -5,6 +5,8 @@
 //  - singularities.sings (Directional): first line `4 #S`, then `vertex index` per line, the
 //    index in quarter turns.
 //  - seams.txt: one seam edge `v0 v1` per line (0-based vertex ids).
+//  - param.ply: the same mesh and (u, v) as ASCII PLY with per-corner texture coordinates
+//    (src/util/ply_format.h), for MeshLab.
 #ifndef IPVF_INTEGRATE_PARAM_IO_H_
 #define IPVF_INTEGRATE_PARAM_IO_H_
 
@@ -18,6 +20,7 @@
 namespace ipvf {
 
 std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param);
+std::string FormatParamPly(const TriMesh& mesh, const Parameterization& param);
 std::string FormatSings(const Singularities& singularities);
 std::string FormatSeams(const TriMesh& mesh, const CutGraph& cut);
 

@@ -60,7 +60,7 @@ bool ComputeMeshGeometry(const TriMesh& mesh, MeshGeometry* geometry, std::strin
     e_g /= std::abs(e_g);
     edge.constants.e_f = e_f;
     edge.constants.e_g = e_g;
-    edge.constants.t_fg = std::conj(e_f) * e_g;  // Eq. 18, NOTES.md item 3
+    edge.constants.t_fg = std::conj(e_f) * e_g;  // Eq. 18, docs/paper_notes.md item 3
     geometry->interior_edges.push_back(edge);
   }
   geometry->mean_edge_length = mesh.n_edges() > 0 ? length_sum / mesh.n_edges() : 0.0;

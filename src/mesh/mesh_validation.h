@@ -1,9 +1,10 @@
 // Mesh input checks (issue 5). OpenMesh's importer silently drops faces that repeat a vertex and
 // turns faces it cannot add (non-manifold edges or vertices, inconsistent orientation) into
 // isolated triangles with duplicated vertices, which would shift face ids and hide the problem.
-// So ipvf reads OBJ and OFF itself into a polygon soup, checks and repairs it here, and only then
-// builds the OpenMesh mesh, where every add_face must succeed. PLY and STL go through OpenMesh's
-// reader with face status requested, and any face it had to "fix" is an error.
+// So ipvf reads OBJ, OFF and PLY itself into a polygon soup (src/mesh/mesh_io.h), checks and
+// repairs it here, and only then builds the OpenMesh mesh, where every add_face must succeed. STL
+// goes through OpenMesh's reader with face status requested, and any face it had to "fix" is an
+// error.
 //
 // Each problem is one line naming the file, the problem, a count and a first example. Errors:
 // no vertices or faces, NaN/Inf coordinates, out-of-range indices, faces that repeat a vertex,
@@ -17,21 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "mesh/mesh_io.h"
 #include "mesh/tri_mesh.h"
 
 namespace ipvf {
-
-struct PolygonSoup {
-  std::vector<std::array<double, 3>> points;
-  std::vector<int> point_line;             // 1-based source line of each point (0: unknown)
-  std::vector<std::vector<int>> polygons;  // 0-based vertex indices
-  std::vector<int> polygon_line;           // 1-based source line of each polygon (0: unknown)
-};
-
-// Parses an OBJ (v and f records; f indices may be negative or carry /vt/vn) or an ASCII OFF.
-// On a syntax error: false and "file: line N: ...".
-bool ReadObj(const std::string& path, PolygonSoup* soup, std::string* error);
-bool ReadOff(const std::string& path, PolygonSoup* soup, std::string* error);
 
 // Checks the soup and repairs what is safe to repair (see above), then builds `mesh` with faces
 // in the soup's order (polygons fan-triangulated in place). `name` prefixes every message.

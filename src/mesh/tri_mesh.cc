@@ -32,11 +32,14 @@ bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
     return false;
   }
   PolygonSoup soup;
-  if (ext == ".obj" || ext == ".off") {
-    if (!(ext == ".obj" ? ReadObj(path, &soup, error) : ReadOff(path, &soup, error))) return false;
+  if (ext == ".obj" || ext == ".off" || ext == ".ply") {
+    const bool read = ext == ".obj"   ? ReadObj(path, &soup, error)
+                      : ext == ".off" ? ReadOff(path, &soup, error)
+                                      : ReadPly(path, &soup, error);
+    if (!read) return false;
   } else {
-    // PLY and STL: OpenMesh's reader, with status so that the faces it had to detach (it adds
-    // them with duplicated vertices instead of failing) can be counted.
+    // STL: OpenMesh's reader, with status so that the faces it had to detach (it adds them with
+    // duplicated vertices instead of failing) can be counted.
     TriMesh raw;
     raw.request_face_status();
     OpenMesh::IO::Options options;

@@ -9,6 +9,8 @@
 #include <map>
 #include <tuple>
 
+#include "util/ply_format.h"
+
 namespace ipvf {
 namespace {
 
@@ -624,6 +626,14 @@ std::string FormatQuadObj(const QuadMesh& quads) {
     out += '\n';
   }
   return out;
+}
+
+std::string FormatQuadPly(const QuadMesh& quads) {
+  PlyMesh ply;
+  ply.comment = "ipvf quad mesh";
+  ply.vertices = quads.vertices;
+  ply.faces = quads.faces;
+  return FormatPly(ply);
 }
 
 }  // namespace ipvf

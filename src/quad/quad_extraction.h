@@ -73,6 +73,8 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
 
 // OBJ text of the quad mesh (v, then f with 1-based indices).
 std::string FormatQuadObj(const QuadMesh& quads);
+// The same as ASCII PLY (src/util/ply_format.h), for MeshLab.
+std::string FormatQuadPly(const QuadMesh& quads);
 
 }  // namespace ipvf
 

@@ -120,6 +120,8 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
     if (s.factorizations >= 0) {
       js["factorizations"] = s.factorizations;
       js["cg_iterations"] = s.cg_iterations;
+      js["backtracks"] = s.backtracks;
+      js["grown_steps"] = s.grown_steps;
     }
     if (i < state.stage_diagnostics.size()) {
       js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);

@@ -500,6 +500,21 @@ MinimizerStage GaussNewtonMinimizer::RunStage(int budget) {
           }
           ++s.backtracks;
         }
+        if (accepted && t == 1.0 && m.options.max_step_growth > 1.0) {
+          // The full step was accepted at once: go further while the cost keeps falling.
+          double best_t = 1.0, best_cost = trial_cost;
+          for (double t2 = 2.0; t2 <= m.options.max_step_growth; t2 *= 2.0) {
+            for (size_t c = 0; c < x.size(); ++c) x[c] = m.saved[c] + t2 * m.step[c];
+            double c2 = 0.0;
+            if (!m.Evaluate(/*with_normal_equations=*/false, &c2) || !(c2 < best_cost)) break;
+            best_t = t2;
+            best_cost = c2;
+          }
+          if (best_t != 1.0) ++s.grown_steps;
+          t = best_t;
+          trial_cost = best_cost;
+          for (size_t c = 0; c < x.size(); ++c) x[c] = m.saved[c] + t * m.step[c];
+        }
         s.residual_seconds += Now() - t0;
         if (!accepted) x = m.saved;
       }
@@ -524,7 +539,9 @@ MinimizerStage GaussNewtonMinimizer::RunStage(int budget) {
       break;
     }
     // The Gauss-Newton model predicts a decrease of -t (1 - t/2) g^T d along t d.
-    const double predicted = -t * (1.0 - 0.5 * t) * slope;
+    // (A grown step, t > 1, is compared with the model's decrease at t = 1.)
+    const double tm = std::min(t, 1.0);
+    const double predicted = -tm * (1.0 - 0.5 * tm) * slope;
     s.max_step_ratio = std::max(s.max_step_ratio, decrease / predicted);
     ++s.accepted_steps;
     t0 = Now();

@@ -13,9 +13,11 @@
 // (mu = 1e-8 * max diag, grown 100x per retry); ipvf's regularization term keeps J^T J >= w_r I,
 // so this is a safety net only. Line search: t = 1, 1/2, 1/4, ... until the cost is finite (the
 // barrier of Eq. 22 is infinite at Im(beta conj(alpha)) <= 0) and satisfies Armijo's condition
-// cost(x + t d) <= cost(x) + 1e-4 t g^T d. A stage ends after `budget` accepted steps, or when an
-// accepted step would lower the cost by at most function_tolerance * cost (the step is not
-// taken: the same rule as Ceres' function tolerance), or when the line search fails.
+// cost(x + t d) <= cost(x) + 1e-4 t g^T d; with options.max_step_growth > 1, a full step accepted
+// at once is followed by t = 2, 4, ... while the cost keeps falling. A stage ends after `budget`
+// accepted steps, or when an accepted step would lower the cost by at most function_tolerance *
+// cost (the step is not taken: the same rule as Ceres' function tolerance), or when the line search
+// fails.
 //
 // Factorization reuse (options.reuse_factorization): the step is first sought by conjugate
 // gradients on J^T J d = -g, preconditioned with the last Cholesky factor (two triangular solves
@@ -48,6 +50,7 @@ struct MinimizerStage {
   int accepted_steps = 0;
   int iterations = 0;       // steps tried, including ones that were not accepted
   int backtracks = 0;       // Gauss-Newton: halvings of t over the stage
+  int grown_steps = 0;      // Gauss-Newton: accepted steps with t > 1 (max_step_growth)
   int factorizations = -1;  // Gauss-Newton: Cholesky factorizations of J^T J (-1: Ceres)
   int cg_iterations = 0;    // Gauss-Newton: preconditioned CG iterations (factorization reuse)
   double initial_cost = 0.0, final_cost = 0.0;  // 1/2 sum r^2, as Ceres reports it

@@ -29,7 +29,7 @@ inline constexpr int kNumTerms = 6;
 const char* TermName(Term term);
 
 // Ceres minimizes 1/2 sum ||r||^2, the paper sum w ||.||^2: a paper weight w scales a residual
-// by sqrt(w). The common factor 1/2 changes nothing. (NOTES.md item 7.)
+// by sqrt(w). The common factor 1/2 changes nothing. (docs/paper_notes.md item 7.)
 inline double ResidualScale(double paper_weight) { return std::sqrt(paper_weight); }
 
 struct TermEnergies {
@@ -81,8 +81,8 @@ class IntegrableFieldProblem {
 namespace ipvf {
 
 // Unweighted per-edge PolyCurl sqrt(dc0^2 + dc2^2) (Eq. 10) and |PolyQuotient| (Eq. 21 with
-// the sign of NOTES.md item 1), max and mean over interior edges: the report's view of the
-// two integrability terms, from the same templated residuals the solver uses.
+// the sign of docs/paper_notes.md item 1), max and mean over interior edges: the report's view of
+// the two integrability terms, from the same templated residuals the solver uses.
 struct TermMeasures {
   double polycurl_max = 0.0, polycurl_mean = 0.0;
   double polyquotient_max = 0.0, polyquotient_mean = 0.0;

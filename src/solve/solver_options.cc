@@ -47,6 +47,11 @@ bool SolverOptions::IsValid(std::string* error) const {
     *error = "max_cg_iterations must be >= 0 (got " + std::to_string(max_cg_iterations) + ")";
     return false;
   }
+  if (!(max_step_growth >= 1.0 && max_step_growth <= 1024.0)) {
+    *error = "max_step_growth must be in [1, 1024] (1 = off; got " +
+             std::to_string(max_step_growth) + ")";
+    return false;
+  }
   if (num_threads < 0) {
     *error = "num_threads must be >= 0 (0 = all cores; got " + std::to_string(num_threads) + ")";
     return false;

@@ -50,6 +50,10 @@ struct SolverOptions {
   bool reuse_factorization = true;
   int max_cg_iterations = 10;
   double cg_tolerance = 1e-2;
+  // minimizer=gauss_newton only: when the full step t = 1 is accepted at once, also try t = 2,
+  // 4, ... up to this factor and keep the lowest cost (the authors' code doubles without a cap,
+  // docs/paper_notes.md item 13). 1 = off: backtracking from t = 1 only.
+  double max_step_growth = 1.0;
 
   // Checks ranges and names; on failure writes one line naming the option and the range.
   bool IsValid(std::string* error) const;

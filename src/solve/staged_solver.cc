@@ -197,6 +197,8 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
     s.preprocessor_seconds = m.preprocessor_seconds;
     s.factorizations = m.factorizations;
     s.cg_iterations = m.cg_iterations;
+    s.backtracks = m.backtracks;
+    s.grown_steps = m.grown_steps;
     const std::string failure =
         m.failed ? (gauss_newton ? "Gauss-Newton failed: " : "Ceres failed: ") + m.termination
                  : std::string();

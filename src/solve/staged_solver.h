@@ -8,8 +8,8 @@
 // w_s *= smoothness_decay (paper: halved every 5 iterations) and the regularization anchor
 // z_prev of Eq. 23 moves to the current field; then Solve runs again.
 //
-// DEPARTURE FROM THE AUTHORS' CODE (NOTES.md item 11): there the regularization pulls to the
-// previous *iterate*, which changes the objective every iteration; here the anchor moves only
+// DEPARTURE FROM THE AUTHORS' CODE (docs/paper_notes.md item 11): there the regularization pulls to
+// the previous *iterate*, which changes the objective every iteration; here the anchor moves only
 // between stages, so each Solve minimizes one fixed objective.
 // Minimizer (§5 "Optimization"): the default is the paper's own Gauss-Newton with a backtracking
 // line search (src/solve/gauss_newton.h, on CHOLMOD with one symbolic analysis per run and the
@@ -45,8 +45,9 @@ struct StageReport {
   double seconds = 0.0, jacobian_seconds = 0.0, residual_seconds = 0.0, linear_solver_seconds = 0.0;
   double preprocessor_seconds = 0.0;  // Ceres' per-Solve setup (program, symbolic analysis)
   int factorizations = -1;            // gauss_newton only (-1: Ceres, which does not report them)
-  int cg_iterations = 0;         // gauss_newton only: CG iterations with a reused factorization
-  double min_orientation = 0.0;  // min over faces of Im(beta conj(alpha)) at the stage's end
+  int cg_iterations = 0;  // gauss_newton only: CG iterations with a reused factorization
+  int backtracks = 0, grown_steps = 0;  // gauss_newton only: halvings of t; steps with t > 1
+  double min_orientation = 0.0;         // min over faces of Im(beta conj(alpha)) at the stage's end
 };
 
 struct SolveReport {

@@ -3,7 +3,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "field/constraints.h"
@@ -12,6 +14,7 @@
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "render/render_scene.h"
+#include "util/ply_format.h"
 
 namespace ipvf::fuzz {
 namespace {
@@ -46,6 +49,14 @@ const FixedMesh& Mesh() {
 std::string ScratchPath(const char* extension) {
   const std::string dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp";
   return dir + "/ipvf_fuzz_" + std::to_string(getpid()) + extension;
+}
+
+// A contract of what a target parses: on violation, one line and abort (a crash for libFuzzer
+// and for the replay test).
+void Contract(bool holds, const char* what) {
+  if (holds) return;
+  std::fprintf(stderr, "fuzz contract violated: %s\n", what);
+  std::abort();
 }
 
 std::string Scratch(const uint8_t* data, size_t size, const char* extension) {
@@ -105,15 +116,49 @@ int FuzzDmat(const uint8_t* data, size_t size) {
 int FuzzMesh(const uint8_t* data, size_t size) {
   // The first byte picks the format, the rest is the file.
   if (size == 0) return 0;
-  const std::string path = Scratch(data + 1, size - 1, data[0] % 2 ? ".off" : ".obj");
+  static const char* const kExtensions[3] = {".obj", ".off", ".ply"};
+  const std::string path = Scratch(data + 1, size - 1, kExtensions[data[0] % 3]);
   TriMesh mesh;
   std::string error;
   std::vector<std::string> warnings;
-  if (ReadTriMesh(path, &mesh, &error, &warnings)) {
-    MeshGeometry geometry;
-    std::vector<int> components;
-    if (ComputeMeshGeometry(mesh, &geometry, &error)) FaceComponents(mesh, &components);
+  if (!ReadTriMesh(path, &mesh, &error, &warnings)) {
+    Contract(!error.empty() && error.find('\n') == std::string::npos,
+             "a rejected mesh gets one non-empty line");
+    return 0;
   }
+  // What ipvf may assume of a mesh it read: faces, triangles only, finite points.
+  Contract(mesh.n_faces() > 0, "a read mesh has faces");
+  for (const auto& fh : mesh.faces()) Contract(fh.valence() == 3, "a read mesh has triangles");
+  for (const auto& vh : mesh.vertices())
+    for (int d = 0; d < 3; ++d) Contract(std::isfinite(mesh.point(vh)[d]), "finite points");
+  // Written as PLY (ipvf's writer) and read again, it is the same mesh, with no repair.
+  PlyMesh ply;
+  for (const auto& vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    ply.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto& fh : mesh.faces()) {
+    std::vector<int>& face = ply.faces.emplace_back();
+    for (const auto& vh : fh.vertices()) face.push_back(vh.idx());
+  }
+  const std::string again_path = ScratchPath("_again.ply");
+  std::ofstream(again_path, std::ios::binary | std::ios::trunc) << FormatPly(ply);
+  TriMesh again;
+  std::vector<std::string> again_warnings;
+  Contract(ReadTriMesh(again_path, &again, &error, &again_warnings), "a re-written mesh reads");
+  Contract(again_warnings.empty(), "a re-written mesh needs no repair");
+  Contract(again.n_vertices() == mesh.n_vertices() && again.n_faces() == mesh.n_faces(),
+           "a re-written mesh has the same size");
+  for (const auto& fh : mesh.faces()) {
+    auto a = fh.vertices().begin();
+    for (const auto& vh : again.fv_range(again.face_handle(fh.idx())))
+      Contract((*a++).idx() == vh.idx(), "a re-written mesh has the same faces");
+  }
+  for (const auto& vh : mesh.vertices())
+    Contract(mesh.point(vh) == again.point(vh), "a re-written mesh has the same points");
+  MeshGeometry geometry;
+  std::vector<int> components;
+  if (ComputeMeshGeometry(mesh, &geometry, &error)) FaceComponents(mesh, &components);
   return 0;
 }
 

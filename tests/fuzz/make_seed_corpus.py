@@ -58,17 +58,31 @@ rows = [(f,) + frame(f)[0] + frame(f)[1] for f in (0, 7, 19)]
 cols = list(zip(*rows))
 write("dmat", "table", "7 3\n" + "".join("%.6f\n" % x for col in cols for x in col))
 write("dmat", "vector", "1 4\n1\n2\n3\n4\n")
-# mesh: first byte 0 = OBJ, 1 = OFF
+# mesh: first byte 0 = OBJ, 1 = OFF, 2 = PLY
 obj = "".join("v %s\n" % fmt(p) for p in pts) + "".join("f %d %d %d\n" % tuple(v + 1 for v in t) for t in faces)
 write("mesh", "grid_obj", b"\x00" + obj.encode())
 off = "OFF\n%d %d 0\n" % (len(pts), len(faces)) + "".join("%s\n" % fmt(p) for p in pts) + \
       "".join("3 %d %d %d\n" % t for t in faces)
 write("mesh", "grid_off", b"\x01" + off.encode())
+def ply_header(fmt_name):
+    return ("ply\nformat %s 1.0\nelement vertex %d\nproperty float x\nproperty float y\n"
+            "property float z\nelement face %d\nproperty list uchar int vertex_indices\n"
+            "property list uchar float texcoord\nend_header\n" % (fmt_name, len(pts), len(faces)))
+
+
+ply = ply_header("ascii") + "".join("%s\n" % fmt(p) for p in pts) + \
+      "".join("3 %d %d %d 6 0 0 1 0 1 1\n" % t for t in faces)
+write("mesh", "grid_ply", b"\x02" + ply.encode())
+import struct
+binary = ply_header("binary_little_endian").encode() + b"".join(struct.pack("<3f", *p) for p in pts) + \
+         b"".join(struct.pack("<B3iB6f", 3, *t, 6, 0, 0, 1, 0, 1, 1) for t in faces)
+write("mesh", "grid_binary_ply", b"\x02" + binary)
 bad = os.path.join(here, "..", "data", "bad")
+first_byte = {".obj": b"\x00", ".off": b"\x01", ".ply": b"\x02"}
 for name in sorted(os.listdir(bad)):
-    if name.endswith(".obj") or name.endswith(".off"):
+    if name[-4:] in first_byte:
         data = open(os.path.join(bad, name), "rb").read()
-        write("mesh", "bad_" + name.replace(".", "_"), (b"\x01" if name.endswith(".off") else b"\x00") + data)
+        write("mesh", "bad_" + name.replace(".", "_"), first_byte[name[-4:]] + data)
 # result (ipvf_render's readers): first byte 0 = param.obj, 1 = singularities.sings, 2 = seams.txt,
 # 3 = quads.obj
 param = "".join("v %s\n" % fmt(p) for p in pts) + "".join("vt %.6f %.6f\n" % p[:2] for p in pts) + \
