@@ -76,9 +76,9 @@ TEST(GaussNewtonTest, ExactStepsTakeTheDoglegIterates) {
   NoisyTorusProblem a, b;
   SolverOptions options;
   options.max_iterations = 10;
-  options.minimizer = "dogleg";
+  options.minimizer = Minimizer::kDogleg;
   const SolveReport ra = StagedSolver(options).Solve(a.geometry, {}, &a.field);
-  options.minimizer = "gauss_newton";
+  options.minimizer = Minimizer::kGaussNewton;
   options.reuse_factorization = false;
   const SolveReport rb = StagedSolver(options).Solve(b.geometry, {}, &b.field);
   ASSERT_TRUE(ra.ok && rb.ok) << rb.error;
@@ -97,7 +97,7 @@ TEST(GaussNewtonTest, FactorizationReuseKeepsTheStagesAndTheEnergy) {
   NoisyTorusProblem a, b;
   SolverOptions options;
   options.max_iterations = 23;
-  options.minimizer = "gauss_newton";
+  options.minimizer = Minimizer::kGaussNewton;
   options.reuse_factorization = false;
   const SolveReport exact = StagedSolver(options).Solve(a.geometry, {}, &a.field);
   options.reuse_factorization = true;

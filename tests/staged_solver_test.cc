@@ -83,7 +83,7 @@ TEST(StagedSolverTest, MetisOrderingGivesTheSameSteps) {
   SolverOptions options;
   options.max_iterations = 5;
   const SolveReport ra = StagedSolver(options).Solve(a.geometry, {}, &a.field);
-  options.ordering = "metis";
+  options.ordering = Ordering::kMetis;
   const SolveReport rb = StagedSolver(options).Solve(b.geometry, {}, &b.field);
   ASSERT_TRUE(ra.ok && rb.ok) << rb.error;
   EXPECT_NEAR(ra.stages[0].end.Total(), rb.stages[0].end.Total(), 1e-8 * ra.stages[0].end.Total());
@@ -128,7 +128,7 @@ TEST(StagedSolverTest, StopsWhenNothingIsLeftToGain) {
 // A numerical fault in the middle of the energy (a NaN edge transport, as a corrupted geometry
 // would give) must stop every minimizer with a message, keep the field it started from and
 // never abort (issue 5, item 4).
-class NumericalFaultTest : public ::testing::TestWithParam<const char*> {};
+class NumericalFaultTest : public ::testing::TestWithParam<Minimizer> {};
 
 TEST_P(NumericalFaultTest, StopsWithAMessageAndKeepsTheField) {
   Problem p;
@@ -148,7 +148,8 @@ TEST_P(NumericalFaultTest, StopsWithAMessageAndKeepsTheField) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMinimizer, NumericalFaultTest,
-                         ::testing::Values("gauss_newton", "dogleg", "levenberg_marquardt"));
+                         ::testing::Values(Minimizer::kGaussNewton, Minimizer::kDogleg,
+                                           Minimizer::kLevenbergMarquardt));
 
 TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   SolverOptions o;
@@ -158,43 +159,62 @@ TEST(SolverOptionsTest, IsValidNamesTheOptionAndRange) {
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("w_polycurl must be > 0"), std::string::npos);
   o = SolverOptions();
-  o.minimizer = "newton";
-  EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("minimizer must be dogleg, levenberg_marquardt or gauss_newton"),
-            std::string::npos);
-  o = SolverOptions();
   o.smoothness_decay = 1.5;
   EXPECT_FALSE(o.IsValid(&error));
   o = SolverOptions();
-  o.minimizer = "dogleg";
-  o.linear_solver = "cgnr";
+  o.minimizer = Minimizer::kDogleg;
+  o.linear_solver = LinearSolver::kCgnr;
   EXPECT_FALSE(o.IsValid(&error));  // dogleg needs a factorization
   EXPECT_NE(error.find("cgnr needs minimizer=levenberg_marquardt"), std::string::npos);
-  o.minimizer = "levenberg_marquardt";
+  o.minimizer = Minimizer::kLevenbergMarquardt;
   EXPECT_TRUE(o.IsValid(&error)) << error;
   o = SolverOptions();
-  o.ordering = "nope";
-  EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("ordering must be amd or metis"), std::string::npos);
-  o = SolverOptions();
-  o.linear_solver = "iterative_schur";
-  EXPECT_FALSE(o.IsValid(&error));
-  o = SolverOptions();
-  o.linear_solver = "qr";  // a typo is named as such, also with the default gauss_newton
-  EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
-                       "dense_normal_cholesky (got 'qr')"),
-            std::string::npos)
-      << error;
-  o = SolverOptions();
-  o.minimizer = "gauss_newton";
-  o.sparse_linear_algebra_library = "eigen_sparse";
+  o.sparse_linear_algebra_library = SparseLibrary::kEigenSparse;
   EXPECT_FALSE(o.IsValid(&error));  // gauss_newton factorizes with CHOLMOD itself
   EXPECT_NE(error.find("minimizer=gauss_newton factorizes with CHOLMOD"), std::string::npos);
   o = SolverOptions();
   o.max_cg_iterations = -1;
   EXPECT_FALSE(o.IsValid(&error));
   EXPECT_NE(error.find("max_cg_iterations must be >= 0"), std::string::npos);
+  o = SolverOptions();
+  o.max_step_growth = 0.5;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("max_step_growth must be in [1, 1024]"), std::string::npos);
+}
+
+TEST(SolverOptionsTest, ChoicesParseFromTheirFlagSpellingOnly) {
+  std::string error;
+  Minimizer m = Minimizer::kGaussNewton;
+  for (Minimizer value :
+       {Minimizer::kGaussNewton, Minimizer::kDogleg, Minimizer::kLevenbergMarquardt}) {
+    ASSERT_TRUE(Parse(Name(value), &m, &error)) << error;
+    EXPECT_EQ(m, value);
+  }
+  EXPECT_FALSE(Parse("newton", &m, &error));
+  EXPECT_EQ(error, "minimizer must be dogleg, levenberg_marquardt or gauss_newton (got 'newton')");
+  LinearSolver s = LinearSolver::kSparseNormalCholesky;
+  EXPECT_TRUE(Parse("dense_qr", &s, &error));
+  EXPECT_EQ(s, LinearSolver::kDenseQr);
+  EXPECT_FALSE(Parse("iterative_schur", &s, &error));  // a Ceres solver ipvf does not offer
+  EXPECT_FALSE(Parse("qr", &s, &error));
+  EXPECT_EQ(error,
+            "linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
+            "dense_normal_cholesky (got 'qr')");
+  EXPECT_FALSE(Parse("DENSE_QR", &s, &error));  // the flag spelling only
+  SparseLibrary l = SparseLibrary::kSuiteSparse;
+  EXPECT_TRUE(Parse("cx_sparse", &l, &error));
+  EXPECT_EQ(l, SparseLibrary::kCxSparse);
+  EXPECT_FALSE(Parse("mkl", &l, &error));
+  EXPECT_EQ(error,
+            "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse (got "
+            "'mkl')");
+  Ordering o = Ordering::kAmd;
+  EXPECT_TRUE(Parse("metis", &o, &error));
+  EXPECT_EQ(o, Ordering::kMetis);
+  EXPECT_FALSE(Parse("nope", &o, &error));
+  EXPECT_EQ(error, "ordering must be amd or metis (got 'nope')");
+  EXPECT_EQ(CeresType(LinearSolver::kCgnr), ceres::CGNR);
+  EXPECT_EQ(CeresType(SparseLibrary::kEigenSparse), ceres::EIGEN_SPARSE);
 }
 
 }  // namespace

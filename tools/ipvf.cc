@@ -157,8 +157,9 @@ namespace {
 
 constexpr char kQuadModeBarrierS[] = "0.7";
 
-ipvf::SolverOptions OptionsFromFlags() {
-  ipvf::SolverOptions o;
+// False with the message of the first flag that is not one of its choices.
+bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
+  ipvf::SolverOptions& o = *options;
   o.w_smooth = FLAGS_w_smooth;
   o.w_polycurl = FLAGS_w_polycurl;
   o.w_polyquotient = FLAGS_w_polyquotient;
@@ -170,10 +171,11 @@ ipvf::SolverOptions OptionsFromFlags() {
   o.iterations_per_stage = FLAGS_iterations_per_stage;
   o.smoothness_decay = FLAGS_smoothness_decay;
   o.max_iterations = FLAGS_max_iterations;
-  o.minimizer = FLAGS_minimizer;
-  o.linear_solver = FLAGS_linear_solver;
-  o.sparse_linear_algebra_library = FLAGS_sparse_linear_algebra_library;
-  o.ordering = FLAGS_ordering;
+  if (!ipvf::Parse(FLAGS_minimizer, &o.minimizer, error) ||
+      !ipvf::Parse(FLAGS_linear_solver, &o.linear_solver, error) ||
+      !ipvf::Parse(FLAGS_sparse_linear_algebra_library, &o.sparse_linear_algebra_library, error) ||
+      !ipvf::Parse(FLAGS_ordering, &o.ordering, error))
+    return false;
   o.initial_trust_region_radius = FLAGS_initial_trust_region_radius;
   o.num_threads = FLAGS_num_threads;
   o.hand_coded_jacobians = FLAGS_hand_coded_jacobians;
@@ -182,7 +184,7 @@ ipvf::SolverOptions OptionsFromFlags() {
   o.max_cg_iterations = FLAGS_max_cg_iterations;
   o.cg_tolerance = FLAGS_cg_tolerance;
   o.max_step_growth = FLAGS_max_step_growth;
-  return o;
+  return true;
 }
 
 // The flags this file defines, with their effective values.
@@ -262,8 +264,8 @@ int main(int argc, char** argv) {
   // meshes at 3000 quads (benchmarks/README.md).
   if (integer_grid && gflags::GetCommandLineFlagInfoOrDie("barrier_s").is_default)
     gflags::SetCommandLineOption("barrier_s", kQuadModeBarrierS);
-  const ipvf::SolverOptions options = OptionsFromFlags();
-  if (!options.IsValid(&error)) return Fail("--" + error);
+  ipvf::SolverOptions options;
+  if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
 
   ipvf::FieldInputs inputs;
   inputs.mesh_path = FLAGS_mesh;

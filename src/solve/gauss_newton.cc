@@ -62,7 +62,7 @@ struct GaussNewtonMinimizer::Impl {
     common.nmethods = 1;
     // "metis": a METIS nested-dissection order of the face graph, expanded to the 4 unknowns
     // of each face and given to CHOLMOD (as the Ceres path gives it to Ceres).
-    common.method[0].ordering = o.ordering == "metis" ? CHOLMOD_GIVEN : CHOLMOD_AMD;
+    common.method[0].ordering = o.ordering == Ordering::kMetis ? CHOLMOD_GIVEN : CHOLMOD_AMD;
     common.print = 0;
     common.error_handler = nullptr;
   }
@@ -191,7 +191,7 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   diag_blocks.assign(size_t(num_faces) * 16, 0.0);
   pair_blocks.assign(pairs.size() * 16, 0.0);
   jacobian_scratch.assign(max_scratch, 0.0);
-  if (options.ordering == "metis") {
+  if (options.ordering == Ordering::kMetis) {
     std::vector<int> position;
     if (!NestedDissectionOrder(num_faces, pairs, &position, error)) return false;
     std::vector<int> perm(num_cols);

@@ -1,6 +1,7 @@
 #include "solve/solver_options.h"
 
 #include <cmath>
+#include <utility>
 
 #include "ceres/types.h"
 
@@ -18,7 +19,89 @@ bool NonNegative(double v, const char* name, std::string* error) {
   return false;
 }
 
+// One table per enum: value, flag spelling.
+template <typename E, size_t N>
+const char* NameIn(const std::pair<E, const char*> (&table)[N], E value) {
+  for (const auto& [v, name] : table)
+    if (v == value) return name;
+  return "?";
+}
+
+template <typename E, size_t N>
+bool ParseIn(const std::pair<E, const char*> (&table)[N], const char* flag, const std::string& name,
+             E* out, std::string* error) {
+  std::string choices;
+  for (size_t i = 0; i < N; ++i) {
+    if (name == table[i].second) {
+      *out = table[i].first;
+      return true;
+    }
+    choices += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(table[i].second);
+  }
+  *error = std::string(flag) + " must be " + choices + " (got '" + name + "')";
+  return false;
+}
+
+constexpr std::pair<Minimizer, const char*> kMinimizers[] = {
+    {Minimizer::kDogleg, "dogleg"},
+    {Minimizer::kLevenbergMarquardt, "levenberg_marquardt"},
+    {Minimizer::kGaussNewton, "gauss_newton"}};
+constexpr std::pair<LinearSolver, const char*> kLinearSolvers[] = {
+    {LinearSolver::kSparseNormalCholesky, "sparse_normal_cholesky"},
+    {LinearSolver::kCgnr, "cgnr"},
+    {LinearSolver::kDenseQr, "dense_qr"},
+    {LinearSolver::kDenseNormalCholesky, "dense_normal_cholesky"}};
+constexpr std::pair<SparseLibrary, const char*> kSparseLibraries[] = {
+    {SparseLibrary::kSuiteSparse, "suite_sparse"},
+    {SparseLibrary::kEigenSparse, "eigen_sparse"},
+    {SparseLibrary::kCxSparse, "cx_sparse"}};
+constexpr std::pair<Ordering, const char*> kOrderings[] = {{Ordering::kAmd, "amd"},
+                                                           {Ordering::kMetis, "metis"}};
+
 }  // namespace
+
+const char* Name(Minimizer m) { return NameIn(kMinimizers, m); }
+const char* Name(LinearSolver s) { return NameIn(kLinearSolvers, s); }
+const char* Name(SparseLibrary l) { return NameIn(kSparseLibraries, l); }
+const char* Name(Ordering o) { return NameIn(kOrderings, o); }
+bool Parse(const std::string& name, Minimizer* out, std::string* error) {
+  return ParseIn(kMinimizers, "minimizer", name, out, error);
+}
+bool Parse(const std::string& name, LinearSolver* out, std::string* error) {
+  return ParseIn(kLinearSolvers, "linear_solver", name, out, error);
+}
+bool Parse(const std::string& name, SparseLibrary* out, std::string* error) {
+  return ParseIn(kSparseLibraries, "sparse_linear_algebra_library", name, out, error);
+}
+bool Parse(const std::string& name, Ordering* out, std::string* error) {
+  return ParseIn(kOrderings, "ordering", name, out, error);
+}
+
+ceres::LinearSolverType CeresType(LinearSolver s) {
+  switch (s) {
+    case LinearSolver::kSparseNormalCholesky:
+      return ceres::SPARSE_NORMAL_CHOLESKY;
+    case LinearSolver::kCgnr:
+      return ceres::CGNR;
+    case LinearSolver::kDenseQr:
+      return ceres::DENSE_QR;
+    case LinearSolver::kDenseNormalCholesky:
+      return ceres::DENSE_NORMAL_CHOLESKY;
+  }
+  return ceres::SPARSE_NORMAL_CHOLESKY;
+}
+
+ceres::SparseLinearAlgebraLibraryType CeresType(SparseLibrary l) {
+  switch (l) {
+    case SparseLibrary::kSuiteSparse:
+      return ceres::SUITE_SPARSE;
+    case SparseLibrary::kEigenSparse:
+      return ceres::EIGEN_SPARSE;
+    case SparseLibrary::kCxSparse:
+      return ceres::CX_SPARSE;
+  }
+  return ceres::SUITE_SPARSE;
+}
 
 bool SolverOptions::IsValid(std::string* error) const {
   if (!NonNegative(w_smooth, "w_smooth", error) || !Positive(w_polycurl, "w_polycurl", error) ||
@@ -56,55 +139,22 @@ bool SolverOptions::IsValid(std::string* error) const {
     *error = "num_threads must be >= 0 (0 = all cores; got " + std::to_string(num_threads) + ")";
     return false;
   }
-  if (minimizer != "dogleg" && minimizer != "levenberg_marquardt" && minimizer != "gauss_newton") {
-    *error =
-        "minimizer must be dogleg, levenberg_marquardt or gauss_newton (got '" + minimizer + "')";
-    return false;
-  }
-  if (ordering != "amd" && ordering != "metis") {
-    *error = "ordering must be amd or metis (got '" + ordering + "')";
-    return false;
-  }
-  ceres::LinearSolverType linear_type;
-  std::string upper = linear_solver;
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (!ceres::StringToLinearSolverType(upper, &linear_type) ||
-      (linear_type != ceres::SPARSE_NORMAL_CHOLESKY && linear_type != ceres::CGNR &&
-       linear_type != ceres::DENSE_QR && linear_type != ceres::DENSE_NORMAL_CHOLESKY)) {
-    *error =
-        "linear_solver must be sparse_normal_cholesky, cgnr, dense_qr or "
-        "dense_normal_cholesky (got '" +
-        linear_solver + "')";
-    return false;
-  }
-  if (minimizer == "dogleg" && linear_type == ceres::CGNR) {
+  if (minimizer == Minimizer::kDogleg && linear_solver == LinearSolver::kCgnr) {
     *error =
         "linear_solver=cgnr needs minimizer=levenberg_marquardt (Ceres' dogleg needs an exact "
         "factorization)";
     return false;
   }
-  ceres::SparseLinearAlgebraLibraryType sparse_type;
-  upper = sparse_linear_algebra_library;
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (!ceres::StringToSparseLinearAlgebraLibraryType(upper, &sparse_type) ||
-      (sparse_type != ceres::SUITE_SPARSE && sparse_type != ceres::EIGEN_SPARSE &&
-       sparse_type != ceres::CX_SPARSE)) {
-    *error =
-        "sparse_linear_algebra_library must be suite_sparse, eigen_sparse or cx_sparse "
-        "(got '" +
-        sparse_linear_algebra_library + "')";
-    return false;
-  }
-  // Checked after both values are known to be valid, so a typo is named as a typo.
-  if (minimizer == "gauss_newton" && (linear_solver != "sparse_normal_cholesky" ||
-                                      sparse_linear_algebra_library != "suite_sparse")) {
+  if (minimizer == Minimizer::kGaussNewton &&
+      (linear_solver != LinearSolver::kSparseNormalCholesky ||
+       sparse_linear_algebra_library != SparseLibrary::kSuiteSparse)) {
     *error =
         "minimizer=gauss_newton factorizes with CHOLMOD itself: it needs "
         "linear_solver=sparse_normal_cholesky and sparse_linear_algebra_library=suite_sparse";
     return false;
   }
-  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(sparse_type)) {
-    *error = "sparse_linear_algebra_library " + sparse_linear_algebra_library +
+  if (!ceres::IsSparseLinearAlgebraLibraryTypeAvailable(CeresType(sparse_linear_algebra_library))) {
+    *error = std::string("sparse_linear_algebra_library ") + Name(sparse_linear_algebra_library) +
              " is not compiled into this Ceres";
     return false;
   }

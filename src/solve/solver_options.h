@@ -5,7 +5,38 @@
 
 #include <string>
 
+#include "ceres/types.h"
+
 namespace ipvf {
+
+// The solver choices, parsed once from their flag spellings (Parse* below) and used as enums.
+enum class Minimizer {
+  kGaussNewton,        // "gauss_newton": the paper's Gauss-Newton, src/solve/gauss_newton.h
+  kDogleg,             // "dogleg": Ceres' trust region
+  kLevenbergMarquardt  // "levenberg_marquardt": Ceres' trust region
+};
+enum class LinearSolver {  // Ceres' paths only; gauss_newton needs kSparseNormalCholesky
+  kSparseNormalCholesky,   // "sparse_normal_cholesky"
+  kCgnr,                   // "cgnr"
+  kDenseQr,                // "dense_qr"
+  kDenseNormalCholesky     // "dense_normal_cholesky"
+};
+enum class SparseLibrary { kSuiteSparse, kEigenSparse, kCxSparse };  // "suite_sparse", ...
+enum class Ordering { kAmd, kMetis };                                // "amd", "metis"
+
+// The flag spelling of each choice.
+const char* Name(Minimizer m);
+const char* Name(LinearSolver s);
+const char* Name(SparseLibrary l);
+const char* Name(Ordering o);
+// From the flag spelling; false with "<flag> must be a, b or c (got 'x')".
+bool Parse(const std::string& name, Minimizer* out, std::string* error);
+bool Parse(const std::string& name, LinearSolver* out, std::string* error);
+bool Parse(const std::string& name, SparseLibrary* out, std::string* error);
+bool Parse(const std::string& name, Ordering* out, std::string* error);
+// Ceres' enum of a choice (the Ceres path).
+ceres::LinearSolverType CeresType(LinearSolver s);
+ceres::SparseLinearAlgebraLibraryType CeresType(SparseLibrary l);
 
 struct SolverOptions {
   // ---- Energy weights (paper §5 "Parameters"; defaults are the paper's) ----
@@ -34,12 +65,12 @@ struct SolverOptions {
   // ---- Ceres ----
   // dogleg | levenberg_marquardt (Ceres' trust region) | gauss_newton (the paper's Gauss-Newton
   // with backtracking line search on CHOLMOD, src/solve/gauss_newton.h)
-  std::string minimizer = "gauss_newton";
-  std::string linear_solver = "sparse_normal_cholesky";
-  std::string sparse_linear_algebra_library = "suite_sparse";
+  Minimizer minimizer = Minimizer::kGaussNewton;
+  LinearSolver linear_solver = LinearSolver::kSparseNormalCholesky;
+  SparseLibrary sparse_linear_algebra_library = SparseLibrary::kSuiteSparse;
   // Fill-reducing order of the normal matrix: "amd" (Ceres' default) or "metis" (nested
   // dissection of the face graph, one Ceres ordering group per face).
-  std::string ordering = "amd";
+  Ordering ordering = Ordering::kAmd;
   double initial_trust_region_radius = 1e8;  // large: Gauss-Newton steps
   int num_threads = 0;                       // 0 = all cores
   bool hand_coded_jacobians = true;          // false: autodiff (slower, same values)

@@ -44,11 +44,6 @@ class StageCallback : public ceres::IterationCallback {
   double max_ratio_ = 0.0;
 };
 
-std::string Upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 double MinOrientation(const FrameField& field) {
   double m = INFINITY;
   for (int f = 0; f < field.num_faces(); ++f) m = std::min(m, field.orientation(f));
@@ -62,10 +57,9 @@ void MakeCeresOptions(const SolverOptions& o, const MeshGeometry& geometry, Fram
   ceres::Solver::Options& c = *ceres_options;
   c.minimizer_type = ceres::TRUST_REGION;
   c.trust_region_strategy_type =
-      o.minimizer == "dogleg" ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
-  ceres::StringToLinearSolverType(Upper(o.linear_solver), &c.linear_solver_type);
-  ceres::StringToSparseLinearAlgebraLibraryType(Upper(o.sparse_linear_algebra_library),
-                                                &c.sparse_linear_algebra_library_type);
+      o.minimizer == Minimizer::kDogleg ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+  c.linear_solver_type = CeresType(o.linear_solver);
+  c.sparse_linear_algebra_library_type = CeresType(o.sparse_linear_algebra_library);
   c.num_threads =
       o.num_threads > 0 ? o.num_threads : std::max(1u, std::thread::hardware_concurrency());
   c.initial_trust_region_radius = o.initial_trust_region_radius;
@@ -77,7 +71,7 @@ void MakeCeresOptions(const SolverOptions& o, const MeshGeometry& geometry, Fram
   c.max_num_consecutive_invalid_steps = 20;
   c.logging_type = ceres::SILENT;
   c.minimizer_progress_to_stdout = false;
-  if (o.ordering == "metis") {
+  if (o.ordering == Ordering::kMetis) {
     std::vector<int> position;
     if (!NestedDissectionOrder(geometry, &position, error)) return;
     auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
@@ -128,7 +122,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
 
   // One minimizer for the run: Gauss-Newton (set up once: structure and symbolic analysis), or
   // Ceres' trust region (its options, and the METIS ordering when asked for).
-  const bool gauss_newton = options_.minimizer == "gauss_newton";
+  const bool gauss_newton = options_.minimizer == Minimizer::kGaussNewton;
   std::unique_ptr<GaussNewtonMinimizer> gn;
   ceres::Solver::Options ceres_options;
   std::string setup_error;
