@@ -62,80 +62,103 @@ function(ipvf_warnings target)
     $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 endfunction()
 
-# Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
-add_library(ipvf_cost_functions STATIC
-  cost_functions/smoothness_term.cc
-  cost_functions/polycurl_term.cc
-  cost_functions/polyquotient_term.cc
-  cost_functions/barrier_term.cc
-)
-target_include_directories(ipvf_cost_functions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ipvf_cost_functions PUBLIC Ceres::ceres Eigen3::Eigen)
-ipvf_warnings(ipvf_cost_functions)
+# CHOLMOD (SuiteSparse) for the layers that factorize: mesh (smoothing), field (initial field),
+# solve (Gauss-Newton), integrate (Poisson).
+add_library(ipvf_cholmod INTERFACE)
+target_include_directories(ipvf_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(ipvf_cholmod INTERFACE ${CHOLMOD_LIBRARY})
 
-add_library(ipvf_core STATIC
-  src/mesh/tri_mesh.cc
-  src/mesh/mesh_io.cc
-  src/mesh/mesh_validation.cc
-  src/mesh/mesh_geometry.cc
-  src/mesh/mesh_smoothing.cc
-  src/mesh/features.cc
-  src/mesh/curvature.cc
-  src/mesh/edge_paths.cc
-  src/field/frame_field.cc
-  src/field/field_io.cc
-  src/field/constraints.cc
-  src/field/strokes.cc
-  src/field/initial_field.cc
-  src/field/field_transfer.cc
-  src/field/feature_constraints.cc
-  src/field/curl_measure.cc
-  src/field/curvature_constraints.cc
-  src/solve/solver_options.cc
-  src/solve/problem_builder.cc
-  src/solve/staged_solver.cc
-  src/solve/gauss_newton.cc
-  src/solve/metis_ordering.cc
-  src/report/report.cc
-  src/report/batch_summary.cc
-  src/pipeline/field_pipeline.cc
-  src/integrate/matchings.cc
-  src/integrate/cut_graph.cc
-  src/integrate/seamless_integration.cc
-  src/integrate/fixed_value_solver.cc
-  src/integrate/singularity_pairs.cc
-  src/integrate/param_measures.cc
-  src/integrate/param_io.cc
-  src/quad/integer_grid_map.cc
-  src/quad/integer_relations.cc
-  src/quad/flip_repair.cc
-  src/quad/quad_extraction.cc
-  src/util/atomic_file.cc
-  src/util/blas_threads.cc
-  src/util/ply_format.cc
-)
-target_include_directories(ipvf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src
-                                     PRIVATE ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(ipvf_core
-  PUBLIC ipvf_blas ipvf_cost_functions OpenMeshCore Eigen3::Eigen Ceres::ceres glog::glog
-  PRIVATE ${CHOLMOD_LIBRARY} ${METIS_LIBRARY} nlohmann_json::nlohmann_json)
-target_compile_definitions(ipvf_core PUBLIC _USE_MATH_DEFINES)
-ipvf_warnings(ipvf_core)
+# ---- Layers ---------------------------------------------------------------------------------
+# One static library per folder, bottom to top:
+#   common -> util -> cost_functions -> mesh -> field -> solve, integrate -> quad -> pipeline
+#   -> report, render
+# A layer's sources see only their own folder and the folders of the layers they are allowed to
+# use: each gets an include root build/layers/<layer>/ holding symbolic links to exactly those
+# folders, so an include of a higher layer (or of a sibling it may not use) fails to compile.
+# `cmake --build build --target ipvf_layers` prints the include graph per layer.
+set(IPVF_LAYER_ROOTS ${CMAKE_BINARY_DIR}/layers)
+function(ipvf_layer_root name)  # ARGN: the folders the layer may include, besides its own
+  set(root ${IPVF_LAYER_ROOTS}/${name})
+  file(MAKE_DIRECTORY ${root})
+  foreach(dir ${name} ${ARGN})
+    if(dir STREQUAL "cost_functions")
+      set(target_dir ${PROJECT_SOURCE_DIR}/cost_functions)
+    else()
+      set(target_dir ${PROJECT_SOURCE_DIR}/src/${dir})
+    endif()
+    if(NOT EXISTS ${root}/${dir})
+      file(CREATE_LINK ${target_dir} ${root}/${dir} SYMBOLIC)
+    endif()
+  endforeach()
+endfunction()
+# ipvf_layer(NAME USES folder... SOURCES file... LINK target...)
+function(ipvf_layer name)
+  cmake_parse_arguments(L "" "" "USES;SOURCES;LINK" ${ARGN})
+  ipvf_layer_root(${name} ${L_USES})
+  add_library(ipvf_${name} STATIC ${L_SOURCES})
+  target_include_directories(ipvf_${name} PRIVATE ${IPVF_LAYER_ROOTS}/${name})
+  target_link_libraries(ipvf_${name} PUBLIC ${L_LINK})
+  target_compile_definitions(ipvf_${name} PUBLIC _USE_MATH_DEFINES)
+  ipvf_warnings(ipvf_${name})
+endfunction()
+
+# The shared vocabulary (face block size, per-edge constants and transport): headers only.
+ipvf_layer_root(common)
+ipvf_layer(util SOURCES src/util/atomic_file.cc src/util/blas_threads.cc src/util/ply_format.cc
+  LINK ipvf_blas Eigen3::Eigen)
+# Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
+ipvf_layer(cost_functions USES common
+  SOURCES cost_functions/smoothness_term.cc cost_functions/polycurl_term.cc
+          cost_functions/polyquotient_term.cc cost_functions/barrier_term.cc
+  LINK Ceres::ceres Eigen3::Eigen)
+ipvf_layer(mesh USES common util
+  SOURCES src/mesh/tri_mesh.cc src/mesh/mesh_io.cc src/mesh/mesh_validation.cc
+          src/mesh/mesh_geometry.cc src/mesh/mesh_smoothing.cc src/mesh/features.cc
+          src/mesh/curvature.cc src/mesh/edge_paths.cc
+  LINK ipvf_util ipvf_cholmod OpenMeshCore Eigen3::Eigen glog::glog)
+ipvf_layer(field USES common util mesh
+  SOURCES src/field/frame_field.cc src/field/field_io.cc src/field/constraints.cc
+          src/field/strokes.cc src/field/initial_field.cc src/field/field_transfer.cc
+          src/field/feature_constraints.cc src/field/curl_measure.cc
+          src/field/curvature_constraints.cc
+  LINK ipvf_mesh)
+ipvf_layer(solve USES common util cost_functions mesh field
+  SOURCES src/solve/solver_options.cc src/solve/problem_builder.cc src/solve/staged_solver.cc
+          src/solve/gauss_newton.cc src/solve/metis_ordering.cc
+  LINK ipvf_field ipvf_cost_functions Ceres::ceres glog::glog ${METIS_LIBRARY})
+ipvf_layer(integrate USES common util mesh field
+  SOURCES src/integrate/matchings.cc src/integrate/cut_graph.cc
+          src/integrate/seamless_integration.cc src/integrate/fixed_value_solver.cc
+          src/integrate/singularity_pairs.cc src/integrate/param_measures.cc
+          src/integrate/param_io.cc
+  LINK ipvf_field)
+ipvf_layer(quad USES common util cost_functions mesh field integrate
+  SOURCES src/quad/integer_grid_map.cc src/quad/integer_relations.cc src/quad/flip_repair.cc
+          src/quad/quad_extraction.cc
+  LINK ipvf_integrate ipvf_cost_functions)
+ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
+  SOURCES src/pipeline/field_pipeline.cc
+  LINK ipvf_solve ipvf_quad)
+ipvf_layer(report USES common util cost_functions mesh field solve integrate quad pipeline
+  SOURCES src/report/report.cc src/report/batch_summary.cc src/report/run_outputs.cc
+  LINK ipvf_pipeline PRIVATE nlohmann_json::nlohmann_json)
+
+# Everything below the pictures, with the whole tree as include path: for the tools, the tests
+# and the benchmarks, which sit above every layer.
+add_library(ipvf_core INTERFACE)
+target_include_directories(ipvf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(ipvf_core INTERFACE ipvf_report ipvf_pipeline)
 
 # Pictures (issue 6): OpenGL through OSMesa (Mesa's off-screen software renderer) for the 3D
 # views, Cairo for the 2D UV layout, the overlays and the PNG/SVG files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(ipvf_render STATIC
-  src/render/image.cc
-  src/render/render_scene.cc
-  src/render/surface_render.cc
-  src/render/uv_layout.cc
-  src/render/render_results.cc
-)
-target_link_libraries(ipvf_render PUBLIC ipvf_core PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO)
-ipvf_warnings(ipvf_render)
+ipvf_layer(render USES common util cost_functions mesh field solve integrate quad pipeline
+  SOURCES src/render/image.cc src/render/render_scene.cc src/render/surface_render.cc
+          src/render/uv_layout.cc src/render/render_results.cc
+  LINK ipvf_pipeline PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO)
 
 add_executable(ipvf tools/ipvf.cc)
 target_link_libraries(ipvf PRIVATE ipvf_core ipvf_render gflags)
@@ -143,7 +166,7 @@ ipvf_warnings(ipvf)
 
 add_executable(ipvf_render_tool tools/ipvf_render.cc)
 set_target_properties(ipvf_render_tool PROPERTIES OUTPUT_NAME ipvf_render)
-target_link_libraries(ipvf_render_tool PRIVATE ipvf_render gflags)
+target_link_libraries(ipvf_render_tool PRIVATE ipvf_core ipvf_render gflags)
 ipvf_warnings(ipvf_render_tool)
 
 add_executable(ipvf_batch tools/ipvf_batch.cc)
@@ -163,3 +186,6 @@ endif()
 if(IPVF_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+add_custom_target(ipvf_layers COMMAND bash ${PROJECT_SOURCE_DIR}/tools/include_graph.sh
+                  COMMENT "the include graph per layer" VERBATIM)

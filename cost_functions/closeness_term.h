@@ -10,7 +10,7 @@
 
 #include "ceres/autodiff_cost_function.h"
 #include "ceres/sized_cost_function.h"
-#include "cost_functions/edge_constants.h"
+#include "common/edge_constants.h"
 
 namespace ipvf {
 

@@ -16,7 +16,7 @@
 
 #include "ceres/cost_function.h"
 #include "ceres/gradient_checker.h"
-#include "cost_functions/edge_constants.h"
+#include "common/edge_constants.h"
 
 namespace ipvf {
 namespace test {

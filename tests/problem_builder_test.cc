@@ -139,5 +139,19 @@ TEST(ProblemBuilderTest, EveryOtherTermScalesWithItsPaperWeight) {
   EXPECT_NEAR(Energy(moved, Term::kRegularization), expected, 1e-12 * expected);
 }
 
+TEST(ProblemBuilderDeathTest, ProgrammerErrorsStopLoudly) {
+  // A field of another mesh, or a constraint on a face that does not exist, is a bug in the
+  // caller: CHECK stops with the reason instead of reading out of bounds.
+  NoisyTorusProblem p;
+  FrameField wrong(p.field.num_faces() - 1);
+  SolverOptions options;
+  EXPECT_DEATH(IntegrableFieldProblem(p.geometry, {}, options, &wrong),
+               "the field and the mesh differ in size");
+  std::vector<FaceConstraint> constraints(1);
+  constraints[0].face = p.field.num_faces();
+  EXPECT_DEATH(IntegrableFieldProblem(p.geometry, constraints, options, &p.field),
+               "constraint on face");
+}
+
 }  // namespace
 }  // namespace ipvf

@@ -17,15 +17,13 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
-#include "field/field_io.h"
-#include "integrate/param_io.h"
 #include "pipeline/field_pipeline.h"
 #include "render/render_results.h"
 #include "render/render_scene.h"
-#include "report/report.h"
+#include "report/run_outputs.h"
 #include "solve/solver_options.h"
-#include "util/atomic_file.h"
 #include "util/blas_threads.h"
 
 // ---- Inputs and outputs ----
@@ -323,11 +321,8 @@ int main(int argc, char** argv) {
   std::filesystem::create_directories(FLAGS_output_dir, ec);
   if (ec)
     return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
-  const std::string dir = FLAGS_output_dir + "/";
-  if (!ipvf::WriteFileAtomically(
-          dir + "initial_field.rawfield",
-          ipvf::FormatRawField(ipvf::InitialFieldOnMesh(state), state.geometry), &error))
-    return Fail(error);
+  const std::string dir = FLAGS_output_dir;
+  if (!ipvf::WriteInitialField(state, dir, &error)) return Fail(error);
 
   auto progress = [](const std::string& line) {
     if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
@@ -359,106 +354,31 @@ int main(int argc, char** argv) {
   ipvf::FinishOnMesh(&state);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const auto flags = EffectiveFlags();
-  std::string run_flags;
-  for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
-  const ipvf::FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
-  const ipvf::IntegrationResult& integration = state.integration;
-  bool written = ipvf::WriteFileAtomically(dir + "field.rawfield",
-                                           ipvf::FormatRawField(result, state.geometry), &error);
-  if (written && integration.ok)
-    written = ipvf::WriteFileAtomically(
-                  dir + "param.obj", ipvf::FormatParamObj(state.mesh, integration.param), &error) &&
-              ipvf::WriteFileAtomically(dir + "singularities.sings",
-                                        ipvf::FormatSings(integration.singularities), &error) &&
-              ipvf::WriteFileAtomically(dir + "seams.txt",
-                                        ipvf::FormatSeams(state.mesh, integration.cut), &error);
-  if (written && integration.ok && FLAGS_write_ply)
-    written = ipvf::WriteFileAtomically(
-        dir + "param.ply", ipvf::FormatParamPly(state.mesh, integration.param), &error);
-  if (written && state.has_integer_grid)
-    written =
-        ipvf::WriteFileAtomically(
-            dir + "igm.obj", ipvf::FormatParamObj(state.mesh, state.integer_grid.rounded.param),
-            &error) &&
-        ipvf::WriteFileAtomically(dir + "quads.obj", ipvf::FormatQuadObj(state.quads), &error);
-  if (written && state.has_integer_grid && FLAGS_write_ply)
-    written =
-        ipvf::WriteFileAtomically(dir + "quads.ply", ipvf::FormatQuadPly(state.quads), &error);
-  if (written && !state.generated_constraints.empty())
-    written = ipvf::WriteFileAtomically(
-        dir + "constraints.txt", ipvf::FormatConstraintsText(state.generated_constraints), &error);
-  written = written && ipvf::WriteFileAtomically(dir + "run.flags", run_flags, &error) &&
-            ipvf::WriteFileAtomically(dir + "report.json",
-                                      ipvf::BuildReportJson(inputs, state, flags, seconds), &error);
-  if (!written) return Fail(error);
-  std::string extra_files;  // ", igm.obj", ", field.png", ... for the last line
+  ipvf::OutputOptions output;
+  output.write_ply = FLAGS_write_ply;
+  std::vector<std::string> files;
+  if (!ipvf::WriteRunOutputs(inputs, state, output, EffectiveFlags(), seconds, dir, &files,
+                             &error))
+    return Fail(error);
   if (FLAGS_render) {
     const auto render_start = std::chrono::steady_clock::now();
-    std::vector<std::string> files;
-    if (!ipvf::RenderResults(ipvf::SceneFromState(state), render, FLAGS_output_dir, &files, &error))
+    std::vector<std::string> pictures;
+    if (!ipvf::RenderResults(ipvf::SceneFromState(state), render, dir, &pictures, &error))
       return Fail(error);
-    for (const std::string& f : files) extra_files += ", " + f;
+    files.insert(files.end(), pictures.begin(), pictures.end());
     if (!FLAGS_quiet)
       std::printf(
           "ipvf: pictures in %.2fs\n",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count());
   }
-
-  const ipvf::FieldDiagnostics& d =
-      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
-  const ipvf::ParamMeasures& m = state.measures;
-  std::printf("ipvf: %s after %d iterations in %.2fs (%s)\n",
-              !state.solve.ok           ? "FAILED"
-              : state.stopping_test_met ? "done"
-                                        : "NOT CONVERGED",
-              state.solve.total_accepted_steps, seconds, state.solve.termination.c_str());
-  std::printf("ipvf: max curl %.2e -> %.2e, reversed frames %d\n",
-              state.initial_diagnostics.curl.max, d.curl.max, d.reversed_faces);
-  if (integration.ok)
-    std::printf(
-        "ipvf: parameterization: %d flipped faces, Poisson error mean %.2e max %.2e, "
-        "seam mismatch %.1e, %zu singularities, cut length %.3g\n",
-        m.flipped_faces, m.poisson_mean, m.poisson_max, m.seam_mismatch,
-        integration.singularities.vertex.size(), integration.cut.length);
-  else
-    std::fprintf(stderr, "ipvf: %s\n", integration.error.c_str());
-  if (state.has_integer_grid) {
-    const ipvf::IntegerGridMap& g = state.integer_grid;
-    std::printf(
-        "ipvf: integer-grid map: %.3g quads per unit length, %d translations and %d singular "
-        "copies rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
-        "%.3f quads; flipped faces %d -> %d (%d before the repair)\n",
-        g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
-        g.not_integer,
-        g.roundings > 1 ? (g.avoid_flips ? ", rounded twice, the flip-checked one kept"
-                                         : ", rounded twice, the nearest one kept")
-                        : "",
-        g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
-        g.rounded_measures.flipped_faces, g.flip_repair.flips_before);
-    if (g.time_limit_hit)
-      std::printf(
-          "ipvf: the rounding hit --quad_time_limit_s=%g: what was left was rounded to the "
-          "nearest integers at once, and the quads come from that map\n",
-          FLAGS_quad_time_limit_s);
-    const ipvf::QuadExtractionReport& q = state.quad_report;
-    std::printf(
-        "ipvf: quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
-        "non-quad faces (%d at the boundary; written: %d polygons; not written: %d degenerate, "
-        "%d unclosed), %d open and %d unmatched iso-lines, %d non-manifold edges: %s (%.2fs)\n",
-        q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
-        q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces, q.open_lines,
-        q.unmatched_lines, q.non_manifold_edges,
-        q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds);
-    extra_files =
-        std::string(", igm.obj, quads.obj") + (FLAGS_write_ply ? ", quads.ply" : "") + extra_files;
-  }
-  if (integration.ok && FLAGS_write_ply) extra_files = ", param.ply" + extra_files;
-  if (!state.generated_constraints.empty()) extra_files = ", constraints.txt" + extra_files;
-  std::printf(
-      "ipvf: results in %s (field.rawfield, param.obj, singularities.sings, seams.txt, "
-      "report.json, run.flags%s)\n",
-      std::filesystem::absolute(FLAGS_output_dir).lexically_normal().c_str(), extra_files.c_str());
+  for (const ipvf::SummaryLine& line :
+       ipvf::RunSummaryLines(state, seconds, FLAGS_quad_time_limit_s))
+    std::fprintf(line.to_stderr ? stderr : stdout, "ipvf: %s\n", line.text.c_str());
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  std::printf("ipvf: results in %s (%s)\n",
+              std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
+  const ipvf::IntegrationResult& integration = state.integration;
   if (!state.solve.ok || !integration.ok) {
     if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;

@@ -4,10 +4,12 @@
 #ifndef IPVF_FIELD_FRAME_FIELD_H_
 #define IPVF_FIELD_FRAME_FIELD_H_
 
+#include <glog/logging.h>
+
 #include <complex>
 #include <vector>
 
-#include "cost_functions/edge_constants.h"
+#include "common/edge_constants.h"
 
 namespace ipvf {
 
@@ -17,8 +19,14 @@ class FrameField {
   explicit FrameField(int num_faces) : z_(static_cast<size_t>(num_faces) * kFaceBlockSize, 0.0) {}
 
   int num_faces() const { return static_cast<int>(z_.size() / kFaceBlockSize); }
-  double* face(int f) { return z_.data() + static_cast<size_t>(f) * kFaceBlockSize; }
-  const double* face(int f) const { return z_.data() + static_cast<size_t>(f) * kFaceBlockSize; }
+  double* face(int f) {
+    DCHECK(f >= 0 && f < num_faces()) << "face " << f << " of " << num_faces();
+    return z_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+  }
+  const double* face(int f) const {
+    DCHECK(f >= 0 && f < num_faces()) << "face " << f << " of " << num_faces();
+    return z_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+  }
   std::complex<double> alpha(int f) const { return {face(f)[0], face(f)[1]}; }
   std::complex<double> beta(int f) const { return {face(f)[2], face(f)[3]}; }
   void set(int f, std::complex<double> alpha, std::complex<double> beta) {

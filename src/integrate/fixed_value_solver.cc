@@ -1,5 +1,7 @@
 #include "integrate/fixed_value_solver.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -239,6 +241,8 @@ FixedValueSolver::Added FixedValueSolver::Fix(const Quantity& q, Complex value) 
 }
 
 void FixedValueSolver::SetValue(int i, Complex value) {
+  CHECK(i >= 0 && i < num_fixed()) << "fixed value " << i << " of " << num_fixed();
+  DCHECK(std::isfinite(value.real()) && std::isfinite(value.imag()));
   const int part = fixed_[i].quantity.part;
   fixed_[i].value = part == 1   ? Complex(0.0, value.real())
                     : part == 0 ? Complex(value.real(), 0.0)
@@ -284,6 +288,7 @@ void FixedValueSolver::TruncateRows(int m) {
 
 void FixedValueSolver::Solve(std::vector<Complex>* uv) const {
   const int m = static_cast<int>(rows_.size());
+  DCHECK(values_.size() == rows_.size() && h_.size() == rows_.size() && L_.size() == rows_.size());
   // lambda = L^-T h, row by row from the last.
   std::vector<double> lambda(h_.begin(), h_.end());
   for (int k = m - 1; k >= 0; --k) {

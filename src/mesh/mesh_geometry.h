@@ -8,7 +8,7 @@
 #include <complex>
 #include <vector>
 
-#include "cost_functions/edge_constants.h"
+#include "common/edge_constants.h"
 #include "mesh/tri_mesh.h"
 
 namespace ipvf {

@@ -1,6 +1,7 @@
 #include "solve/gauss_newton.h"
 
 #include <cholmod.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <chrono>
@@ -95,6 +96,7 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   double* base = field->data().data();
   const size_t size = field->data().size();
   num_cols = static_cast<int>(size);
+  CHECK_EQ(num_cols % kFaceBlockSize, 0) << "the field is not a whole number of face blocks";
   num_faces = num_cols / kFaceBlockSize;
   std::vector<double*> block_params;
   std::vector<std::vector<std::pair<int, int>>> lower(num_faces);  // (lower face, pair) per face

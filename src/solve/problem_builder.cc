@@ -1,5 +1,7 @@
 #include "solve/problem_builder.h"
 
+#include <glog/logging.h>
+
 #include <algorithm>
 
 #include "cost_functions/barrier_term.h"
@@ -36,6 +38,11 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // we own the wrapper
   problem_ = std::make_unique<ceres::Problem>(problem_options);
   const int num_faces = field->num_faces();
+  CHECK_EQ(num_faces, geometry.num_faces()) << "the field and the mesh differ in size";
+  for (const FaceConstraint& fc : constraints)
+    CHECK(fc.face >= 0 && fc.face < num_faces) << "constraint on face " << fc.face;
+  for (const InteriorEdge& e : geometry.interior_edges)
+    DCHECK(e.f >= 0 && e.f < num_faces && e.g >= 0 && e.g < num_faces && e.f != e.g);
   anchor_ = field->data();
   target_.assign(field->data().size(), 0.0);
   for (int f = 0; f < num_faces; ++f) problem_->AddParameterBlock(field->face(f), kFaceBlockSize);

@@ -1,7 +1,9 @@
-// Per-edge and per-face constants the energy terms need. Precomputed once from the
-// mesh (src/mesh/mesh_geometry.h); the cost functions know nothing of OpenMesh.
-#ifndef IPVF_COST_FUNCTIONS_EDGE_CONSTANTS_H_
-#define IPVF_COST_FUNCTIONS_EDGE_CONSTANTS_H_
+// The vocabulary every layer shares (the bottom layer, src/common/): the field's layout per face
+// and the per-edge constants the energy terms need, precomputed once from the mesh
+// (src/mesh/mesh_geometry.h), so that the cost functions know nothing of OpenMesh and the mesh
+// layer nothing of the energy.
+#ifndef IPVF_COMMON_EDGE_CONSTANTS_H_
+#define IPVF_COMMON_EDGE_CONSTANTS_H_
 
 #include <complex>
 
@@ -25,4 +27,4 @@ struct EdgeConstants {
 
 }  // namespace ipvf
 
-#endif  // IPVF_COST_FUNCTIONS_EDGE_CONSTANTS_H_
+#endif  // IPVF_COMMON_EDGE_CONSTANTS_H_

@@ -1,0 +1,116 @@
+#include "report/run_outputs.h"
+
+#include <cstdarg>
+#include <cstdio>
+
+#include "field/constraints.h"
+#include "field/field_io.h"
+#include "integrate/param_io.h"
+#include "quad/quad_extraction.h"
+#include "report/report.h"
+#include "util/atomic_file.h"
+
+namespace ipvf {
+namespace {
+
+std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
+std::string Format(const char* format, ...) {
+  char buffer[1024];
+  va_list args;
+  va_start(args, format);
+  std::vsnprintf(buffer, sizeof(buffer), format, args);
+  va_end(args);
+  return buffer;
+}
+
+}  // namespace
+
+bool WriteInitialField(const FieldState& state, const std::string& dir, std::string* error) {
+  return WriteFileAtomically(dir + "/initial_field.rawfield",
+                             FormatRawField(InitialFieldOnMesh(state), state.geometry), error);
+}
+
+bool WriteRunOutputs(const FieldInputs& inputs, const FieldState& state,
+                     const OutputOptions& options,
+                     const std::map<std::string, std::string>& flags, double seconds,
+                     const std::string& dir, std::vector<std::string>* names, std::string* error) {
+  names->clear();
+  auto write = [&](const char* name, const std::string& content) {
+    if (!WriteFileAtomically(dir + "/" + name, content, error)) return false;
+    names->push_back(name);
+    return true;
+  };
+  const FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
+  if (!write("field.rawfield", FormatRawField(result, state.geometry))) return false;
+  const IntegrationResult& integration = state.integration;
+  if (integration.ok &&
+      !(write("param.obj", FormatParamObj(state.mesh, integration.param)) &&
+        (!options.write_ply || write("param.ply", FormatParamPly(state.mesh, integration.param))) &&
+        write("singularities.sings", FormatSings(integration.singularities)) &&
+        write("seams.txt", FormatSeams(state.mesh, integration.cut))))
+    return false;
+  if (state.has_integer_grid &&
+      !(write("igm.obj", FormatParamObj(state.mesh, state.integer_grid.rounded.param)) &&
+        write("quads.obj", FormatQuadObj(state.quads)) &&
+        (!options.write_ply || write("quads.ply", FormatQuadPly(state.quads)))))
+    return false;
+  if (!state.generated_constraints.empty() &&
+      !write("constraints.txt", FormatConstraintsText(state.generated_constraints)))
+    return false;
+  std::string run_flags;
+  for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
+  return write("run.flags", run_flags) &&
+         write("report.json", BuildReportJson(inputs, state, flags, seconds));
+}
+
+std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds,
+                                         double quad_time_limit_s) {
+  std::vector<SummaryLine> lines;
+  auto out = [&](const std::string& text) { lines.push_back({false, text}); };
+  const FieldDiagnostics& d =
+      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
+  const ParamMeasures& m = state.measures;
+  const IntegrationResult& integration = state.integration;
+  out(Format("%s after %d iterations in %.2fs (%s)",
+             !state.solve.ok           ? "FAILED"
+             : state.stopping_test_met ? "done"
+                                       : "NOT CONVERGED",
+             state.solve.total_accepted_steps, seconds, state.solve.termination.c_str()));
+  out(Format("max curl %.2e -> %.2e, reversed frames %d", state.initial_diagnostics.curl.max,
+             d.curl.max, d.reversed_faces));
+  if (integration.ok)
+    out(Format("parameterization: %d flipped faces, Poisson error mean %.2e max %.2e, seam "
+               "mismatch %.1e, %zu singularities, cut length %.3g",
+               m.flipped_faces, m.poisson_mean, m.poisson_max, m.seam_mismatch,
+               integration.singularities.vertex.size(), integration.cut.length));
+  else
+    lines.push_back({true, integration.error});
+  if (!state.has_integer_grid) return lines;
+  const IntegerGridMap& g = state.integer_grid;
+  out(Format("integer-grid map: %.3g quads per unit length, %d translations and %d singular copies "
+             "rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
+             "%.3f quads; flipped faces %d -> %d (%d before the repair)",
+             g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
+             g.not_integer,
+             g.roundings > 1 ? (g.avoid_flips ? ", rounded twice, the flip-checked one kept"
+                                              : ", rounded twice, the nearest one kept")
+                             : "",
+             g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
+             g.rounded_measures.flipped_faces, g.flip_repair.flips_before));
+  if (g.time_limit_hit)
+    out(Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
+               "integers at once, and the quads come from that map",
+               quad_time_limit_s));
+  const QuadExtractionReport& q = state.quad_report;
+  out(Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
+             "non-quad faces (%d at the boundary; written: %d polygons; not written: %d "
+             "degenerate, %d unclosed), %d open and %d unmatched iso-lines, %d non-manifold "
+             "edges: %s (%.2fs)",
+             q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
+             q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces,
+             q.open_lines, q.unmatched_lines, q.non_manifold_edges,
+             q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds));
+  return lines;
+}
+
+}  // namespace ipvf
