@@ -50,7 +50,10 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 # OpenBLAS: 1.44x faster factorizations measured here (benchmarks/README.md). One interface
 # target carries it.
 add_library(ipvf_blas INTERFACE)
-target_link_libraries(ipvf_blas INTERFACE "-Wl,--no-as-needed" ${OPENBLAS_LIBRARY} "-Wl,--as-needed")
+# As link options, not libraries: CMake places options ahead of every library on the link line,
+# so OpenBLAS comes first among the executable's shared libraries whatever the layers link.
+target_link_options(ipvf_blas INTERFACE "LINKER:--no-as-needed" ${OPENBLAS_LIBRARY}
+                    "LINKER:--as-needed")
 
 # -Wmaybe-uninitialized is off for GCC: all 18 of its hits in a full build (GCC 12) are at
 # std::allocator::construct (new_allocator.h:175); the ones traced come from OpenMesh's
@@ -148,7 +151,8 @@ ipvf_layer(report USES common util cost_functions mesh field solve integrate qua
 add_library(ipvf_core INTERFACE)
 target_include_directories(ipvf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
                                                ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(ipvf_core INTERFACE ipvf_report ipvf_pipeline)
+# OpenBLAS first on every link line (see ipvf_blas above).
+target_link_libraries(ipvf_core INTERFACE ipvf_blas ipvf_report ipvf_pipeline)
 
 # Pictures (issue 6): OpenGL through OSMesa (Mesa's off-screen software renderer) for the 3D
 # views, Cairo for the 2D UV layout, the overlays and the PNG/SVG files.

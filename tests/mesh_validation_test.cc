@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "mesh/tri_mesh.h"
 #include "test_meshes.h"
@@ -44,15 +45,18 @@ INSTANTIATE_TEST_SUITE_P(
                   "1 non-manifold edges (first: vertices 0-1); ipvf needs a 2-manifold mesh"},
         ErrorCase{"nonmanifold_vertex.obj",
                   "1 non-manifold vertices (first: vertex 0 (line 1)); ipvf needs a 2-manifold "
-                  "mesh"},
-        ErrorCase{"zero_area.obj", "1 zero-area faces (first: face 0 (line 5))"},
+                  "mesh; --repair splits them"},
+        ErrorCase{"zero_area.obj",
+                  "1 zero-area faces (first: face 0 (line 5)); --repair removes them"},
         ErrorCase{"huge_coordinates.obj",
                   "the bounding box diagonal is 1.41e+160; ipvf needs it between 1e-50 and 1e50 "
                   "(rescale the mesh)"},
         ErrorCase{"repeated_vertex.obj",
-                  "1 degenerate faces that repeat a vertex (first: face 1 (line 5))"},
+                  "1 degenerate faces that repeat a vertex (first: face 1 (line 5)); --repair "
+                  "removes them"},
         ErrorCase{"duplicate_face.obj",
-                  "1 duplicate faces (first: face 0 (line 5) and face 2 (line 7))"},
+                  "1 duplicate faces (first: face 0 (line 5) and face 2 (line 7)); --repair "
+                  "removes them"},
         ErrorCase{"index_out_of_range.obj",
                   "line 4: face index 7 is out of range (3 vertices so far)"},
         ErrorCase{"unparsable_index.obj", "line 4: unparsable face index 'x'"},
@@ -118,6 +122,111 @@ TEST(MeshRepairTest, ValidMeshesGiveNoWarning) {
                           &warnings));
   EXPECT_TRUE(warnings.empty());
   EXPECT_EQ(mesh.n_faces(), 4288u);
+}
+
+// --repair: each defect of tests/data/bad that it covers gives a mesh, one warning line per repair
+// and the face-id note; tiny components are kept here (min_component_faces 0).
+struct RepairCase {
+  const char* file;
+  size_t faces, vertices;
+  const char* warning;  // the repair's line after "<path>: --repair: "
+};
+
+class MeshRepairFlagTest : public ::testing::TestWithParam<RepairCase> {};
+
+TEST_P(MeshRepairFlagTest, RepairsWithOneLineEach) {
+  const RepairCase& c = GetParam();
+  MeshRepair repair;
+  repair.enabled = true;
+  repair.min_component_faces = 0;
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(Bad(c.file), &mesh, &error, &warnings, repair)) << error;
+  EXPECT_EQ(mesh.n_faces(), c.faces);
+  EXPECT_EQ(mesh.n_vertices(), c.vertices);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_EQ(warnings[0], Bad(c.file) + ": --repair: " + c.warning);
+  for (const std::string& w : warnings) EXPECT_EQ(w.find('\n'), std::string::npos) << w;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadMeshes, MeshRepairFlagTest,
+    ::testing::Values(
+        RepairCase{"zero_area.obj", 1, 3, "removed 1 zero-area faces (first: face 0 (line 5))"},
+        RepairCase{"repeated_vertex.obj", 1, 3,
+                   "removed 1 faces that repeat a vertex (first: input face 1 (line 5))"},
+        RepairCase{"duplicate_face.obj", 2, 4,
+                   "removed 1 duplicate faces (first: face 2 (line 7), a copy of face 0 (line "
+                   "5))"},
+        // Two triangles touching at vertex 0: vertex 0 gets a second copy.
+        RepairCase{"nonmanifold_vertex.obj", 2, 6,
+                   "split 1 non-manifold vertices into 2 (first: vertex 0 (line 1))"}),
+    [](const ::testing::TestParamInfo<RepairCase>& info) {
+      std::string name = info.param.file;
+      for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+      return name;
+    });
+
+TEST(MeshRepairFlagTest, SmallComponentsAreDroppedAndEdgesStayErrors) {
+  // A 4 x 4 grid (32 faces) and, far away, a lone triangle and a zero-area face.
+  TriMesh grid = test::MakeGridMesh(4, 4, [](double, double) { return 0.0; });
+  std::string obj;
+  for (const auto& vh : grid.vertices()) {
+    const auto& p = grid.point(vh);
+    obj += "v " + std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) +
+           "\n";
+  }
+  for (const auto& fh : grid.faces()) {
+    obj += "f";
+    for (const auto& vh : fh.vertices()) obj += " " + std::to_string(vh.idx() + 1);
+    obj += "\n";
+  }
+  const int n = static_cast<int>(grid.n_vertices());
+  obj += "v 10 10 0\nv 11 10 0\nv 10 11 0\nv 12 10 0\n";
+  obj += "f " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " + std::to_string(n + 3) +
+         "\nf " + std::to_string(n + 1) + " " + std::to_string(n + 2) + " " +
+         std::to_string(n + 4) + "\n";
+  const std::string path = ::testing::TempDir() + "/grid_and_crumbs.obj";
+  std::ofstream(path) << obj;
+  MeshRepair repair;
+  repair.enabled = true;  // default min_component_faces (10)
+  TriMesh mesh;
+  std::string error;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(ReadTriMesh(path, &mesh, &error, &warnings, repair)) << error;
+  EXPECT_EQ(mesh.n_faces(), grid.n_faces());
+  EXPECT_EQ(mesh.n_vertices(), grid.n_vertices());
+  std::string all;
+  for (const std::string& w : warnings) all += w + "\n";
+  EXPECT_NE(all.find("removed 1 zero-area faces"), std::string::npos) << all;
+  EXPECT_NE(all.find("dropped 1 components with fewer than 10 faces (1 faces)"), std::string::npos)
+      << all;
+  EXPECT_NE(all.find("refer to the repaired mesh (32 faces, 2 removed)"), std::string::npos) << all;
+  // Without --repair the first defect is an error that names the flag.
+  EXPECT_FALSE(ReadTriMesh(path, &mesh, &error, &warnings));
+  EXPECT_NE(error.find("--repair removes them"), std::string::npos) << error;
+  // Non-manifold edges are not repaired.
+  EXPECT_FALSE(ReadTriMesh(Bad("nonmanifold_edge.obj"), &mesh, &error, &warnings, repair));
+  EXPECT_NE(error.find("non-manifold edges"), std::string::npos) << error;
+}
+
+TEST(MeshErrorEndToEndTest, RepairFlagRunsOnADefectiveMesh) {
+  const std::string out = ::testing::TempDir() + "/ipvf_repair_out";
+  std::filesystem::remove_all(out);
+  std::string output;
+  EXPECT_EQ(
+      test::RunCommand(IPVF_BINARY,
+                       "--mesh=" + Bad("zero_area.obj") +
+                           " --repair --repair_min_component_faces=0 --quiet --output_dir=" + out,
+                       &output),
+      0)
+      << output;
+  EXPECT_NE(output.find("warning: " + Bad("zero_area.obj") + ": --repair: removed 1 zero-area"),
+            std::string::npos)
+      << output;
+  EXPECT_TRUE(std::filesystem::exists(out + "/param.obj"));
 }
 
 TEST(MeshErrorEndToEndTest, ExitsWithOneAndWritesNothing) {

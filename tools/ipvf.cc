@@ -44,6 +44,12 @@ DEFINE_string(init_field_convention, "gradient",
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");
 DEFINE_bool(quiet, false, "No progress lines.");
+DEFINE_bool(repair, false,
+            "Repair a defective mesh instead of rejecting it: remove faces that repeat a vertex, "
+            "zero-area and duplicate faces, split non-manifold vertices, drop components with "
+            "fewer than --repair_min_component_faces faces; one warning line per repair.");
+DEFINE_int32(repair_min_component_faces, 10,
+             "--repair: components with fewer faces are dropped (0: none).");
 DEFINE_double(quad_size, 0.0,
               "Integer-grid map (igm.obj): quad edge length in mean edge lengths (0: none).");
 DEFINE_int64(target_quads, 0, "Integer-grid map (igm.obj) with about this many quads (0: none).");
@@ -267,6 +273,10 @@ int main(int argc, char** argv) {
 
   ipvf::FieldInputs inputs;
   inputs.mesh_path = FLAGS_mesh;
+  if (FLAGS_repair_min_component_faces < 0)
+    return Fail("--repair_min_component_faces must be >= 0");
+  inputs.repair.enabled = FLAGS_repair;
+  inputs.repair.min_component_faces = FLAGS_repair_min_component_faces;
   inputs.constraints_path = FLAGS_constraints;
   if (!FLAGS_constraints_dmat.empty()) {
     const size_t comma = FLAGS_constraints_dmat.find(',');
@@ -357,8 +367,7 @@ int main(int argc, char** argv) {
   ipvf::OutputOptions output;
   output.write_ply = FLAGS_write_ply;
   std::vector<std::string> files;
-  if (!ipvf::WriteRunOutputs(inputs, state, output, EffectiveFlags(), seconds, dir, &files,
-                             &error))
+  if (!ipvf::WriteRunOutputs(inputs, state, output, EffectiveFlags(), seconds, dir, &files, &error))
     return Fail(error);
   if (FLAGS_render) {
     const auto render_start = std::chrono::steady_clock::now();

@@ -29,11 +29,17 @@ int Find(std::vector<int>& parent, int x) {
 }  // namespace
 
 bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh,
-                        std::vector<std::string>* warnings, std::string* error) {
+                        std::vector<std::string>* warnings, std::string* error,
+                        const MeshRepair& repair) {
   auto fail = [&](const std::string& what) {
     *error = name + ": " + what;
     return false;
   };
+  auto repaired = [&](const std::string& what) {
+    warnings->push_back(name + ": --repair: " + what);
+  };
+  constexpr char kRepairHint[] = "; --repair removes them";
+  int removed_faces = 0;  // by --repair: face ids then refer to the repaired mesh
   if (soup.polygons.empty()) return fail("the mesh has no faces");
   for (size_t v = 0; v < soup.points.size(); ++v) {
     const auto& p = soup.points[v];
@@ -66,16 +72,35 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
   }
   // Faces that repeat a vertex.
   int repeated = 0, first_repeated = -1;
+  std::vector<bool> repeats(soup.polygons.size(), false);
   for (size_t f = 0; f < soup.polygons.size(); ++f) {
     std::vector<int> sorted = soup.polygons[f];
     std::sort(sorted.begin(), sorted.end());
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) {
+      repeats[f] = true;
       if (repeated++ == 0) first_repeated = static_cast<int>(f);
     }
   }
-  if (repeated > 0)
+  if (repeated > 0 && !repair.enabled)
     return fail(std::to_string(repeated) + " degenerate faces that repeat a vertex (first: face " +
-                std::to_string(first_repeated) + Line(soup.polygon_line[first_repeated]) + ")");
+                std::to_string(first_repeated) + Line(soup.polygon_line[first_repeated]) + ")" +
+                kRepairHint);
+  if (repeated > 0) {
+    const int first_line = soup.polygon_line[first_repeated];
+    size_t k = 0;
+    for (size_t f = 0; f < soup.polygons.size(); ++f)
+      if (!repeats[f]) {
+        if (k != f) soup.polygons[k] = std::move(soup.polygons[f]);  // no self-move
+        soup.polygon_line[k++] = soup.polygon_line[f];
+      }
+    soup.polygons.resize(k);
+    soup.polygon_line.resize(k);
+    removed_faces += repeated;
+    repaired("removed " + std::to_string(repeated) +
+             " faces that repeat a vertex (first: input face " + std::to_string(first_repeated) +
+             Line(first_line) + ")");
+    if (soup.polygons.empty()) return fail("the mesh has no faces left after --repair");
+  }
 
   // Fan-triangulate polygons in place (face ids are those of the triangulated mesh).
   std::vector<std::array<int, 3>> tris;
@@ -94,12 +119,26 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
                         " faces with more than 3 vertices (fan); face ids in constraint and field "
                         "files refer to the " +
                         std::to_string(tris.size()) + " triangles");
-  const int nf = static_cast<int>(tris.size());
+  int nf = static_cast<int>(tris.size());
   auto face_ref = [&](int f) { return "face " + std::to_string(f) + Line(tri_line[f]); };
+  // --repair: keeps the triangles `keep` marks, in order.
+  auto keep_triangles = [&](const std::vector<bool>& keep) {
+    size_t k = 0;
+    for (int f = 0; f < nf; ++f)
+      if (keep[f]) {
+        tris[k] = tris[f];
+        tri_line[k++] = tri_line[f];
+      }
+    removed_faces += nf - static_cast<int>(k);
+    tris.resize(k);
+    tri_line.resize(k);
+    nf = static_cast<int>(k);
+  };
 
   // Zero-area faces: twice the area <= 1e-12 times the longest edge squared (height / edge
   // below 1e-12, so no face frame can be built).
   int zero_area = 0, first_zero = -1;
+  std::vector<bool> keep(nf, true);
   for (int f = 0; f < nf; ++f) {
     const auto& a = soup.points[tris[f][0]];
     const auto& b = soup.points[tris[f][1]];
@@ -117,29 +156,44 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
     auto sq = [](const double* e) { return e[0] * e[0] + e[1] * e[1] + e[2] * e[2]; };
     const double longest = std::max({sq(e1), sq(e2), sq(e3)});
     if (!(twice_area > 1e-12 * longest)) {
+      keep[f] = false;
       if (zero_area++ == 0) first_zero = f;
     }
   }
-  if (zero_area > 0)
+  if (zero_area > 0 && !repair.enabled)
     return fail(std::to_string(zero_area) + " zero-area faces (first: " + face_ref(first_zero) +
-                ")");
+                ")" + kRepairHint);
+  if (zero_area > 0) {
+    repaired("removed " + std::to_string(zero_area) +
+             " zero-area faces (first: " + face_ref(first_zero) + ")");
+    keep_triangles(keep);
+    if (nf == 0) return fail("the mesh has no faces left after --repair");
+  }
 
   // Duplicate faces (the same three vertices, in any order).
   {
     std::map<std::array<int, 3>, int> seen;
     int duplicates = 0, first_a = -1, first_b = -1;
+    std::vector<bool> first_copy(nf, true);
     for (int f = 0; f < nf; ++f) {
       std::array<int, 3> key = tris[f];
       std::sort(key.begin(), key.end());
       auto [it, inserted] = seen.insert({key, f});
-      if (!inserted && duplicates++ == 0) {
+      if (inserted) continue;
+      first_copy[f] = false;
+      if (duplicates++ == 0) {
         first_a = it->second;
         first_b = f;
       }
     }
-    if (duplicates > 0)
+    if (duplicates > 0 && !repair.enabled)
       return fail(std::to_string(duplicates) + " duplicate faces (first: " + face_ref(first_a) +
-                  " and " + face_ref(first_b) + ")");
+                  " and " + face_ref(first_b) + ")" + kRepairHint);
+    if (duplicates > 0) {
+      repaired("removed " + std::to_string(duplicates) + " duplicate faces (first: " +
+               face_ref(first_b) + ", a copy of " + face_ref(first_a) + ")");
+      keep_triangles(first_copy);
+    }
   }
 
   // Non-manifold edges: used by more than two faces.
@@ -214,7 +268,8 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
   }
 
   // Non-manifold vertices: the faces around a vertex must form one fan (connected through
-  // edges that contain the vertex).
+  // edges that contain the vertex). --repair splits such a vertex: each fan after the first gets
+  // its own copy of it.
   {
     const int nv = static_cast<int>(soup.points.size());
     std::vector<int> start(nv + 1, 0);
@@ -226,7 +281,9 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
       for (int v : tris[f]) incident[fill[v]++] = f;
     std::vector<int> parent(nf);
     std::iota(parent.begin(), parent.end(), 0);
-    int bad = 0, first = -1;
+    int bad = 0, first = -1, copies = 0;
+    std::vector<std::pair<int, int>> moves;  // (face, vertex) corners to give a new vertex
+    std::vector<int> new_vertex_of;          // per move, the new vertex
     for (int v = 0; v < nv; ++v) {
       const int begin = start[v], end = start[v + 1];
       if (end - begin < 2) continue;
@@ -240,18 +297,68 @@ bool BuildValidatedMesh(const std::string& name, PolygonSoup soup, TriMesh* mesh
         }
       }
       const int root = Find(parent, incident[begin]);
+      bool split = false;
+      std::map<int, int> copy_of_fan;  // fan root -> new vertex
       for (int i = begin + 1; i < end; ++i) {
-        if (Find(parent, incident[i]) != root) {
-          if (bad++ == 0) first = v;
-          break;
+        const int fan = Find(parent, incident[i]);
+        if (fan == root) continue;
+        if (!split && bad++ == 0) first = v;
+        split = true;
+        if (!repair.enabled) break;
+        auto [it, inserted] = copy_of_fan.insert({fan, nv + copies});
+        if (inserted) {
+          soup.points.push_back(soup.points[v]);
+          soup.point_line.push_back(soup.point_line[v]);
+          ++copies;
         }
+        moves.emplace_back(incident[i], v);
+        new_vertex_of.push_back(it->second);
       }
     }
-    if (bad > 0)
+    if (bad > 0 && !repair.enabled)
       return fail(std::to_string(bad) + " non-manifold vertices (first: vertex " +
                   std::to_string(first) + Line(soup.point_line[first]) +
-                  "); ipvf needs a 2-manifold mesh");
+                  "); ipvf needs a 2-manifold mesh; --repair splits them");
+    for (size_t m = 0; m < moves.size(); ++m)
+      for (int& corner : tris[moves[m].first])
+        if (corner == moves[m].second) corner = new_vertex_of[m];
+    if (bad > 0)
+      repaired("split " + std::to_string(bad) + " non-manifold vertices into " +
+               std::to_string(bad + copies) + " (first: vertex " + std::to_string(first) +
+               Line(soup.point_line[first]) + ")");
   }
+
+  // --repair: components (through shared edges) with fewer than min_component_faces faces.
+  if (repair.enabled && repair.min_component_faces > 0) {
+    std::unordered_map<uint64_t, std::vector<int>> by_edge;
+    for (int f = 0; f < nf; ++f)
+      for (int k = 0; k < 3; ++k) by_edge[EdgeKey(tris[f][k], tris[f][(k + 1) % 3])].push_back(f);
+    std::vector<int> parent(nf);
+    std::iota(parent.begin(), parent.end(), 0);
+    for (const auto& [key, faces] : by_edge)
+      for (size_t i = 1; i < faces.size(); ++i)
+        parent[Find(parent, faces[i])] = Find(parent, faces[0]);
+    std::map<int, int> size_of;
+    for (int f = 0; f < nf; ++f) ++size_of[Find(parent, f)];
+    std::vector<bool> keep_face(nf, true);
+    int small = 0, small_faces = 0;
+    for (const auto& [root, size] : size_of)
+      if (size < repair.min_component_faces) ++small, small_faces += size;
+    if (small > 0) {
+      for (int f = 0; f < nf; ++f)
+        keep_face[f] = size_of[Find(parent, f)] >= repair.min_component_faces;
+      if (small == static_cast<int>(size_of.size()))
+        return fail("every component has fewer than " + std::to_string(repair.min_component_faces) +
+                    " faces; nothing is left after --repair");
+      repaired("dropped " + std::to_string(small) + " components with fewer than " +
+               std::to_string(repair.min_component_faces) + " faces (" +
+               std::to_string(small_faces) + " faces)");
+      keep_triangles(keep_face);
+    }
+  }
+  if (removed_faces > 0)
+    repaired("face ids in constraint and field files refer to the repaired mesh (" +
+             std::to_string(nf) + " faces, " + std::to_string(removed_faces) + " removed)");
 
   // Unreferenced vertices: dropped.
   std::vector<int> new_index(soup.points.size(), -1);

@@ -11,7 +11,7 @@
 namespace ipvf {
 
 bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
-                 std::vector<std::string>* warnings) {
+                 std::vector<std::string>* warnings, const MeshRepair& repair) {
   namespace fs = std::filesystem;
   std::vector<std::string> ignored;
   if (!warnings) warnings = &ignored;
@@ -74,7 +74,7 @@ bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
       soup.polygon_line.push_back(0);
     }
   }
-  return BuildValidatedMesh(path, std::move(soup), mesh, warnings, error);
+  return BuildValidatedMesh(path, std::move(soup), mesh, warnings, error, repair);
 }
 
 int FaceComponents(const TriMesh& mesh, std::vector<int>* component_of_face) {

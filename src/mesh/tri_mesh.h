@@ -20,8 +20,14 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 // file's order (face i = i-th face, 0-based; polygons are fan-triangulated in place). On failure
 // returns false and a one-line message naming the file and the problem; repairs made are
 // appended to `warnings`, one line each.
+// What --repair may change in a defective mesh (src/mesh/mesh_validation.h).
+struct MeshRepair {
+  bool enabled = false;
+  int min_component_faces = 10;  // with `enabled`: smaller components are dropped (0: none)
+};
 bool ReadTriMesh(const std::string& path, TriMesh* mesh, std::string* error,
-                 std::vector<std::string>* warnings = nullptr);
+                 std::vector<std::string>* warnings = nullptr,
+                 const MeshRepair& repair = MeshRepair());
 
 // Breadth-first traversal of the faces through the interior edges that `crossable(edge index)`
 // allows, one component after the other, seeds in face order. Calls visit(face, halfedge,

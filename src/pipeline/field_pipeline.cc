@@ -80,7 +80,8 @@ int CloseSingularities(const TriMesh& mesh, const MeshGeometry& geometry, const 
 }  // namespace
 
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
-  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error, &state->warnings)) return false;
+  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error, &state->warnings, inputs.repair))
+    return false;
   std::string geometry_error;
   if (!ComputeMeshGeometry(state->mesh, &state->geometry, &geometry_error)) {
     *error = inputs.mesh_path + ": " + geometry_error;

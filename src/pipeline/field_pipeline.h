@@ -27,6 +27,7 @@ namespace ipvf {
 
 struct FieldInputs {
   std::string mesh_path;
+  MeshRepair repair;               // --repair: what may be changed in a defective mesh
   std::string constraints_path;    // text format; empty = none
   std::string constraints_b_path;  // DMAT pair; empty = none
   std::string constraints_bc_path;

@@ -31,9 +31,9 @@ bool WriteInitialField(const FieldState& state, const std::string& dir, std::str
 }
 
 bool WriteRunOutputs(const FieldInputs& inputs, const FieldState& state,
-                     const OutputOptions& options,
-                     const std::map<std::string, std::string>& flags, double seconds,
-                     const std::string& dir, std::vector<std::string>* names, std::string* error) {
+                     const OutputOptions& options, const std::map<std::string, std::string>& flags,
+                     double seconds, const std::string& dir, std::vector<std::string>* names,
+                     std::string* error) {
   names->clear();
   auto write = [&](const char* name, const std::string& content) {
     if (!WriteFileAtomically(dir + "/" + name, content, error)) return false;
@@ -79,7 +79,8 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
   out(Format("max curl %.2e -> %.2e, reversed frames %d", state.initial_diagnostics.curl.max,
              d.curl.max, d.reversed_faces));
   if (integration.ok)
-    out(Format("parameterization: %d flipped faces, Poisson error mean %.2e max %.2e, seam "
+    out(
+        Format("parameterization: %d flipped faces, Poisson error mean %.2e max %.2e, seam "
                "mismatch %.1e, %zu singularities, cut length %.3g",
                m.flipped_faces, m.poisson_mean, m.poisson_max, m.seam_mismatch,
                integration.singularities.vertex.size(), integration.cut.length));
@@ -87,7 +88,8 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
     lines.push_back({true, integration.error});
   if (!state.has_integer_grid) return lines;
   const IntegerGridMap& g = state.integer_grid;
-  out(Format("integer-grid map: %.3g quads per unit length, %d translations and %d singular copies "
+  out(
+      Format("integer-grid map: %.3g quads per unit length, %d translations and %d singular copies "
              "rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
              "%.3f quads; flipped faces %d -> %d (%d before the repair)",
              g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
@@ -98,11 +100,13 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
              g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
              g.rounded_measures.flipped_faces, g.flip_repair.flips_before));
   if (g.time_limit_hit)
-    out(Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
+    out(
+        Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
                "integers at once, and the quads come from that map",
                quad_time_limit_s));
   const QuadExtractionReport& q = state.quad_report;
-  out(Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
+  out(
+      Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
              "non-quad faces (%d at the boundary; written: %d polygons; not written: %d "
              "degenerate, %d unclosed), %d open and %d unmatched iso-lines, %d non-manifold "
              "edges: %s (%.2fs)",

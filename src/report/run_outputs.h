@@ -25,9 +25,9 @@ bool WriteInitialField(const FieldState& state, const std::string& dir, std::str
 // (`flags` as --name=value lines) and report.json. `names` gets the files written, in order.
 // False with a one-line message at the first file that cannot be written.
 bool WriteRunOutputs(const FieldInputs& inputs, const FieldState& state,
-                     const OutputOptions& options,
-                     const std::map<std::string, std::string>& flags, double seconds,
-                     const std::string& dir, std::vector<std::string>* names, std::string* error);
+                     const OutputOptions& options, const std::map<std::string, std::string>& flags,
+                     double seconds, const std::string& dir, std::vector<std::string>* names,
+                     std::string* error);
 
 struct SummaryLine {
   bool to_stderr = false;
