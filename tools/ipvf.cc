@@ -1,8 +1,9 @@
 // ipvf: integrable frame field on a triangle mesh (Diamanti et al. 2015).
 //   ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC]
 //        [--init_field=F.rawfield] [--flagfile=configs/paper.flags]
-// Writes D/initial_field.rawfield, D/field.rawfield, D/param.obj, D/singularities.sings,
-// D/seams.txt, D/report.json, D/run.flags (and D/param.ply unless --nowrite_ply).
+// Writes D/initial_field.rawfield, then the files of src/report/run_outputs.h (field.rawfield,
+// param.obj/.ply, singularities.sings, seams.txt, igm.obj and quads.obj/.ply with the quad flags,
+// constraints.txt, run.flags, report.json) and, with --render, the pictures.
 // Exit codes: 0 the stopping test was met (no flipped face, mean Poisson error below
 // --stop_poisson_error); 1 bad input or flags (nothing written); 2 numerical failure (the best
 // field so far is written and report.json says so); 3 the run ended (--max_iterations or
