@@ -1,7 +1,8 @@
 // ipvf's PLY reader (src/mesh/mesh_io.h; the OBJ/OFF error cases are in mesh_validation_test):
 // the same mesh as ASCII, binary little endian and binary big endian, with the extra properties
 // and elements real files carry (normals, colors, MeshLab's per-corner texcoord list, an edge
-// element), gives the same polygon soup; OpenMesh's own PLY reader loses a face of the ASCII one.
+// element), gives the same polygon soup, and ReadTriMesh keeps every face of such a file (OpenMesh
+// 9's PLY reader, which ipvf used before, read 1 of 2 faces of a file with a texcoord list).
 #include "mesh/mesh_io.h"
 
 #include <gtest/gtest.h>

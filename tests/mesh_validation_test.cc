@@ -17,6 +17,15 @@ std::string Bad(const std::string& name) {
   return std::string(IPVF_SOURCE_DIR) + "/tests/data/bad/" + name;
 }
 
+// A test case's name from its file name ("zero_area.obj" -> "zero_area_obj").
+template <typename Case>
+std::string FileTestName(const ::testing::TestParamInfo<Case>& info) {
+  std::string name = info.param.file;
+  for (char& ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return name;
+}
+
 struct ErrorCase {
   const char* file;
   const char* message;  // the whole message after "<path>: "
@@ -69,12 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
         ErrorCase{"moebius.obj",
                   "the mesh is not orientable (first conflict at the edge between vertices 2-3, "
                   "face 2 (line 20))"}),
-    [](const ::testing::TestParamInfo<ErrorCase>& info) {
-      std::string name = info.param.file;
-      for (char& ch : name)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return name;
-    });
+    FileTestName<ErrorCase>);
 
 TEST(MeshRepairTest, PolygonsAreTriangulatedInPlaceWithAWarning) {
   TriMesh mesh;
@@ -162,12 +166,7 @@ INSTANTIATE_TEST_SUITE_P(
         // Two triangles touching at vertex 0: vertex 0 gets a second copy.
         RepairCase{"nonmanifold_vertex.obj", 2, 6,
                    "split 1 non-manifold vertices into 2 (first: vertex 0 (line 1))"}),
-    [](const ::testing::TestParamInfo<RepairCase>& info) {
-      std::string name = info.param.file;
-      for (char& ch : name)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return name;
-    });
+    FileTestName<RepairCase>);
 
 TEST(MeshRepairFlagTest, SmallComponentsAreDroppedAndEdgesStayErrors) {
   // A 4 x 4 grid (32 faces) and, far away, a lone triangle and a zero-area face.

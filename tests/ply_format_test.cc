@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "integrate/param_io.h"
+#include "mesh/mesh_io.h"
 #include "mesh/tri_mesh.h"
 #include "test_meshes.h"
 
@@ -137,23 +138,6 @@ TEST(PlyFormatTest, PolygonsWithoutTexcoords) {
   EXPECT_TRUE(ply.texcoords.empty());
 }
 
-// quads.obj's faces, 0-based.
-std::vector<std::vector<int>> ObjFaces(const std::string& path, size_t* num_vertices) {
-  std::vector<std::vector<int>> faces;
-  std::ifstream in(path);
-  *num_vertices = 0;
-  for (std::string line; std::getline(in, line);) {
-    std::istringstream ls(line);
-    std::string tag;
-    ls >> tag;
-    if (tag == "v") ++*num_vertices;
-    if (tag != "f") continue;
-    std::vector<int>& face = faces.emplace_back();
-    for (int v; ls >> v;) face.push_back(v - 1);
-  }
-  return faces;
-}
-
 TEST(PlyFormatTest, RunWritesPlyCopiesOfParamAndQuads) {
   const std::string src = IPVF_SOURCE_DIR;
   const std::string out = testing::TempDir() + "/ply_run";
@@ -196,12 +180,12 @@ TEST(PlyFormatTest, RunWritesPlyCopiesOfParamAndQuads) {
     }
   EXPECT_GT(seam_corners, 0);
 
-  size_t num_quad_vertices = 0;
-  const std::vector<std::vector<int>> quad_faces = ObjFaces(out + "/quads.obj", &num_quad_vertices);
+  PolygonSoup quads_obj;  // quads.obj through the project's OBJ parser
+  ASSERT_TRUE(ReadObj(out + "/quads.obj", &quads_obj, &error)) << error;
   const ParsedPly quads = ParsePly(out + "/quads.ply");
-  EXPECT_EQ(quads.vertices.size(), num_quad_vertices);
-  EXPECT_EQ(quads.faces, quad_faces);
-  EXPECT_GT(quad_faces.size(), 100u);
+  EXPECT_EQ(quads.vertices.size(), quads_obj.points.size());
+  EXPECT_EQ(quads.faces, quads_obj.polygons);
+  EXPECT_GT(quads_obj.polygons.size(), 100u);
 
   fs::remove_all(out + "_noply");
   // Exit code 3 (the stopping test not met after 5 iterations): outputs written all the same.

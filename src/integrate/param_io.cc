@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "mesh/mesh_io.h"
 #include "util/line_reader.h"
 #include "util/ply_format.h"
 
@@ -35,19 +36,12 @@ std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param) {
 }
 
 std::string FormatParamPly(const TriMesh& mesh, const Parameterization& param) {
-  PlyMesh ply;
+  PlyMesh ply = ToPlyMesh(mesh);
   ply.comment = "ipvf seamless parameterization: texcoord = (u, v) per face corner";
-  for (const auto& vh : mesh.vertices()) {
-    const auto& p = mesh.point(vh);
-    ply.vertices.emplace_back(p[0], p[1], p[2]);
-  }
   for (const auto& fh : mesh.faces()) {
-    std::vector<int>& face = ply.faces.emplace_back();
     std::vector<Eigen::Vector2d>& uv = ply.corner_uv.emplace_back();
-    int j = 0;
-    for (const auto& vh : fh.vertices()) {
-      face.push_back(vh.idx());
-      const std::complex<double>& t = param.uv[param.corner[fh.idx()][j++]];
+    for (int j = 0; j < 3; ++j) {
+      const std::complex<double>& t = param.uv[param.corner[fh.idx()][j]];
       uv.emplace_back(t.real(), t.imag());
     }
   }

@@ -152,6 +152,19 @@ bool ReadOff(const std::string& path, PolygonSoup* soup, std::string* error) {
   return true;
 }
 
+PlyMesh ToPlyMesh(const TriMesh& mesh) {
+  PlyMesh ply;
+  for (const auto& vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    ply.vertices.emplace_back(p[0], p[1], p[2]);
+  }
+  for (const auto& fh : mesh.faces()) {
+    std::vector<int>& face = ply.faces.emplace_back();
+    for (const auto& vh : fh.vertices()) face.push_back(vh.idx());
+  }
+  return ply;
+}
+
 // ---- PLY ----------------------------------------------------------------------------------
 
 namespace {
@@ -208,6 +221,9 @@ struct PlyElement {
   std::vector<PlyProperty> properties;
 };
 
+// What PlyBody::Read says at the end of the file (ReadPly words that message itself).
+constexpr char kFileEnds[] = "the file ends";
+
 // A list longer than this is taken as a corrupt file, not allocated.
 constexpr long kMaxPlyListLength = 1 << 20;
 
@@ -224,7 +240,7 @@ class PlyBody {
     unsigned char bytes[8];
     const int size = PlyTypeSize(type);
     if (in_->read(reinterpret_cast<char*>(bytes), size).gcount() != size) {
-      *what = "the file ends";
+      *what = kFileEnds;
       return false;
     }
     const bool big = format_ == Format::kBinaryBigEndian;
@@ -282,7 +298,7 @@ class PlyBody {
       if (!space) token += static_cast<char>(c);
     }
     if (token.empty()) {
-      *what = "the file ends";
+      *what = kFileEnds;
       return false;
     }
     if (IsIntegerType(type)) {
@@ -416,7 +432,7 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
     for (long i = 0; i < e.count; ++i) {
       int item_line = 0;  // ASCII: the line of the item's first value
       auto fail = [&](const std::string& problem) {
-        if (problem == "the file ends") {
+        if (problem == kFileEnds) {
           *error = path + ": PLY: the file ends after " + std::to_string(i) + " of " +
                    std::to_string(e.count) + " " + e.name + " items";
         } else {

@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "mesh/tri_mesh.h"
+#include "util/ply_format.h"
+
 namespace ipvf {
 
 struct PolygonSoup {
@@ -35,6 +38,9 @@ bool ReadOff(const std::string& path, PolygonSoup* soup, std::string* error);
 // `face` element; every other element and property, lists included, is read past by the header's
 // description. Line numbers are kept for ASCII files.
 bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error);
+
+// The mesh's vertices and faces in their order, for FormatPly (no texture coordinates).
+PlyMesh ToPlyMesh(const TriMesh& mesh);
 
 }  // namespace ipvf
 

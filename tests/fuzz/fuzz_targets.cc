@@ -12,6 +12,7 @@
 #include "field/field_io.h"
 #include "field/strokes.h"
 #include "mesh/mesh_geometry.h"
+#include "mesh/mesh_io.h"
 #include "mesh/tri_mesh.h"
 #include "render/render_scene.h"
 #include "util/ply_format.h"
@@ -132,17 +133,8 @@ int FuzzMesh(const uint8_t* data, size_t size) {
   for (const auto& vh : mesh.vertices())
     for (int d = 0; d < 3; ++d) Contract(std::isfinite(mesh.point(vh)[d]), "finite points");
   // Written as PLY (ipvf's writer) and read again, it is the same mesh, with no repair.
-  PlyMesh ply;
-  for (const auto& vh : mesh.vertices()) {
-    const auto& p = mesh.point(vh);
-    ply.vertices.emplace_back(p[0], p[1], p[2]);
-  }
-  for (const auto& fh : mesh.faces()) {
-    std::vector<int>& face = ply.faces.emplace_back();
-    for (const auto& vh : fh.vertices()) face.push_back(vh.idx());
-  }
   const std::string again_path = ScratchPath("_again.ply");
-  std::ofstream(again_path, std::ios::binary | std::ios::trunc) << FormatPly(ply);
+  std::ofstream(again_path, std::ios::binary | std::ios::trunc) << FormatPly(ToPlyMesh(mesh));
   TriMesh again;
   std::vector<std::string> again_warnings;
   Contract(ReadTriMesh(again_path, &again, &error, &again_warnings), "a re-written mesh reads");
