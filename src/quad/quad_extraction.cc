@@ -145,32 +145,108 @@ std::vector<Complex> SectorDirections(Complex e1, Complex e2, bool half_plane) {
   return out;
 }
 
-}  // namespace
+// The extraction, one method per step; ExtractQuads below runs them in order. Every step reads
+// the members the earlier ones filled and adds its own.
+class QuadExtractor {
+ public:
+  QuadExtractor(const TriMesh& mesh, const Parameterization& igm)
+      : mesh_(mesh), igm_(igm), nf_(static_cast<int>(mesh.n_faces())) {}
 
-QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
-                                  QuadMesh* quads) {
-  const auto start = std::chrono::steady_clock::now();
-  QuadExtractionReport report;
-  *quads = QuadMesh();
-  const int nf = static_cast<int>(mesh.n_faces());
+  QuadExtractionReport Run(QuadMesh* quads) {
+    const auto start = std::chrono::steady_clock::now();
+    *quads = QuadMesh();
+    BuildFaces();
+    AddGridVertices();
+    AddBoundaryCorners();
+    AddRays();
+    TraceRays();
+    AddBoundaryCrossings();
+    PairRays();
+    CloseBoundaryLoops();
+    WalkFaces(quads);
+    WriteVertices(quads);
+    report_.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return report_;
+  }
 
-  // ---- Faces, their UV triangles and the transitions to their neighbours. ----
-  std::vector<Face> faces(nf);
-  for (const auto& fh : mesh.faces()) {
-    Face& f = faces[fh.idx()];
+ private:
+  void BuildFaces();
+  void AddGridVertices();
+  void AddBoundaryCorners();
+  void AddRays();
+  void TraceRays();
+  void TraceRay(const QuadVertex& qv, Ray* ray);
+  void AddBoundaryCrossings();
+  void PairRays();
+  void CloseBoundaryLoops();
+  void WalkFaces(QuadMesh* quads);
+  void WriteVertices(QuadMesh* quads);
+
+  // The key of an integer point z of face fi at loc: equal for the same point seen from the
+  // faces that share it (a mesh vertex, a place on a mesh edge, or a face's interior).
+  Key KeyOf(int fi, Complex z, const Location& loc) const {
+    const Face& f = faces_[fi];
+    if (loc.kind == 0) return {0, f.vertex[loc.local], 0, 0};
+    if (loc.kind == 1) {
+      const int k = loc.local, a = f.vertex[k], b = f.vertex[(k + 1) % 3];
+      const Complex pa = f.uv[k], pb = f.uv[(k + 1) % 3];
+      const double lambda =
+          a < b ? std::abs(z - pa) / std::abs(pb - pa) : std::abs(z - pb) / std::abs(pa - pb);
+      return {1, f.mesh_edge[k], std::llround(lambda * 1e6), 0};
+    }
+    return {2, fi, std::llround(z.real()), std::llround(z.imag())};
+  }
+  // The 3-D point of UV point z of face fi (barycentric).
+  Eigen::Vector3d Position(int fi, Complex z) const {
+    const Face& f = faces_[fi];
+    const double area = Cross(f.uv[1] - f.uv[0], f.uv[2] - f.uv[0]);
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      const double w = Cross(f.uv[(k + 2) % 3] - f.uv[(k + 1) % 3], z - f.uv[(k + 1) % 3]) / area;
+      const auto& x = mesh_.point(mesh_.vertex_handle(f.vertex[k]));
+      p += w * Eigen::Vector3d(x[0], x[1], x[2]);
+    }
+    return p;
+  }
+  // The ray of vertex vi that starts in face fi with direction d, or -1.
+  int FindRay(int vi, int fi, Complex d) const {
+    const QuadVertex& qv = vertices_[vi];
+    for (size_t r = 0; r < qv.rays.size(); ++r)
+      if (qv.rays[r].face == fi && std::abs(qv.rays[r].direction - d) < 1e-9)
+        return static_cast<int>(r);
+    return -1;
+  }
+
+  const TriMesh& mesh_;
+  const Parameterization& igm_;
+  const int nf_;
+  QuadExtractionReport report_;
+  std::vector<Face> faces_;
+  std::vector<QuadVertex> vertices_;
+  std::map<Key, int> index_;
+  int num_grid_vertices_ = 0;       // vertices_[0, this) are integer points of the map
+  std::vector<int> corner_vertex_;  // per mesh vertex: its sharp-corner quad vertex, or -1
+};
+
+// Faces, their UV triangles and the transitions to their neighbours.
+void QuadExtractor::BuildFaces() {
+  faces_.assign(nf_, Face());
+  for (const auto& fh : mesh_.faces()) {
+    Face& f = faces_[fh.idx()];
     int j = 0;
     for (const auto& vh : fh.vertices()) f.vertex[j++] = vh.idx();
     // Coordinates within 1e-6 of an integer are snapped to it: the iso-lines are axis-aligned,
     // so a mesh vertex on one (common next to singularities, where the map follows mesh
     // edges) then gives exact zeros in every predicate instead of near-zeros of either sign.
     for (int k = 0; k < 3; ++k) {
-      const Complex z = igm.uv[igm.corner[fh.idx()][k]];
+      const Complex z = igm_.uv[igm_.corner[fh.idx()][k]];
       auto snap = [](double x) { return std::abs(x - std::round(x)) < 1e-6 ? std::round(x) : x; };
       f.uv[k] = Complex(snap(z.real()), snap(z.imag()));
     }
   }
-  for (const auto& fh : mesh.faces()) {
-    Face& f = faces[fh.idx()];
+  for (const auto& fh : mesh_.faces()) {
+    Face& f = faces_[fh.idx()];
     for (const auto& h : fh.halfedges()) {
       const int a = h.from().idx(), b = h.to().idx();
       int k = 0;
@@ -179,7 +255,7 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       f.mesh_edge[k] = h.edge().idx();
       if (!h.opp().face().is_valid()) continue;
       const int g = h.opp().face().idx();
-      const Face& n = faces[g];
+      const Face& n = faces_[g];
       int ia = 0, ib = 0;
       for (int i = 0; i < 3; ++i) {
         if (n.vertex[i] == a) ia = i;
@@ -198,35 +274,12 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       f.to_neighbour[k] = {r, t};
     }
   }
+}
 
-  // ---- Quad vertices: the integer points of every closed UV triangle, one per place. ----
-  std::vector<QuadVertex> vertices;
-  std::map<Key, int> index;
-  auto key_of = [&](int fi, Complex z, const Location& loc) -> Key {
-    const Face& f = faces[fi];
-    if (loc.kind == 0) return {0, f.vertex[loc.local], 0, 0};
-    if (loc.kind == 1) {
-      const int k = loc.local, a = f.vertex[k], b = f.vertex[(k + 1) % 3];
-      const Complex pa = f.uv[k], pb = f.uv[(k + 1) % 3];
-      const double lambda =
-          a < b ? std::abs(z - pa) / std::abs(pb - pa) : std::abs(z - pb) / std::abs(pa - pb);
-      return {1, f.mesh_edge[k], std::llround(lambda * 1e6), 0};
-    }
-    return {2, fi, std::llround(z.real()), std::llround(z.imag())};
-  };
-  auto position = [&](int fi, Complex z) {
-    const Face& f = faces[fi];
-    const double area = Cross(f.uv[1] - f.uv[0], f.uv[2] - f.uv[0]);
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      const double w = Cross(f.uv[(k + 2) % 3] - f.uv[(k + 1) % 3], z - f.uv[(k + 1) % 3]) / area;
-      const auto& x = mesh.point(mesh.vertex_handle(f.vertex[k]));
-      p += w * Eigen::Vector3d(x[0], x[1], x[2]);
-    }
-    return p;
-  };
-  for (int fi = 0; fi < nf; ++fi) {
-    const Face& f = faces[fi];
+// Quad vertices: the integer points of every closed UV triangle, one per place.
+void QuadExtractor::AddGridVertices() {
+  for (int fi = 0; fi < nf_; ++fi) {
+    const Face& f = faces_[fi];
     double lo_u = f.uv[0].real(), hi_u = lo_u, lo_v = f.uv[0].imag(), hi_v = lo_v;
     for (const Complex& p : f.uv) {
       lo_u = std::min(lo_u, p.real()), hi_u = std::max(hi_u, p.real());
@@ -239,16 +292,16 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         const Location loc = Locate(f, z);
         if (!loc.inside) continue;
         const auto [it, inserted] =
-            index.emplace(key_of(fi, z, loc), static_cast<int>(vertices.size()));
+            index_.emplace(KeyOf(fi, z, loc), static_cast<int>(vertices_.size()));
         if (!inserted) continue;
         QuadVertex qv;
         qv.face = fi;
         qv.point = z;
         qv.location = loc;
-        qv.position = position(fi, z);
+        qv.position = Position(fi, z);
         if (loc.kind == 0) {
           qv.mesh_vertex = f.vertex[loc.local];
-          if (mesh.is_boundary(mesh.vertex_handle(qv.mesh_vertex))) {
+          if (mesh_.is_boundary(mesh_.vertex_handle(qv.mesh_vertex))) {
             qv.boundary = true;
             qv.boundary_from = qv.mesh_vertex;
           }
@@ -258,52 +311,56 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
           qv.boundary_from = f.vertex[k];
           qv.edge_param = std::abs(z - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
         }
-        vertices.push_back(qv);
+        vertices_.push_back(qv);
       }
   }
-  // Sharp boundary corners (interior angle below 135 degrees) are vertices too, with no
-  // iso-line of their own: the boundary of the quad mesh then keeps the corner instead of
-  // cutting it off.
-  const int num_grid_vertices = static_cast<int>(vertices.size());
-  std::vector<int> corner_vertex(mesh.n_vertices(), -1);
-  for (const auto& vh : mesh.vertices()) {
-    if (!mesh.is_boundary(vh)) continue;
+  num_grid_vertices_ = static_cast<int>(vertices_.size());
+}
+
+// Sharp boundary corners (interior angle below 135 degrees) are vertices too, with no iso-line
+// of their own: the boundary of the quad mesh then keeps the corner instead of cutting it off.
+void QuadExtractor::AddBoundaryCorners() {
+  corner_vertex_.assign(mesh_.n_vertices(), -1);
+  for (const auto& vh : mesh_.vertices()) {
+    if (!mesh_.is_boundary(vh)) continue;
     double angle = 0.0;
     int face = -1;
-    for (const auto& h : mesh.voh_range(vh)) {
+    for (const auto& h : mesh_.voh_range(vh)) {
       if (!h.face().is_valid()) continue;
-      const auto& o = mesh.point(vh);
-      const auto a = mesh.point(h.to()) - o, b = mesh.point(h.next().to()) - o;
+      const auto& o = mesh_.point(vh);
+      const auto a = mesh_.point(h.to()) - o, b = mesh_.point(h.next().to()) - o;
       angle += std::atan2(OpenMesh::cross(a, b).norm(), OpenMesh::dot(a, b));
       face = h.face().idx();
     }
     if (face < 0 || angle > 0.75 * M_PI) continue;
     const Key key{0, vh.idx(), 0, 0};
-    const auto it = index.find(key);
-    if (it != index.end()) {
-      corner_vertex[vh.idx()] = it->second;
+    const auto it = index_.find(key);
+    if (it != index_.end()) {
+      corner_vertex_[vh.idx()] = it->second;
       continue;
     }
-    const Face& f = faces[face];
+    const Face& f = faces_[face];
     int j = 0;
     while (f.vertex[j] != vh.idx()) ++j;
     QuadVertex qv;
     qv.face = face;
     qv.point = f.uv[j];
     qv.location = {true, 0, j};
-    qv.position = position(face, f.uv[j]);
+    qv.position = Position(face, f.uv[j]);
     qv.mesh_vertex = vh.idx();
     qv.boundary = true;
     qv.boundary_from = vh.idx();
-    corner_vertex[vh.idx()] = static_cast<int>(vertices.size());
-    index.emplace(key, static_cast<int>(vertices.size()));
-    vertices.push_back(qv);
+    corner_vertex_[vh.idx()] = static_cast<int>(vertices_.size());
+    index_.emplace(key, static_cast<int>(vertices_.size()));
+    vertices_.push_back(qv);
   }
+}
 
-  // ---- The iso-lines leaving every integer point, counter-clockwise. ----
-  for (int vi = 0; vi < num_grid_vertices; ++vi) {
-    QuadVertex& qv = vertices[vi];
-    const Face& f = faces[qv.face];
+// The iso-lines leaving every integer point, counter-clockwise.
+void QuadExtractor::AddRays() {
+  for (int vi = 0; vi < num_grid_vertices_; ++vi) {
+    QuadVertex& qv = vertices_[vi];
+    const Face& f = faces_[qv.face];
     if (qv.location.kind == 2) {
       for (const Complex& d : kDirections) qv.rays.push_back(MakeRay(qv.face, qv.point, d));
     } else if (qv.location.kind == 1) {
@@ -312,7 +369,7 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       for (const Complex& d : SectorDirections(e, -e, true))
         qv.rays.push_back(MakeRay(qv.face, qv.point, d));
       if (f.neighbour[k] >= 0) {
-        const Face& g = faces[f.neighbour[k]];
+        const Face& g = faces_[f.neighbour[k]];
         const int kk = f.neighbour_edge[k];
         const Complex eg = g.uv[(kk + 1) % 3] - g.uv[kk];
         const Complex z = f.to_neighbour[k].Apply(qv.point);
@@ -320,17 +377,17 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
           qv.rays.push_back(MakeRay(f.neighbour[k], z, d));
       }
     } else {
-      const auto vh = mesh.vertex_handle(qv.mesh_vertex);
+      const auto vh = mesh_.vertex_handle(qv.mesh_vertex);
       // At a boundary vertex, start after the outgoing boundary halfedge: the first face is
       // then the one whose edge leaves the vertex forwards along the boundary.
-      auto first = mesh.halfedge_handle(vh);
-      for (const auto& out : mesh.voh_range(vh))
+      auto first = mesh_.halfedge_handle(vh);
+      for (const auto& out : mesh_.voh_range(vh))
         if (!out.face().is_valid()) first = out;
-      auto h = OpenMesh::make_smart(first, &mesh);
+      auto h = OpenMesh::make_smart(first, &mesh_);
       do {
         if (h.face().is_valid()) {
           const int gi = h.face().idx();
-          const Face& g = faces[gi];
+          const Face& g = faces_[gi];
           int j = 0;
           while (g.vertex[j] != qv.mesh_vertex) ++j;
           const Complex e1 = g.uv[(j + 1) % 3] - g.uv[j], e2 = g.uv[(j + 2) % 3] - g.uv[j];
@@ -342,212 +399,214 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       } while (h != first);
     }
   }
+}
 
-  // ---- Trace every iso-line to the next integer point, or to the boundary. ----
-  const int max_steps = 4 * nf + 16;
-  for (QuadVertex& qv : vertices)
+// Trace every iso-line to the next integer point, or to the boundary.
+void QuadExtractor::TraceRays() {
+  for (QuadVertex& qv : vertices_)
     for (Ray& ray : qv.rays) {
-      int fi = ray.face;
-      Complex q = ray.start, d = ray.direction, target = ray.start + ray.direction;
-      double kappa = -HUGE_VAL;  // perturbation order of the last edge crossed at q
-      ray.along_boundary = qv.boundary && RunsAlongBoundary(faces[fi], q, d);
-      for (int step = 0; step < max_steps; ++step) {
-        const Face& f = faces[fi];
-        const Location loc = Locate(f, target);
-        if (loc.inside) {
-          if (ray.along_boundary && std::abs(target - q) > kEps && !RunsAlongBoundary(f, q, d))
-            ray.along_boundary = false;
-          const auto it = index.find(key_of(fi, target, loc));
-          if (it != index.end()) {
-            ray.target = it->second;
-            ray.end_face = fi;
-            ray.end_direction = d;
-          }
-          break;
-        }
-        // The exit edge of the line moved infinitesimally to its left: the smallest crossing
-        // parameter s, ties (through a mesh vertex) broken by the perturbation's order kappa.
-        int exit = -1;
-        double best_s = HUGE_VAL, best_kappa = HUGE_VAL;
-        for (int k = 0; k < 3; ++k) {
-          const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
-          const double len = std::abs(e);
-          const double c = Cross(e, d) / len;
-          if (c >= -1e-12) continue;  // not leaving through this edge
-          const double s = (Cross(e, q - f.uv[k]) / len) / -c;
-          const double kap = (Dot(e, d) / len) / -c;
-          if (s < -1e-7) continue;
-          const bool here = s <= kEps;
-          if (here && kap <= kappa + 1e-12) continue;  // crossed already
-          const double s_eff = here ? 0.0 : s;
-          if (s_eff < best_s - kEps || (std::abs(s_eff - best_s) <= kEps && kap < best_kappa)) {
-            exit = k;
-            best_s = s_eff;
-            best_kappa = kap;
-          }
-        }
-        if (exit < 0) break;  // lost
-        if (ray.along_boundary && best_s > kEps && !RunsAlongBoundary(f, q, d))
-          ray.along_boundary = false;
-        if (f.neighbour[exit] < 0) {  // leaves the mesh: a vertex on the boundary, below
-          ray.exit_face = fi;
-          ray.exit_edge = exit;
-          ray.exit_point = q + best_s * d;
-          ray.exit_direction = d;
-          break;
-        }
-        const Transition& t = f.to_neighbour[exit];
-        q = t.Apply(q + best_s * d);
-        target = t.Apply(target);
-        d = t.rotation * d;
-        kappa = best_kappa;
-        fi = f.neighbour[exit];
-      }
-      if (ray.target < 0 && ray.exit_face < 0) ++report.open_lines;
+      TraceRay(qv, &ray);
+      if (ray.target < 0 && ray.exit_face < 0) ++report_.open_lines;
     }
+}
 
-  // ---- Boundary vertices where lines leave the mesh, each with the reverse line. ----
-  // A line that left along the boundary (it ran on a boundary edge and the boundary turned
-  // left) has no reverse inside the mesh: it is a boundary edge of the quad mesh.
-  {
-    std::map<Key, int> crossing;
-    const size_t n = vertices.size();
-    for (size_t v = 0; v < n; ++v)
-      for (size_t r = 0; r < vertices[v].rays.size(); ++r) {
-        const Ray ray = vertices[v].rays[r];
-        if (ray.exit_face < 0) continue;
-        const Face& f = faces[ray.exit_face];
-        const int k = ray.exit_edge;
-        const double lambda =
-            std::abs(ray.exit_point - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
-        // A line through a corner ends at the corner's vertex.
-        int target = -1;
-        if (lambda < 1e-9) target = corner_vertex[f.vertex[k]];
-        if (lambda > 1.0 - 1e-9) target = corner_vertex[f.vertex[(k + 1) % 3]];
-        if (target < 0) {
-          const Key key{3, f.mesh_edge[k], std::llround(lambda * 1e9), 0};
-          const auto [it, inserted] = crossing.emplace(key, static_cast<int>(vertices.size()));
-          target = it->second;
-          if (inserted) {
-            QuadVertex c;
-            c.face = ray.exit_face;
-            c.point = ray.exit_point;
-            c.position = position(ray.exit_face, ray.exit_point);
-            c.boundary = true;
-            c.boundary_from = f.vertex[k];
-            c.edge_param = lambda;
-            vertices.push_back(c);
-            ++report.boundary_crossings;
-          }
-        }
-        Ray& out = vertices[v].rays[r];
-        out.target = target;
-        out.end_face = ray.exit_face;
-        out.end_direction = ray.exit_direction;
-        if (ray.along_boundary) {
-          out.twin = kBoundaryTwin;
-          continue;
-        }
-        QuadVertex& c = vertices[target];
-        Ray back;
-        back.face = ray.exit_face;
-        back.start = ray.exit_point;
-        back.direction = -ray.exit_direction;
-        back.target = static_cast<int>(v);
-        back.twin = static_cast<int>(r);
-        back.end_face = ray.face;
-        back.end_direction = -ray.direction;
-        out.twin = static_cast<int>(c.rays.size());
-        c.rays.push_back(back);
+void QuadExtractor::TraceRay(const QuadVertex& qv, Ray* ray) {
+  const int max_steps = 4 * nf_ + 16;
+  int fi = ray->face;
+  Complex q = ray->start, d = ray->direction, target = ray->start + ray->direction;
+  double kappa = -HUGE_VAL;  // perturbation order of the last edge crossed at q
+  ray->along_boundary = qv.boundary && RunsAlongBoundary(faces_[fi], q, d);
+  for (int step = 0; step < max_steps; ++step) {
+    const Face& f = faces_[fi];
+    const Location loc = Locate(f, target);
+    if (loc.inside) {
+      if (ray->along_boundary && std::abs(target - q) > kEps && !RunsAlongBoundary(f, q, d))
+        ray->along_boundary = false;
+      const auto it = index_.find(KeyOf(fi, target, loc));
+      if (it != index_.end()) {
+        ray->target = it->second;
+        ray->end_face = fi;
+        ray->end_direction = d;
       }
+      return;
+    }
+    // The exit edge of the line moved infinitesimally to its left: the smallest crossing
+    // parameter s, ties (through a mesh vertex) broken by the perturbation's order kappa.
+    int exit = -1;
+    double best_s = HUGE_VAL, best_kappa = HUGE_VAL;
+    for (int k = 0; k < 3; ++k) {
+      const Complex e = f.uv[(k + 1) % 3] - f.uv[k];
+      const double len = std::abs(e);
+      const double c = Cross(e, d) / len;
+      if (c >= -1e-12) continue;  // not leaving through this edge
+      const double s = (Cross(e, q - f.uv[k]) / len) / -c;
+      const double kap = (Dot(e, d) / len) / -c;
+      if (s < -1e-7) continue;
+      const bool here = s <= kEps;
+      if (here && kap <= kappa + 1e-12) continue;  // crossed already
+      const double s_eff = here ? 0.0 : s;
+      if (s_eff < best_s - kEps || (std::abs(s_eff - best_s) <= kEps && kap < best_kappa)) {
+        exit = k;
+        best_s = s_eff;
+        best_kappa = kap;
+      }
+    }
+    if (exit < 0) return;  // lost
+    if (ray->along_boundary && best_s > kEps && !RunsAlongBoundary(f, q, d))
+      ray->along_boundary = false;
+    if (f.neighbour[exit] < 0) {  // leaves the mesh: a vertex on the boundary, below
+      ray->exit_face = fi;
+      ray->exit_edge = exit;
+      ray->exit_point = q + best_s * d;
+      ray->exit_direction = d;
+      return;
+    }
+    const Transition& t = f.to_neighbour[exit];
+    q = t.Apply(q + best_s * d);
+    target = t.Apply(target);
+    d = t.rotation * d;
+    kappa = best_kappa;
+    fi = f.neighbour[exit];
   }
+}
 
-  // ---- Pair every line with its reverse. ----
-  auto find_ray = [&](int vi, int fi, Complex d) {
-    const QuadVertex& qv = vertices[vi];
-    for (size_t r = 0; r < qv.rays.size(); ++r)
-      if (qv.rays[r].face == fi && std::abs(qv.rays[r].direction - d) < 1e-9)
-        return static_cast<int>(r);
-    return -1;
-  };
-  for (QuadVertex& qv : vertices)
+// Boundary vertices where lines leave the mesh, each with the reverse line. A line that left
+// along the boundary (it ran on a boundary edge and the boundary turned left) has no reverse
+// inside the mesh: it is a boundary edge of the quad mesh.
+void QuadExtractor::AddBoundaryCrossings() {
+  std::map<Key, int> crossing;
+  const size_t n = vertices_.size();
+  for (size_t v = 0; v < n; ++v)
+    for (size_t r = 0; r < vertices_[v].rays.size(); ++r) {
+      const Ray ray = vertices_[v].rays[r];
+      if (ray.exit_face < 0) continue;
+      const Face& f = faces_[ray.exit_face];
+      const int k = ray.exit_edge;
+      const double lambda =
+          std::abs(ray.exit_point - f.uv[k]) / std::abs(f.uv[(k + 1) % 3] - f.uv[k]);
+      // A line through a corner ends at the corner's vertex.
+      int target = -1;
+      if (lambda < 1e-9) target = corner_vertex_[f.vertex[k]];
+      if (lambda > 1.0 - 1e-9) target = corner_vertex_[f.vertex[(k + 1) % 3]];
+      if (target < 0) {
+        const Key key{3, f.mesh_edge[k], std::llround(lambda * 1e9), 0};
+        const auto [it, inserted] = crossing.emplace(key, static_cast<int>(vertices_.size()));
+        target = it->second;
+        if (inserted) {
+          QuadVertex c;
+          c.face = ray.exit_face;
+          c.point = ray.exit_point;
+          c.position = Position(ray.exit_face, ray.exit_point);
+          c.boundary = true;
+          c.boundary_from = f.vertex[k];
+          c.edge_param = lambda;
+          vertices_.push_back(c);
+          ++report_.boundary_crossings;
+        }
+      }
+      Ray& out = vertices_[v].rays[r];
+      out.target = target;
+      out.end_face = ray.exit_face;
+      out.end_direction = ray.exit_direction;
+      if (ray.along_boundary) {
+        out.twin = kBoundaryTwin;
+        continue;
+      }
+      QuadVertex& c = vertices_[target];
+      Ray back;
+      back.face = ray.exit_face;
+      back.start = ray.exit_point;
+      back.direction = -ray.exit_direction;
+      back.target = static_cast<int>(v);
+      back.twin = static_cast<int>(r);
+      back.end_face = ray.face;
+      back.end_direction = -ray.direction;
+      out.twin = static_cast<int>(c.rays.size());
+      c.rays.push_back(back);
+    }
+}
+
+// Pair every line with its reverse.
+void QuadExtractor::PairRays() {
+  for (QuadVertex& qv : vertices_)
     for (Ray& ray : qv.rays) {
       if (ray.target < 0 || ray.twin != -1) continue;  // open, or paired at a crossing
       const Complex back = -ray.end_direction;
-      int twin = find_ray(ray.target, ray.end_face, back);
-      const Face& f = faces[ray.end_face];
+      int twin = FindRay(ray.target, ray.end_face, back);
+      const Face& f = faces_[ray.end_face];
       // A line that arrived along an edge leaves backwards, moved to its own left, into the
       // face on the other side of that edge.
       for (int k = 0; k < 3 && twin < 0; ++k)
         if (f.neighbour[k] >= 0)
-          twin = find_ray(ray.target, f.neighbour[k], f.to_neighbour[k].rotation * back);
-      if (twin < 0 && ray.along_boundary && vertices[ray.target].boundary) twin = kBoundaryTwin;
+          twin = FindRay(ray.target, f.neighbour[k], f.to_neighbour[k].rotation * back);
+      if (twin < 0 && ray.along_boundary && vertices_[ray.target].boundary) twin = kBoundaryTwin;
       ray.twin = twin;
-      if (twin == -1) ++report.unmatched_lines;
+      if (twin == -1) ++report_.unmatched_lines;
     }
+}
 
-  // ---- The boundary of the quad mesh: consecutive boundary vertices along each loop. ----
-  // Where no line runs along the boundary from one to the next, a chain edge joins them; it
-  // is the first ray (the forward boundary direction) of its start.
-  {
-    std::vector<std::vector<std::pair<double, int>>> on_edge(mesh.n_vertices());
-    for (size_t v = 0; v < vertices.size(); ++v)
-      if (vertices[v].boundary)
-        on_edge[vertices[v].boundary_from].push_back({vertices[v].edge_param, static_cast<int>(v)});
-    std::vector<bool> seen(mesh.n_vertices(), false);
-    std::vector<int> shift(vertices.size(), 0);
-    for (const auto& start : mesh.halfedges()) {
-      if (start.face().is_valid() || seen[start.to().idx()]) continue;
-      // start is a boundary halfedge; its opposite runs from start.to() with the interior on
-      // its left. Walk the loop that way, collecting the boundary vertices in order.
-      std::vector<int> loop;
-      auto h = start;
-      do {
-        const int a = h.to().idx();
-        seen[a] = true;
-        auto& list = on_edge[a];
-        std::sort(list.begin(), list.end());
-        for (const auto& [t, v] : list) loop.push_back(v);
-        h = h.prev();
-      } while (h != start);
-      if (loop.empty()) {
-        ++report.boundary_loops_without_vertices;
-        continue;
-      }
-      for (size_t i = 0; i < loop.size(); ++i) {
-        const int p = loop[i], q = loop[(i + 1) % loop.size()];
-        bool joined = false;
-        for (const Ray& ray : vertices[p].rays)
-          joined |= ray.along_boundary && ray.target == q && ray.twin == kBoundaryTwin;
-        if (joined) continue;
-        Ray chain;
-        chain.face = vertices[p].face;
-        chain.start = vertices[p].point;
-        chain.target = q;
-        chain.twin = kBoundaryTwin;
-        vertices[p].rays.insert(vertices[p].rays.begin(), chain);
-        ++shift[p];
-      }
+// The boundary of the quad mesh: consecutive boundary vertices along each loop. Where no line
+// runs along the boundary from one to the next, a chain edge joins them; it is the first ray
+// (the forward boundary direction) of its start.
+void QuadExtractor::CloseBoundaryLoops() {
+  std::vector<std::vector<std::pair<double, int>>> on_edge(mesh_.n_vertices());
+  for (size_t v = 0; v < vertices_.size(); ++v)
+    if (vertices_[v].boundary)
+      on_edge[vertices_[v].boundary_from].push_back({vertices_[v].edge_param, static_cast<int>(v)});
+  std::vector<bool> seen(mesh_.n_vertices(), false);
+  std::vector<int> shift(vertices_.size(), 0);
+  for (const auto& start : mesh_.halfedges()) {
+    if (start.face().is_valid() || seen[start.to().idx()]) continue;
+    // start is a boundary halfedge; its opposite runs from start.to() with the interior on
+    // its left. Walk the loop that way, collecting the boundary vertices in order.
+    std::vector<int> loop;
+    auto h = start;
+    do {
+      const int a = h.to().idx();
+      seen[a] = true;
+      auto& list = on_edge[a];
+      std::sort(list.begin(), list.end());
+      for (const auto& [t, v] : list) loop.push_back(v);
+      h = h.prev();
+    } while (h != start);
+    if (loop.empty()) {
+      ++report_.boundary_loops_without_vertices;
+      continue;
     }
-    for (QuadVertex& qv : vertices)
-      for (Ray& ray : qv.rays)
-        if (ray.twin >= 0) ray.twin += shift[ray.target];
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const int p = loop[i], q = loop[(i + 1) % loop.size()];
+      bool joined = false;
+      for (const Ray& ray : vertices_[p].rays)
+        joined |= ray.along_boundary && ray.target == q && ray.twin == kBoundaryTwin;
+      if (joined) continue;
+      Ray chain;
+      chain.face = vertices_[p].face;
+      chain.start = vertices_[p].point;
+      chain.target = q;
+      chain.twin = kBoundaryTwin;
+      vertices_[p].rays.insert(vertices_[p].rays.begin(), chain);
+      ++shift[p];
+    }
   }
+  for (QuadVertex& qv : vertices_)
+    for (Ray& ray : qv.rays)
+      if (ray.twin >= 0) ray.twin += shift[ray.target];
+}
 
-  // ---- Faces: from a line a -> b, turn to the line before the reverse one at b. ----
-  // Every walk is counted once: a quad or another simple polygon (written), a closed walk that
-  // is no simple polygon (degenerate, not written), or a walk that cannot close because it
-  // runs into a lost or unmatched iso-line (unclosed, not written; open_lines and
-  // unmatched_lines say why).
-  std::vector<std::vector<bool>> used(vertices.size());
+// Faces: from a line a -> b, turn to the line before the reverse one at b. Every walk is
+// counted once: a quad or another simple polygon (written), a closed walk that is no simple
+// polygon (degenerate, not written), or a walk that cannot close because it runs into a lost
+// or unmatched iso-line (unclosed, not written; open_lines and unmatched_lines say why).
+void QuadExtractor::WalkFaces(QuadMesh* quads) {
+  std::vector<std::vector<bool>> used(vertices_.size());
   size_t total_rays = 0;
-  for (size_t v = 0; v < vertices.size(); ++v) {
-    used[v].assign(vertices[v].rays.size(), false);
-    total_rays += vertices[v].rays.size();
+  for (size_t v = 0; v < vertices_.size(); ++v) {
+    used[v].assign(vertices_[v].rays.size(), false);
+    total_rays += vertices_[v].rays.size();
   }
   std::map<std::pair<int, int>, int> edge_use;
-  for (size_t v0 = 0; v0 < vertices.size(); ++v0)
-    for (size_t r0 = 0; r0 < vertices[v0].rays.size(); ++r0) {
+  for (size_t v0 = 0; v0 < vertices_.size(); ++v0)
+    for (size_t r0 = 0; r0 < vertices_[v0].rays.size(); ++r0) {
       if (used[v0][r0]) continue;
       std::vector<int> cycle;
       int v = static_cast<int>(v0), r = static_cast<int>(r0);
@@ -556,11 +615,11 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
         if (used[v][r]) break;
         used[v][r] = true;
         cycle.push_back(v);
-        const Ray& ray = vertices[v].rays[r];
+        const Ray& ray = vertices_[v].rays[r];
         if (ray.target < 0 || ray.twin == -1) break;
         on_boundary |= ray.twin == kBoundaryTwin;
         const int next_v = ray.target;
-        const int k = static_cast<int>(vertices[next_v].rays.size());
+        const int k = static_cast<int>(vertices_[next_v].rays.size());
         // A boundary edge's reverse would be the backward boundary direction at its target,
         // after the last ray there.
         const int next_r = ray.twin == kBoundaryTwin ? k - 1 : (ray.twin + k - 1) % k;
@@ -574,13 +633,13 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       }
       if (closed && cycle.size() == 4) {
         quads->faces.push_back(cycle);
-        ++report.quads;
+        ++report_.quads;
         continue;
       }
-      ++report.non_quad_faces;
-      report.non_quad_boundary_faces += on_boundary;
+      ++report_.non_quad_faces;
+      report_.non_quad_boundary_faces += on_boundary;
       if (!closed) {
-        ++report.unclosed_faces;
+        ++report_.unclosed_faces;
         continue;
       }
       // A closed walk that visits a vertex twice (around a dangling or lost line) or has
@@ -591,26 +650,34 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
       const bool degenerate =
           cycle.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
       if (degenerate) {
-        ++report.degenerate_faces;
+        ++report_.degenerate_faces;
         continue;
       }
       quads->faces.push_back(cycle);
-      ++report.polygons;
+      ++report_.polygons;
     }
-  for (const auto& [edge, count] : edge_use) report.non_manifold_edges += count > 2;
-  for (const QuadVertex& qv : vertices) {
+  for (const auto& [edge, count] : edge_use) report_.non_manifold_edges += count > 2;
+}
+
+void QuadExtractor::WriteVertices(QuadMesh* quads) {
+  for (const QuadVertex& qv : vertices_) {
     quads->vertices.push_back(qv.position);
     // At a boundary vertex the incoming boundary edge is not one of its rays.
     const int valence = static_cast<int>(qv.rays.size()) + (qv.boundary ? 1 : 0);
     quads->valence.push_back(valence);
     quads->mesh_vertex.push_back(qv.mesh_vertex);
     quads->on_boundary.push_back(qv.boundary);
-    report.boundary_vertices += qv.boundary;
-    report.irregular_vertices += !qv.boundary && valence != 4;
+    report_.boundary_vertices += qv.boundary;
+    report_.irregular_vertices += !qv.boundary && valence != 4;
   }
-  report.vertices = static_cast<int>(vertices.size());
-  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return report;
+  report_.vertices = static_cast<int>(vertices_.size());
+}
+
+}  // namespace
+
+QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
+                                  QuadMesh* quads) {
+  return QuadExtractor(mesh, igm).Run(quads);
 }
 
 std::string FormatQuadObj(const QuadMesh& quads) {

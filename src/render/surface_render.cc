@@ -126,8 +126,23 @@ SurfaceRenderer::~SurfaceRenderer() {
   if (impl_->context) OSMesaDestroyContext(impl_->context);
 }
 
-bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const SurfaceView& view,
-                             int size, Image* image, std::string* error) {
+namespace {
+
+// One scene, style and view on its way into a picture: what the drawing steps below share.
+struct Frame {
+  Frame(const RenderScene& s, SurfaceStyle st, const Camera& c, int sz)
+      : scene(s), style(st), cam(c), size(sz), pixels(c.pixels) {}
+  const RenderScene& scene;
+  SurfaceStyle style;
+  Camera cam;
+  int size = 0, pixels = 0;             // output size and rendered (supersampled) size
+  std::vector<bool> flipped;            // per face (kParam only)
+  std::vector<Eigen::Vector3d> normal;  // per face
+  double cell = 1.0;                    // UV length of one grid cell of the texture
+};
+
+bool CheckScene(const RenderScene& scene, SurfaceStyle style, const SurfaceView& view,
+                std::string* error) {
   if (scene.faces.empty() || scene.vertices.empty()) {
     *error = "render: the mesh is empty";
     return false;
@@ -144,38 +159,13 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     *error = "render: the view direction must be a non-zero vector";
     return false;
   }
-  const int pixels = size * kSupersample;
-  Impl& m = *impl_;
-  if (!m.context) {
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           24,
-                           OSMESA_PROFILE,
-                           OSMESA_COMPAT_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           2,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           1,
-                           0};
-    m.context = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (!m.context) {
-      *error = "render: OSMesa could not create an OpenGL context";
-      return false;
-    }
-  }
-  if (m.buffer_size != pixels) {
-    m.buffer.assign(static_cast<size_t>(pixels) * pixels * 4, 0);
-    m.buffer_size = pixels;
-  }
-  if (!OSMesaMakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, pixels, pixels)) {
-    *error = "render: OSMesa could not bind a " + std::to_string(pixels) + " pixel buffer";
-    return false;
-  }
-  const Camera cam = MakeCamera(scene, view.direction, pixels);
-  const double r = cam.radius;
+  return true;
+}
 
-  glViewport(0, 0, pixels, pixels);
+// Projection, view matrix and lights for the camera.
+void SetUpView(const Camera& cam) {
+  const double r = cam.radius;
+  glViewport(0, 0, cam.pixels, cam.pixels);
   glClearColor(1, 1, 1, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
@@ -207,36 +197,47 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
   }
   mv[15] = 1.0;
   glLoadMatrixd(mv);
+}
 
-  // Per-corner arrays: flat shading with the face normal.
+// Face normals, flipped faces and the texture's cell size.
+void ComputeFaceData(Frame* frame) {
+  const RenderScene& scene = frame->scene;
   const size_t nf = scene.faces.size();
-  const std::vector<bool> flipped =
-      style == SurfaceStyle::kParam ? FlippedFaces(scene) : std::vector<bool>(nf, false);
+  const bool param = frame->style == SurfaceStyle::kParam;
+  frame->flipped = param ? FlippedFaces(scene) : std::vector<bool>(nf, false);
   double uv_area = 0.0;
-  std::vector<Eigen::Vector3d> normal(nf);
+  frame->normal.resize(nf);
   for (size_t f = 0; f < nf; ++f) {
     const auto& t = scene.faces[f];
     const Eigen::Vector3d n = (scene.vertices[t[1]] - scene.vertices[t[0]])
                                   .cross(scene.vertices[t[2]] - scene.vertices[t[0]]);
-    normal[f] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d(0, 0, 1);
-    if (style == SurfaceStyle::kParam) {
+    frame->normal[f] = n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d(0, 0, 1);
+    if (param) {
       const auto& q = scene.corner_uv[f];
       const Eigen::Vector2d a = q[1] - q[0], b = q[2] - q[0];
       uv_area += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
     }
   }
   // About 500 grid cells over the surface.
-  const double cell = uv_area > 0.0 ? std::sqrt(uv_area / 500.0) : 1.0;
+  frame->cell = uv_area > 0.0 ? std::sqrt(uv_area / 500.0) : 1.0;
+}
+
+// The surface, flat shaded with the face normals: plain, or (kParam) with the grid texture
+// on the faces that are not flipped and red on those that are.
+void DrawSurface(const Frame& frame, GLuint* texture) {
+  const RenderScene& scene = frame.scene;
+  const size_t nf = scene.faces.size();
+  const bool param = frame.style == SurfaceStyle::kParam;
   std::vector<float> pos, nor, tex;
   pos.reserve(nf * 9), nor.reserve(nf * 9);
   auto push_face = [&](size_t f) {
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d p = scene.vertices[scene.faces[f][k]] - cam.center;
+      const Eigen::Vector3d p = scene.vertices[scene.faces[f][k]] - frame.cam.center;
       for (int c = 0; c < 3; ++c) pos.push_back(static_cast<float>(p[c]));
-      for (int c = 0; c < 3; ++c) nor.push_back(static_cast<float>(normal[f][c]));
-      if (style == SurfaceStyle::kParam)
+      for (int c = 0; c < 3; ++c) nor.push_back(static_cast<float>(frame.normal[f][c]));
+      if (param)
         for (int c = 0; c < 2; ++c)
-          tex.push_back(static_cast<float>(scene.corner_uv[f][k][c] / (2.0 * cell)));
+          tex.push_back(static_cast<float>(scene.corner_uv[f][k][c] / (2.0 * frame.cell)));
     }
   };
   glEnable(GL_LIGHTING);
@@ -250,22 +251,22 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     if (!tex.empty()) glTexCoordPointer(2, GL_FLOAT, 0, tex.data());
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / 3));
   };
-  if (style == SurfaceStyle::kParam) {
-    if (!m.texture) {
+  if (param) {
+    if (!*texture) {
       const std::vector<uint8_t> grid = GridTexture();
-      glGenTextures(1, &m.texture);
-      glBindTexture(GL_TEXTURE_2D, m.texture);
+      glGenTextures(1, texture);
+      glBindTexture(GL_TEXTURE_2D, *texture);
       glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
       glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE, grid.data());
     }
-    glBindTexture(GL_TEXTURE_2D, m.texture);
+    glBindTexture(GL_TEXTURE_2D, *texture);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     for (size_t f = 0; f < nf; ++f)
-      if (!flipped[f]) push_face(f);
+      if (!frame.flipped[f]) push_face(f);
     glEnable(GL_TEXTURE_2D);
     glEnableClientState(GL_TEXTURE_COORD_ARRAY);
     glColor3f(1, 1, 1);
@@ -274,7 +275,7 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     glDisable(GL_TEXTURE_2D);
     pos.clear(), nor.clear(), tex.clear();
     for (size_t f = 0; f < nf; ++f)
-      if (flipped[f]) push_face(f);
+      if (frame.flipped[f]) push_face(f);
     SetColor(kFlipped);
     draw();
   } else {
@@ -285,88 +286,89 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
   glDisableClientState(GL_NORMAL_ARRAY);
   glDisable(GL_LIGHTING);
   glDisable(GL_POLYGON_OFFSET_FILL);
+}
 
-  // Field glyphs on evenly spread faces: one face per cell of a 3D grid whose spacing is
-  // about 14 output pixels, each glyph a cross of the +-alpha and +-beta segments.
-  int glyphs = 0;
-  if (style == SurfaceStyle::kField && scene.frame.size() == nf) {
-    const double spacing = 2.0 * r * 14.0 / size;
-    std::unordered_map<long long, size_t> chosen;
-    std::vector<double> norms;
-    for (size_t f = 0; f < nf; ++f) {
-      const auto& t = scene.faces[f];
-      const Eigen::Vector3d c =
-          (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
-      const Eigen::Vector3d q = ((c - cam.center) / spacing).array().floor();
-      const long long key = (static_cast<long long>(q.x()) * 73856093LL) ^
-                            (static_cast<long long>(q.y()) * 19349663LL) ^
-                            (static_cast<long long>(q.z()) * 83492791LL);
-      chosen.emplace(key, f);
-      norms.push_back(scene.frame[f][0].norm());
-      norms.push_back(scene.frame[f][1].norm());
-    }
-    std::nth_element(norms.begin(), norms.begin() + norms.size() / 2, norms.end());
-    const double median = std::max(norms[norms.size() / 2], 1e-300);
-    std::vector<size_t> faces;
-    for (const auto& [key, f] : chosen) faces.push_back(f);
-    std::sort(faces.begin(), faces.end());
-    std::vector<float> lines_alpha, lines_beta;
-    const double lift = 2e-3 * r;
-    for (size_t f : faces) {
-      const auto& t = scene.faces[f];
-      const Eigen::Vector3d c =
-          (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0 +
-          (normal[f].dot(cam.back) >= 0.0 ? lift : -lift) * normal[f];  // towards the camera
-      for (int k = 0; k < 2; ++k) {
-        const Eigen::Vector3d v = scene.frame[f][k] / median;
-        const Eigen::Vector3d d =
-            0.36 * spacing * (v.norm() > 1.6 ? Eigen::Vector3d(v.normalized() * 1.6) : v);
-        std::vector<float>& out = k == 0 ? lines_alpha : lines_beta;
-        for (const Eigen::Vector3d& p :
-             {Eigen::Vector3d(c - d - cam.center), Eigen::Vector3d(c + d - cam.center)})
-          for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(p[i]));
-      }
-    }
-    glyphs = static_cast<int>(faces.size());
-    glLineWidth(1.6f * kSupersample);
-    glEnable(GL_LINE_SMOOTH);
+// Field glyphs on evenly spread faces: one face per cell of a 3D grid whose spacing is about
+// 14 output pixels, each glyph a cross of the +-alpha and +-beta segments. Returns how many.
+int DrawGlyphs(const Frame& frame) {
+  const RenderScene& scene = frame.scene;
+  const Camera& cam = frame.cam;
+  const size_t nf = scene.faces.size();
+  const double spacing = 2.0 * cam.radius * 14.0 / frame.size;
+  std::unordered_map<long long, size_t> chosen;
+  std::vector<double> norms;
+  for (size_t f = 0; f < nf; ++f) {
+    const auto& t = scene.faces[f];
+    const Eigen::Vector3d c =
+        (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
+    const Eigen::Vector3d q = ((c - cam.center) / spacing).array().floor();
+    const long long key = (static_cast<long long>(q.x()) * 73856093LL) ^
+                          (static_cast<long long>(q.y()) * 19349663LL) ^
+                          (static_cast<long long>(q.z()) * 83492791LL);
+    chosen.emplace(key, f);
+    norms.push_back(scene.frame[f][0].norm());
+    norms.push_back(scene.frame[f][1].norm());
+  }
+  std::nth_element(norms.begin(), norms.begin() + norms.size() / 2, norms.end());
+  const double median = std::max(norms[norms.size() / 2], 1e-300);
+  std::vector<size_t> faces;
+  for (const auto& [key, f] : chosen) faces.push_back(f);
+  std::sort(faces.begin(), faces.end());
+  std::vector<float> lines_alpha, lines_beta;
+  const double lift = 2e-3 * cam.radius;
+  for (size_t f : faces) {
+    const auto& t = scene.faces[f];
+    const Eigen::Vector3d& n = frame.normal[f];
+    const Eigen::Vector3d c =
+        (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0 +
+        (n.dot(cam.back) >= 0.0 ? lift : -lift) * n;  // towards the camera
     for (int k = 0; k < 2; ++k) {
-      const std::vector<float>& lines = k == 0 ? lines_alpha : lines_beta;
-      SetColor(k == 0 ? kAlpha : kBeta);
-      glVertexPointer(3, GL_FLOAT, 0, lines.data());
-      glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
+      const Eigen::Vector3d v = scene.frame[f][k] / median;
+      const Eigen::Vector3d d =
+          0.36 * spacing * (v.norm() > 1.6 ? Eigen::Vector3d(v.normalized() * 1.6) : v);
+      std::vector<float>& out = k == 0 ? lines_alpha : lines_beta;
+      for (const Eigen::Vector3d& p :
+           {Eigen::Vector3d(c - d - cam.center), Eigen::Vector3d(c + d - cam.center)})
+        for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(p[i]));
     }
   }
-  if (style == SurfaceStyle::kQuads) {
-    // Every face's edges (shared edges twice), lifted towards the camera.
-    std::vector<float> lines;
-    const double lift = 3e-3 * r;
-    for (const auto& f : scene.quad_faces)
-      for (size_t k = 0; k < f.size(); ++k)
-        for (int v : {f[k], f[(k + 1) % f.size()]}) {
-          const Eigen::Vector3d q = scene.quad_vertices[v] - cam.center + lift * cam.back;
-          for (int i = 0; i < 3; ++i) lines.push_back(static_cast<float>(q[i]));
-        }
-    glLineWidth(1.3f * kSupersample);
-    glColor3f(0.1f, 0.1f, 0.12f);
+  glLineWidth(1.6f * kSupersample);
+  glEnable(GL_LINE_SMOOTH);
+  for (int k = 0; k < 2; ++k) {
+    const std::vector<float>& lines = k == 0 ? lines_alpha : lines_beta;
+    SetColor(k == 0 ? kAlpha : kBeta);
     glVertexPointer(3, GL_FLOAT, 0, lines.data());
     glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
   }
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glFinish();
-  std::vector<float> depth(static_cast<size_t>(pixels) * pixels);
-  glReadPixels(0, 0, pixels, pixels, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  return static_cast<int>(faces.size());
+}
 
-  // OSMesa's buffer is bottom row first.
-  Image big(pixels, pixels);
-  for (int y = 0; y < pixels; ++y)
-    std::copy_n(&m.buffer[static_cast<size_t>(pixels - 1 - y) * pixels * 4],
-                static_cast<size_t>(pixels) * 4, big.at(0, y));
-  *image = Downsample(big, kSupersample);
+// Every quad-mesh face's edges (shared edges twice), lifted towards the camera.
+void DrawQuadEdges(const Frame& frame) {
+  const RenderScene& scene = frame.scene;
+  const Camera& cam = frame.cam;
+  std::vector<float> lines;
+  const double lift = 3e-3 * cam.radius;
+  for (const auto& f : scene.quad_faces)
+    for (size_t k = 0; k < f.size(); ++k)
+      for (int v : {f[k], f[(k + 1) % f.size()]}) {
+        const Eigen::Vector3d q = scene.quad_vertices[v] - cam.center + lift * cam.back;
+        for (int i = 0; i < 3; ++i) lines.push_back(static_cast<float>(q[i]));
+      }
+  glLineWidth(1.3f * kSupersample);
+  glColor3f(0.1f, 0.1f, 0.12f);
+  glVertexPointer(3, GL_FLOAT, 0, lines.data());
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
+}
 
-  // Overlays in output pixels.
+// The Cairo marks in output pixels: singularities (kField) or circled flipped faces (the
+// others), each only where the depth buffer shows it. Returns how many were drawn.
+int DrawMarks(const Frame& frame, const std::vector<float>& depth, cairo_t* cr) {
+  const RenderScene& scene = frame.scene;
+  const Camera& cam = frame.cam;
+  const int pixels = frame.pixels;
   Camera out_cam = cam;
-  out_cam.pixels = size;
+  out_cam.pixels = frame.size;
   auto visible = [&](const Eigen::Vector3d& p) {
     const Eigen::Vector2d px = cam.Pixel(p);
     const int x = static_cast<int>(px.x()), y = static_cast<int>(px.y());
@@ -379,11 +381,9 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
       }
     return cam.Depth(p) <= nearest + 0.01;
   };
-  Overlay overlay(image);
-  cairo_t* cr = overlay.cr();
-  const double dot = std::max(2.5, size / 160.0);
-  int shown_singularities = 0, flips = 0;
-  if (style == SurfaceStyle::kField) {
+  const double dot = std::max(2.5, frame.size / 160.0);
+  int marks = 0;
+  if (frame.style == SurfaceStyle::kField) {
     for (const auto& [v, index] : scene.singularities) {
       if (index == 0 || !visible(scene.vertices[v])) continue;
       const Eigen::Vector2d px = out_cam.Pixel(scene.vertices[v]);
@@ -394,34 +394,40 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
       cairo_set_line_width(cr, 1.0);
       cairo_stroke(cr);
-      ++shown_singularities;
+      ++marks;
     }
-  } else {
-    cairo_set_source_rgb(cr, kFlipped[0], kFlipped[1], kFlipped[2]);
-    cairo_set_line_width(cr, std::max(1.5, size / 400.0));
-    for (size_t f = 0; f < nf; ++f) {
-      if (!flipped[f]) continue;
-      ++flips;
-      const auto& t = scene.faces[f];
-      const Eigen::Vector3d c =
-          (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
-      const Eigen::Vector2d px = out_cam.Pixel(c);
-      cairo_new_sub_path(cr);
-      cairo_arc(cr, px.x(), px.y(), 2.5 * dot, 0, 2 * M_PI);
-    }
-    cairo_stroke(cr);
+    return marks;
   }
+  cairo_set_source_rgb(cr, kFlipped[0], kFlipped[1], kFlipped[2]);
+  cairo_set_line_width(cr, std::max(1.5, frame.size / 400.0));
+  for (size_t f = 0; f < scene.faces.size(); ++f) {
+    if (!frame.flipped[f]) continue;
+    ++marks;
+    const auto& t = scene.faces[f];
+    const Eigen::Vector3d c =
+        (scene.vertices[t[0]] + scene.vertices[t[1]] + scene.vertices[t[2]]) / 3.0;
+    const Eigen::Vector2d px = out_cam.Pixel(c);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, px.x(), px.y(), 2.5 * dot, 0, 2 * M_PI);
+  }
+  cairo_stroke(cr);
+  return marks;
+}
+
+std::vector<std::string> LegendLines(const Frame& frame, const SurfaceView& view, int glyphs,
+                                     int marks) {
+  const RenderScene& scene = frame.scene;
   char line[200];
   std::vector<std::string> legend;
-  if (style == SurfaceStyle::kField) {
+  if (frame.style == SurfaceStyle::kField) {
     std::snprintf(line, sizeof(line), "%s: %zu faces, field on %d faces (alpha blue, beta green)",
-                  view.label.c_str(), nf, glyphs);
+                  view.label.c_str(), scene.faces.size(), glyphs);
     legend.push_back(line);
     std::snprintf(line, sizeof(line),
                   "%zu singularities (%d visible): index > 0 orange, < 0 purple",
-                  scene.singularities.size(), shown_singularities);
+                  scene.singularities.size(), marks);
     legend.push_back(line);
-  } else if (style == SurfaceStyle::kQuads) {
+  } else if (frame.style == SurfaceStyle::kQuads) {
     int quads = 0;
     for (const auto& f : scene.quad_faces) quads += f.size() == 4;
     std::snprintf(line, sizeof(line), "%s: %d quads, %zu other faces", view.label.c_str(), quads,
@@ -429,12 +435,75 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
     legend.push_back(line);
   } else {
     std::snprintf(line, sizeof(line), "%s: u lines blue, v lines green, cell %.3g",
-                  view.label.c_str(), cell);
+                  view.label.c_str(), frame.cell);
     legend.push_back(line);
-    std::snprintf(line, sizeof(line), "%d flipped faces%s", flips, flips ? " (red, circled)" : "");
+    std::snprintf(line, sizeof(line), "%d flipped faces%s", marks, marks ? " (red, circled)" : "");
     legend.push_back(line);
   }
-  Legend(cr, size, legend);
+  return legend;
+}
+
+}  // namespace
+
+bool SurfaceRenderer::MakeCurrent(int pixels, std::string* error) {
+  Impl& m = *impl_;
+  if (!m.context) {
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           24,
+                           OSMESA_PROFILE,
+                           OSMESA_COMPAT_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           2,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           1,
+                           0};
+    m.context = OSMesaCreateContextAttribs(attribs, nullptr);
+    if (!m.context) {
+      *error = "render: OSMesa could not create an OpenGL context";
+      return false;
+    }
+  }
+  if (m.buffer_size != pixels) {
+    m.buffer.assign(static_cast<size_t>(pixels) * pixels * 4, 0);
+    m.buffer_size = pixels;
+  }
+  if (!OSMesaMakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, pixels, pixels)) {
+    *error = "render: OSMesa could not bind a " + std::to_string(pixels) + " pixel buffer";
+    return false;
+  }
+  return true;
+}
+
+bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const SurfaceView& view,
+                             int size, Image* image, std::string* error) {
+  if (!CheckScene(scene, style, view, error)) return false;
+  const int pixels = size * kSupersample;
+  if (!MakeCurrent(pixels, error)) return false;
+  Frame frame(scene, style, MakeCamera(scene, view.direction, pixels), size);
+  SetUpView(frame.cam);
+  ComputeFaceData(&frame);
+  DrawSurface(frame, &impl_->texture);
+  int glyphs = 0;
+  if (style == SurfaceStyle::kField && scene.frame.size() == scene.faces.size())
+    glyphs = DrawGlyphs(frame);
+  if (style == SurfaceStyle::kQuads) DrawQuadEdges(frame);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glFinish();
+  std::vector<float> depth(static_cast<size_t>(pixels) * pixels);
+  glReadPixels(0, 0, pixels, pixels, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+
+  // OSMesa's buffer is bottom row first.
+  Image big(pixels, pixels);
+  for (int y = 0; y < pixels; ++y)
+    std::copy_n(&impl_->buffer[static_cast<size_t>(pixels - 1 - y) * pixels * 4],
+                static_cast<size_t>(pixels) * 4, big.at(0, y));
+  *image = Downsample(big, kSupersample);
+
+  Overlay overlay(image);
+  const int marks = DrawMarks(frame, depth, overlay.cr());
+  Legend(overlay.cr(), size, LegendLines(frame, view, glyphs, marks));
   return true;
 }
 

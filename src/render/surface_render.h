@@ -44,6 +44,8 @@ class SurfaceRenderer {
               Image* image, std::string* error);
 
  private:
+  // Creates the OSMesa context once and binds a pixels x pixels buffer to it.
+  bool MakeCurrent(int pixels, std::string* error);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
