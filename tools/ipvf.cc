@@ -207,6 +207,119 @@ int Fail(const std::string& message) {
   return 1;
 }
 
+// The stopping-test, render and quad flags (the solver's are in OptionsFromFlags).
+bool CheckRunFlags(std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = message;
+    return false;
+  };
+  if (FLAGS_mesh.empty()) return fail("--mesh is required");
+  if (FLAGS_output_dir.empty()) return fail("--output_dir is required");
+  if (!(FLAGS_stop_curl >= 0.0) || !std::isfinite(FLAGS_stop_curl))
+    return fail("--stop_curl must be >= 0 (got " + std::to_string(FLAGS_stop_curl) + ")");
+  if (!(FLAGS_stop_poisson_error > 0.0) || !std::isfinite(FLAGS_stop_poisson_error))
+    return fail("--stop_poisson_error must be > 0 (got " +
+                std::to_string(FLAGS_stop_poisson_error) + ")");
+  if (FLAGS_blas_threads < 0)
+    return fail("--blas_threads must be >= 0 (got " + std::to_string(FLAGS_blas_threads) + ")");
+  if (!(FLAGS_quad_size >= 0.0) || !std::isfinite(FLAGS_quad_size))
+    return fail("--quad_size must be >= 0 (got " + std::to_string(FLAGS_quad_size) + ")");
+  if (FLAGS_target_quads < 0)
+    return fail("--target_quads must be >= 0 (got " + std::to_string(FLAGS_target_quads) + ")");
+  if (std::isnan(FLAGS_quad_time_limit_s)) return fail("--quad_time_limit_s must be a number");
+  return true;
+}
+
+// The inputs of the field stage (mesh, constraints, initial field, quad design, features).
+bool InputsFromFlags(ipvf::FieldInputs* inputs, std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = message;
+    return false;
+  };
+  if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
+    return fail("--constraints_dmat_level must be 1 or 2 (got " +
+                std::to_string(FLAGS_constraints_dmat_level) + ")");
+  if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
+    return fail("--init_field_convention must be gradient or isoline (got '" +
+                FLAGS_init_field_convention + "')");
+  double design_smoothing = -1.0;  // auto
+  if (FLAGS_design_smoothing != "auto") {
+    char* end = nullptr;
+    design_smoothing = std::strtod(FLAGS_design_smoothing.c_str(), &end);
+    if (end == FLAGS_design_smoothing.c_str() || *end != '\0' || !(design_smoothing >= 0.0) ||
+        !std::isfinite(design_smoothing))
+      return fail("--design_smoothing must be auto or a number >= 0 (got '" +
+                  FLAGS_design_smoothing + "')");
+  }
+  inputs->mesh_path = FLAGS_mesh;
+  if (FLAGS_repair_min_component_faces < 0)
+    return fail("--repair_min_component_faces must be >= 0");
+  inputs->repair.enabled = FLAGS_repair;
+  inputs->repair.min_component_faces = FLAGS_repair_min_component_faces;
+  inputs->constraints_path = FLAGS_constraints;
+  if (!FLAGS_constraints_dmat.empty()) {
+    const size_t comma = FLAGS_constraints_dmat.find(',');
+    if (comma == std::string::npos) {
+      inputs->constraints_b_path = FLAGS_constraints_dmat;  // one #b x 7 table
+    } else if (comma == 0 || comma + 1 == FLAGS_constraints_dmat.size()) {
+      return fail("--constraints_dmat must be 'B.dmat,BC.dmat' or one 'C.dmat' (got '" +
+                  FLAGS_constraints_dmat + "')");
+    } else {
+      inputs->constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
+      inputs->constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
+    }
+  }
+  inputs->constraints_dmat_level = FLAGS_constraints_dmat_level;
+  inputs->init_field_path = FLAGS_init_field;
+  inputs->init_field_convention = FLAGS_init_field_convention;
+  inputs->quad_size = FLAGS_quad_size;
+  inputs->target_quads = FLAGS_target_quads;
+  inputs->design_smoothing = design_smoothing;
+  inputs->cancel_pairs = FLAGS_cancel_singularity_pairs;
+  if (!(FLAGS_align_sharp_edges >= 0.0 && FLAGS_align_sharp_edges < 180.0))
+    return fail("--align_sharp_edges must be in [0, 180) degrees (got " +
+                std::to_string(FLAGS_align_sharp_edges) + ")");
+  if (FLAGS_feature_min_chain_edges < 1) return fail("--feature_min_chain_edges must be >= 1");
+  if (!(FLAGS_feature_corner_angle > 0.0 && FLAGS_feature_corner_angle <= 180.0))
+    return fail("--feature_corner_angle must be in (0, 180] degrees");
+  inputs->strokes_path = FLAGS_strokes;
+  if (FLAGS_curvature_constraints != 0.0 &&
+      !(FLAGS_curvature_constraints > 0.0 && FLAGS_curvature_constraints <= 1.0))
+    return fail("--curvature_constraints must be in (0, 1] (got " +
+                std::to_string(FLAGS_curvature_constraints) + ")");
+  if (!(FLAGS_curvature_min_anisotropy >= 0.0 && FLAGS_curvature_min_anisotropy < 1.0))
+    return fail("--curvature_min_anisotropy must be in [0, 1)");
+  inputs->curvature_fraction = FLAGS_curvature_constraints;
+  if (!(FLAGS_init_noise >= 0.0 && FLAGS_init_noise < 1.0))
+    return fail("--init_noise must be in [0, 1) (got " + std::to_string(FLAGS_init_noise) + ")");
+  inputs->init_noise = FLAGS_init_noise;
+  inputs->init_noise_seed = FLAGS_init_noise_seed;
+  inputs->curvature_min_anisotropy = FLAGS_curvature_min_anisotropy;
+  inputs->features.sharp_angle_deg = FLAGS_align_sharp_edges;
+  inputs->features.boundary = FLAGS_align_boundary;
+  inputs->features.min_chain_edges = FLAGS_feature_min_chain_edges;
+  inputs->features.corner_angle_deg = FLAGS_feature_corner_angle;
+  return true;
+}
+
+// The lines printed before the solve: the mesh and initial field, and the quad-scale design.
+void PrintStart(const ipvf::FieldState& state) {
+  if (FLAGS_quiet) return;
+  std::printf(
+      "ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
+      FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
+      state.initial_source.c_str(), state.initial_info.seconds, state.initial_diagnostics.curl.max);
+  if (state.design.active)
+    std::printf(
+        "ipvf: field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
+        "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
+        "cancelled)\n",
+        state.design.length, state.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
+        state.design.factor, state.design.ladder.size(), state.design.singularities_on_mesh,
+        state.design.singularities_on_copy, state.design.pairs.cancelled,
+        state.design.pairs.close_pairs);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -225,44 +338,17 @@ int main(int argc, char** argv) {
   if (argc > 1)
     return Fail(std::string("unexpected argument '") + argv[1] + "' (flags are --name=value)");
 
-  if (FLAGS_mesh.empty()) return Fail("--mesh is required");
-  if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
-  if (FLAGS_constraints_dmat_level != 1 && FLAGS_constraints_dmat_level != 2)
-    return Fail("--constraints_dmat_level must be 1 or 2 (got " +
-                std::to_string(FLAGS_constraints_dmat_level) + ")");
-  if (!(FLAGS_stop_curl >= 0.0) || !std::isfinite(FLAGS_stop_curl))
-    return Fail("--stop_curl must be >= 0 (got " + std::to_string(FLAGS_stop_curl) + ")");
-  if (!(FLAGS_stop_poisson_error > 0.0) || !std::isfinite(FLAGS_stop_poisson_error))
-    return Fail("--stop_poisson_error must be > 0 (got " +
-                std::to_string(FLAGS_stop_poisson_error) + ")");
-  if (FLAGS_blas_threads < 0)
-    return Fail("--blas_threads must be >= 0 (got " + std::to_string(FLAGS_blas_threads) + ")");
-  if (FLAGS_init_field_convention != "gradient" && FLAGS_init_field_convention != "isoline")
-    return Fail("--init_field_convention must be gradient or isoline (got '" +
-                FLAGS_init_field_convention + "')");
-  ipvf::RenderOptions render;
   std::string error;
-  if (!ipvf::MakeRenderOptions(FLAGS_render_size, FLAGS_render_view, &render, &error))
+  ipvf::RenderOptions render;
+  ipvf::FieldInputs inputs;
+  if (!CheckRunFlags(&error) || !InputsFromFlags(&inputs, &error) ||
+      !ipvf::MakeRenderOptions(FLAGS_render_size, FLAGS_render_view, &render, &error))
     return Fail(error);
-  if (!(FLAGS_quad_size >= 0.0) || !std::isfinite(FLAGS_quad_size))
-    return Fail("--quad_size must be >= 0 (got " + std::to_string(FLAGS_quad_size) + ")");
-  if (FLAGS_target_quads < 0)
-    return Fail("--target_quads must be >= 0 (got " + std::to_string(FLAGS_target_quads) + ")");
   const bool integer_grid = FLAGS_quad_size > 0.0 || FLAGS_target_quads > 0;
   ipvf::IntegerGridOptions grid;
   grid.quad_size = FLAGS_quad_size;
   grid.target_quads = FLAGS_target_quads;
   grid.time_limit_s = FLAGS_quad_time_limit_s;
-  double design_smoothing = -1.0;  // auto
-  if (FLAGS_design_smoothing != "auto") {
-    char* end = nullptr;
-    design_smoothing = std::strtod(FLAGS_design_smoothing.c_str(), &end);
-    if (end == FLAGS_design_smoothing.c_str() || *end != '\0' || !(design_smoothing >= 0.0) ||
-        !std::isfinite(design_smoothing))
-      return Fail("--design_smoothing must be auto or a number >= 0 (got '" +
-                  FLAGS_design_smoothing + "')");
-  }
-  if (std::isnan(FLAGS_quad_time_limit_s)) return Fail("--quad_time_limit_s must be a number");
   // Quad-mode default (quad issue, item 4; paper Fig. 11: "s close to 1 ... particularly useful
   // for quadrangulation"): s = 0.7 unless --barrier_s was given (on the command line or in a
   // flag file); run.flags and report.json show the value used. Measured on six closed shared
@@ -271,56 +357,6 @@ int main(int argc, char** argv) {
     gflags::SetCommandLineOption("barrier_s", kQuadModeBarrierS);
   ipvf::SolverOptions options;
   if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
-
-  ipvf::FieldInputs inputs;
-  inputs.mesh_path = FLAGS_mesh;
-  if (FLAGS_repair_min_component_faces < 0)
-    return Fail("--repair_min_component_faces must be >= 0");
-  inputs.repair.enabled = FLAGS_repair;
-  inputs.repair.min_component_faces = FLAGS_repair_min_component_faces;
-  inputs.constraints_path = FLAGS_constraints;
-  if (!FLAGS_constraints_dmat.empty()) {
-    const size_t comma = FLAGS_constraints_dmat.find(',');
-    if (comma == std::string::npos) {
-      inputs.constraints_b_path = FLAGS_constraints_dmat;  // one #b x 7 table
-    } else if (comma == 0 || comma + 1 == FLAGS_constraints_dmat.size()) {
-      return Fail("--constraints_dmat must be 'B.dmat,BC.dmat' or one 'C.dmat' (got '" +
-                  FLAGS_constraints_dmat + "')");
-    } else {
-      inputs.constraints_b_path = FLAGS_constraints_dmat.substr(0, comma);
-      inputs.constraints_bc_path = FLAGS_constraints_dmat.substr(comma + 1);
-    }
-  }
-  inputs.constraints_dmat_level = FLAGS_constraints_dmat_level;
-  inputs.init_field_path = FLAGS_init_field;
-  inputs.init_field_convention = FLAGS_init_field_convention;
-  inputs.quad_size = FLAGS_quad_size;
-  inputs.target_quads = FLAGS_target_quads;
-  inputs.design_smoothing = design_smoothing;
-  inputs.cancel_pairs = FLAGS_cancel_singularity_pairs;
-  if (!(FLAGS_align_sharp_edges >= 0.0 && FLAGS_align_sharp_edges < 180.0))
-    return Fail("--align_sharp_edges must be in [0, 180) degrees (got " +
-                std::to_string(FLAGS_align_sharp_edges) + ")");
-  if (FLAGS_feature_min_chain_edges < 1) return Fail("--feature_min_chain_edges must be >= 1");
-  if (!(FLAGS_feature_corner_angle > 0.0 && FLAGS_feature_corner_angle <= 180.0))
-    return Fail("--feature_corner_angle must be in (0, 180] degrees");
-  inputs.strokes_path = FLAGS_strokes;
-  if (FLAGS_curvature_constraints != 0.0 &&
-      !(FLAGS_curvature_constraints > 0.0 && FLAGS_curvature_constraints <= 1.0))
-    return Fail("--curvature_constraints must be in (0, 1] (got " +
-                std::to_string(FLAGS_curvature_constraints) + ")");
-  if (!(FLAGS_curvature_min_anisotropy >= 0.0 && FLAGS_curvature_min_anisotropy < 1.0))
-    return Fail("--curvature_min_anisotropy must be in [0, 1)");
-  inputs.curvature_fraction = FLAGS_curvature_constraints;
-  if (!(FLAGS_init_noise >= 0.0 && FLAGS_init_noise < 1.0))
-    return Fail("--init_noise must be in [0, 1) (got " + std::to_string(FLAGS_init_noise) + ")");
-  inputs.init_noise = FLAGS_init_noise;
-  inputs.init_noise_seed = FLAGS_init_noise_seed;
-  inputs.curvature_min_anisotropy = FLAGS_curvature_min_anisotropy;
-  inputs.features.sharp_angle_deg = FLAGS_align_sharp_edges;
-  inputs.features.boundary = FLAGS_align_boundary;
-  inputs.features.min_chain_edges = FLAGS_feature_min_chain_edges;
-  inputs.features.corner_angle_deg = FLAGS_feature_corner_angle;
 
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldState state;
@@ -338,21 +374,7 @@ int main(int argc, char** argv) {
   auto progress = [](const std::string& line) {
     if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
   };
-  if (!FLAGS_quiet)
-    std::printf(
-        "ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
-        FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
-        state.initial_source.c_str(), state.initial_info.seconds,
-        state.initial_diagnostics.curl.max);
-  if (!FLAGS_quiet && state.design.active)
-    std::printf(
-        "ipvf: field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
-        "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
-        "cancelled)\n",
-        state.design.length, state.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
-        state.design.factor, state.design.ladder.size(), state.design.singularities_on_mesh,
-        state.design.singularities_on_copy, state.design.pairs.cancelled,
-        state.design.pairs.close_pairs);
+  PrintStart(state);
   ipvf::StoppingTest stopping;
   stopping.enabled = FLAGS_stopping_test;
   stopping.poisson_error = FLAGS_stop_poisson_error;
@@ -388,8 +410,7 @@ int main(int argc, char** argv) {
   for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
   std::printf("ipvf: results in %s (%s)\n",
               std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
-  const ipvf::IntegrationResult& integration = state.integration;
-  if (!state.solve.ok || !integration.ok) {
+  if (!state.solve.ok || !state.integration.ok) {
     if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
     return 2;
   }

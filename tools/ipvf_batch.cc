@@ -131,6 +131,106 @@ std::string Hms(double seconds) {
   return buffer;
 }
 
+// --merge: the summary of several batch output folders (e.g. the shards of a cluster run).
+int Merge() {
+  std::vector<std::string> dirs;
+  for (size_t start = 0; start <= FLAGS_merge.size();) {
+    const size_t comma = std::min(FLAGS_merge.find(',', start), FLAGS_merge.size());
+    if (comma > start) dirs.push_back(FLAGS_merge.substr(start, comma - start));
+    start = comma + 1;
+  }
+  std::vector<ipvf::BatchRow> rows;
+  for (const std::string& d : dirs) {
+    if (!fs::is_directory(d)) return Fail(d + ": not a batch output folder");
+    for (const auto& entry : fs::directory_iterator(d))
+      if (entry.is_directory() && fs::exists(entry.path() / "batch_status.json"))
+        rows.push_back(ipvf::ReadBatchRow(entry.path().string()));
+  }
+  std::error_code ec;
+  fs::create_directories(FLAGS_output_dir, ec);
+  std::string error;
+  if (!ipvf::WriteBatchSummary(FLAGS_output_dir, rows, &error)) return Fail(error);
+  std::printf("ipvf_batch: merged %zu meshes from %zu folders into %s/summary.md\n", rows.size(),
+              dirs.size(), FLAGS_output_dir.c_str());
+  return 0;
+}
+
+// What a finished ipvf process's wait status and resource usage say about its mesh.
+ipvf::BatchStatus StatusOf(int status, const struct rusage& usage, double seconds) {
+  ipvf::BatchStatus s;
+  s.seconds = seconds;
+  s.peak_memory_mb = usage.ru_maxrss / 1024.0;
+  if (WIFEXITED(status)) {
+    s.exit_code = WEXITSTATUS(status);
+    s.status = s.exit_code == 0   ? "ok"
+               : s.exit_code == 3 ? "not converged"
+               : s.exit_code == 1 ? "bad input"
+                                  : "failed";
+  } else {
+    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+    const bool timed_out =
+        sig == SIGKILL && FLAGS_per_mesh_timeout_s > 0 && s.seconds >= FLAGS_per_mesh_timeout_s;
+    s.exit_code = -sig;
+    s.status = timed_out ? "timeout" : std::string("crashed (signal ") + strsignal(sig) + ")";
+  }
+  return s;
+}
+
+// Runs ipvf on every mesh of `todo`, FLAGS_jobs at a time, each with its timeout; writes each
+// mesh's batch_status.json and prints a progress line as it finishes.
+void RunJobs(const std::vector<ipvf::BatchMesh>& todo, const std::string& binary,
+             const std::string& flagfile) {
+  const auto batch_start = std::chrono::steady_clock::now();
+  std::error_code ec;
+  std::vector<Job> running;
+  size_t next = 0, done = 0;
+  double finished_seconds = 0.0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && static_cast<int>(running.size()) < FLAGS_jobs) {
+      Job job;
+      job.mesh = todo[next++];
+      const fs::path out = fs::path(FLAGS_output_dir) / job.mesh.name;
+      fs::remove(out / "batch_status.json", ec);
+      fs::create_directories(out, ec);
+      job.start = std::chrono::steady_clock::now();
+      job.pid = Launch(IpvfArguments(binary, job.mesh, out.string(), flagfile),
+                       (out / "ipvf.log").string());
+      running.push_back(job);
+    }
+    int status = 0;
+    struct rusage usage;
+    const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
+    const auto now = std::chrono::steady_clock::now();
+    if (pid <= 0) {
+      for (Job& job : running) {  // timeouts
+        const double elapsed = std::chrono::duration<double>(now - job.start).count();
+        if (FLAGS_per_mesh_timeout_s > 0 && elapsed > FLAGS_per_mesh_timeout_s && job.pid > 0)
+          kill(-job.pid, SIGKILL);
+      }
+      usleep(50 * 1000);
+      continue;
+    }
+    auto it =
+        std::find_if(running.begin(), running.end(), [&](const Job& j) { return j.pid == pid; });
+    if (it == running.end()) continue;
+    const ipvf::BatchStatus s =
+        StatusOf(status, usage, std::chrono::duration<double>(now - it->start).count());
+    const fs::path out = fs::path(FLAGS_output_dir) / it->mesh.name;
+    std::string error;
+    if (!ipvf::WriteBatchStatus(out.string(), it->mesh, s, &error))
+      std::fprintf(stderr, "ipvf_batch: %s\n", error.c_str());
+    ++done;
+    finished_seconds += s.seconds;
+    const double elapsed = std::chrono::duration<double>(now - batch_start).count();
+    const double eta = (todo.size() - done) * (finished_seconds / done) / FLAGS_jobs;
+    std::printf("ipvf_batch: [%zu/%zu] %s: %s in %.1fs, %.0f MB  (elapsed %s, ETA %s)\n", done,
+                todo.size(), it->mesh.name.c_str(), s.status.c_str(), s.seconds, s.peak_memory_mb,
+                Hms(elapsed).c_str(), Hms(eta).c_str());
+    std::fflush(stdout);
+    running.erase(it);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,27 +256,7 @@ int main(int argc, char** argv) {
   if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
   std::error_code ec;
 
-  if (!FLAGS_merge.empty()) {
-    std::vector<std::string> dirs;
-    for (size_t start = 0; start <= FLAGS_merge.size();) {
-      const size_t comma = std::min(FLAGS_merge.find(',', start), FLAGS_merge.size());
-      if (comma > start) dirs.push_back(FLAGS_merge.substr(start, comma - start));
-      start = comma + 1;
-    }
-    std::vector<ipvf::BatchRow> rows;
-    for (const std::string& d : dirs) {
-      if (!fs::is_directory(d)) return Fail(d + ": not a batch output folder");
-      for (const auto& entry : fs::directory_iterator(d))
-        if (entry.is_directory() && fs::exists(entry.path() / "batch_status.json"))
-          rows.push_back(ipvf::ReadBatchRow(entry.path().string()));
-    }
-    fs::create_directories(FLAGS_output_dir, ec);
-    std::string error;
-    if (!ipvf::WriteBatchSummary(FLAGS_output_dir, rows, &error)) return Fail(error);
-    std::printf("ipvf_batch: merged %zu meshes from %zu folders into %s/summary.md\n", rows.size(),
-                dirs.size(), FLAGS_output_dir.c_str());
-    return 0;
-  }
+  if (!FLAGS_merge.empty()) return Merge();
 
   if (FLAGS_input_dir.empty()) return Fail("--input_dir is required");
   if (!fs::is_directory(FLAGS_input_dir)) return Fail(FLAGS_input_dir + ": no such folder");
@@ -224,68 +304,7 @@ int main(int argc, char** argv) {
               FLAGS_jobs);
   std::fflush(stdout);
 
-  const auto batch_start = std::chrono::steady_clock::now();
-  std::vector<Job> running;
-  size_t next = 0, done = 0;
-  double finished_seconds = 0.0;
-  while (next < todo.size() || !running.empty()) {
-    while (next < todo.size() && static_cast<int>(running.size()) < FLAGS_jobs) {
-      Job job;
-      job.mesh = todo[next++];
-      const fs::path out = fs::path(FLAGS_output_dir) / job.mesh.name;
-      fs::remove(out / "batch_status.json", ec);
-      fs::create_directories(out, ec);
-      job.start = std::chrono::steady_clock::now();
-      job.pid = Launch(IpvfArguments(binary, job.mesh, out.string(), flagfile),
-                       (out / "ipvf.log").string());
-      running.push_back(job);
-    }
-    int status = 0;
-    struct rusage usage;
-    const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
-    const auto now = std::chrono::steady_clock::now();
-    if (pid <= 0) {
-      for (Job& job : running) {  // timeouts
-        const double elapsed = std::chrono::duration<double>(now - job.start).count();
-        if (FLAGS_per_mesh_timeout_s > 0 && elapsed > FLAGS_per_mesh_timeout_s && job.pid > 0)
-          kill(-job.pid, SIGKILL);
-      }
-      usleep(50 * 1000);
-      continue;
-    }
-    auto it =
-        std::find_if(running.begin(), running.end(), [&](const Job& j) { return j.pid == pid; });
-    if (it == running.end()) continue;
-    ipvf::BatchStatus s;
-    s.seconds = std::chrono::duration<double>(now - it->start).count();
-    s.peak_memory_mb = usage.ru_maxrss / 1024.0;
-    if (WIFEXITED(status)) {
-      s.exit_code = WEXITSTATUS(status);
-      s.status = s.exit_code == 0   ? "ok"
-                 : s.exit_code == 3 ? "not converged"
-                 : s.exit_code == 1 ? "bad input"
-                                    : "failed";
-    } else {
-      const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      const bool timed_out =
-          sig == SIGKILL && FLAGS_per_mesh_timeout_s > 0 && s.seconds >= FLAGS_per_mesh_timeout_s;
-      s.exit_code = -sig;
-      s.status = timed_out ? "timeout" : std::string("crashed (signal ") + strsignal(sig) + ")";
-    }
-    const fs::path out = fs::path(FLAGS_output_dir) / it->mesh.name;
-    std::string error;
-    if (!ipvf::WriteBatchStatus(out.string(), it->mesh, s, &error))
-      std::fprintf(stderr, "ipvf_batch: %s\n", error.c_str());
-    ++done;
-    finished_seconds += s.seconds;
-    const double elapsed = std::chrono::duration<double>(now - batch_start).count();
-    const double eta = (todo.size() - done) * (finished_seconds / done) / FLAGS_jobs;
-    std::printf("ipvf_batch: [%zu/%zu] %s: %s in %.1fs, %.0f MB  (elapsed %s, ETA %s)\n", done,
-                todo.size(), it->mesh.name.c_str(), s.status.c_str(), s.seconds, s.peak_memory_mb,
-                Hms(elapsed).c_str(), Hms(eta).c_str());
-    std::fflush(stdout);
-    running.erase(it);
-  }
+  RunJobs(todo, binary, flagfile);
 
   std::vector<ipvf::BatchRow> rows;
   for (const auto& m : meshes)

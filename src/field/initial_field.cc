@@ -99,6 +99,232 @@ std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_f
   return scale;
 }
 
+namespace {
+
+// Which faces carry a constraint, and which components have one.
+struct ConstraintLayout {
+  const std::vector<int>& component_of_face;
+  std::vector<const FaceConstraint*> constraint_of_face;  // per face, or nullptr
+  std::vector<bool> component_constrained;
+  bool Constrained(int face) const { return component_constrained[component_of_face[face]]; }
+};
+
+// The affine map of every face of a constrained component: free faces have 4 unknowns, partial
+// constraints 2 (C0 = -a^4 - a^2 C2), full constraints none.
+std::vector<FaceMap> FaceMaps(const ConstraintLayout& layout, int* num_unknowns) {
+  const int num_faces = static_cast<int>(layout.component_of_face.size());
+  std::vector<FaceMap> maps(num_faces);
+  *num_unknowns = 0;
+  for (int f = 0; f < num_faces; ++f) {
+    if (!layout.Constrained(f)) continue;
+    FaceMap& m = maps[f];
+    const FaceConstraint* c = layout.constraint_of_face[f];
+    m.first_unknown = *num_unknowns;
+    if (c == nullptr) {
+      m.num_unknowns = 4;
+      for (int k = 0; k < 4; ++k) m.T[k][k] = 1.0;
+    } else if (!c->full) {
+      // Partial: C0 = -a^4 - a^2 C2 (a is a root of the frame polynomial).
+      m.num_unknowns = 2;
+      const Complex p = c->alpha * c->alpha, q = p * p;
+      m.T[0][0] = -p.real();
+      m.T[0][1] = p.imag();
+      m.T[1][0] = -p.imag();
+      m.T[1][1] = -p.real();
+      m.T[2][0] = 1.0;
+      m.T[3][1] = 1.0;
+      m.c[0] = -q.real();
+      m.c[1] = -q.imag();
+    } else {
+      const Complex a2 = c->alpha * c->alpha, b2 = c->beta * c->beta;
+      const Complex c0 = a2 * b2, c2 = -(a2 + b2);
+      m.c[0] = c0.real();
+      m.c[1] = c0.imag();
+      m.c[2] = c2.real();
+      m.c[3] = c2.imag();
+    }
+    *num_unknowns += m.num_unknowns;
+  }
+  return maps;
+}
+
+// The smoothest (C0, C2) under the constraints: linear least squares over the interior edges
+// of the constrained components, C0_f t^4 = C0_g and C2_f t^2 = C2_g.
+bool SolveCoefficients(const MeshGeometry& geometry, const ConstraintLayout& layout,
+                       const std::vector<FaceMap>& maps, int num_unknowns, Eigen::VectorXd* y,
+                       std::string* error) {
+  Triplets triplets;
+  int num_rows = 0;
+  for (const InteriorEdge& e : geometry.interior_edges)
+    if (layout.Constrained(e.f)) num_rows += 4;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_rows);
+  int row = 0;
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    if (!layout.Constrained(e.f)) continue;
+    const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
+    AddComplexTerm(maps[e.f], 0, t4, row, &triplets, &rhs);        // C0_f t^4
+    AddComplexTerm(maps[e.g], 0, -1.0, row, &triplets, &rhs);      // - C0_g
+    AddComplexTerm(maps[e.f], 2, t2, row + 2, &triplets, &rhs);    // C2_f t^2
+    AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs);  // - C2_g
+    row += 4;
+  }
+  *y = Eigen::VectorXd::Zero(num_unknowns);
+  if (num_unknowns == 0) return true;
+  Eigen::SparseMatrix<double> A(num_rows, num_unknowns);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> N = A.transpose() * A;
+  // A tiny Tikhonov term keeps N positive definite where the constraints leave a zero-energy
+  // direction (flat regions with only partial constraints).
+  const double mean_diagonal = N.diagonal().sum() / std::max(1, num_unknowns);
+  for (int k = 0; k < num_unknowns; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+  if (cholesky.info() != Eigen::Success) {
+    *error = "initial field: the sparse Cholesky factorization failed";
+    return false;
+  }
+  *y = cholesky.solve(A.transpose() * rhs);
+  if (cholesky.info() != Eigen::Success || !y->allFinite()) {
+    *error = "initial field: the sparse Cholesky solve failed";
+    return false;
+  }
+  return true;
+}
+
+// The frame of every face of a constrained component from its (C0, C2): the constraint where
+// there is one (a partial constraint's other direction from C0), else the polynomial's roots.
+void SetConstrainedFrames(const ConstraintLayout& layout, const std::vector<FaceMap>& maps,
+                          const Eigen::VectorXd& y, FrameField* field, InitialFieldInfo* info) {
+  for (int f = 0; f < field->num_faces(); ++f) {
+    if (!layout.Constrained(f)) continue;
+    const FaceMap& m = maps[f];
+    double x[4];
+    for (int j = 0; j < 4; ++j) {
+      x[j] = m.c[j];
+      for (int k = 0; k < m.num_unknowns; ++k) x[j] += m.T[j][k] * y[m.first_unknown + k];
+    }
+    const Complex c0(x[0], x[1]), c2(x[2], x[3]);
+    const FaceConstraint* c = layout.constraint_of_face[f];
+    Complex alpha, beta;
+    if (c != nullptr && c->full) {
+      alpha = c->alpha;
+      beta = c->beta;
+    } else if (c != nullptr) {
+      // alpha is the constraint; the other root pair has beta^2 = C0 / alpha^2.
+      alpha = c->alpha;
+      beta = std::sqrt(c0 / (alpha * alpha));
+      if (std::imag(beta * std::conj(alpha)) < 0.0) beta = -beta;
+      if (!(std::imag(beta * std::conj(alpha)) >
+            kMinRelativeOrientation * std::abs(alpha) * std::abs(beta))) {
+        beta = Complex(0.0, 1.0) * alpha;
+        ++info->nudged_faces;
+      }
+    } else {
+      bool nudged = false;
+      FrameFromCoefficients(c0, c2, &alpha, &beta, &nudged);
+      info->nudged_faces += nudged;
+    }
+    field->set(f, alpha, beta);
+  }
+}
+
+// The smoothest cross field (Knöppel et al. 2013) on the unconstrained components: the
+// smallest eigenvector of the connection Laplacian of c = alpha^4, by inverse power iteration
+// with the face areas as mass, normalized per component.
+bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& layout,
+                         int num_components, FrameField* field, InitialFieldInfo* info,
+                         std::string* error) {
+  const int num_faces = geometry.num_faces();
+  const std::vector<int>& component_of_face = layout.component_of_face;
+  std::vector<int> unknown_of_face(num_faces, -1);
+  int n = 0;
+  for (int f = 0; f < num_faces; ++f)
+    if (!layout.Constrained(f)) unknown_of_face[f] = n++;
+  Triplets triplets;
+  int row = 0;
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    if (layout.Constrained(e.f)) continue;
+    const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
+    const int uf = 2 * unknown_of_face[e.f], ug = 2 * unknown_of_face[e.g];
+    // rows: (Re, Im) of c_f t^4 - c_g
+    triplets.emplace_back(row, uf, t4.real());
+    triplets.emplace_back(row, uf + 1, -t4.imag());
+    triplets.emplace_back(row, ug, -1.0);
+    triplets.emplace_back(row + 1, uf, t4.imag());
+    triplets.emplace_back(row + 1, uf + 1, t4.real());
+    triplets.emplace_back(row + 1, ug + 1, -1.0);
+    row += 2;
+  }
+  Eigen::SparseMatrix<double> A(row, 2 * n);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> L = A.transpose() * A;
+  double mean_area = 0.0;
+  for (int f = 0; f < num_faces; ++f)
+    if (unknown_of_face[f] >= 0) mean_area += geometry.face_area[f];
+  mean_area /= std::max(1, n);
+  Eigen::VectorXd mass(2 * n);
+  for (int f = 0; f < num_faces; ++f)
+    if (unknown_of_face[f] >= 0)
+      mass[2 * unknown_of_face[f]] = mass[2 * unknown_of_face[f] + 1] =
+          geometry.face_area[f] / mean_area;
+  // Shift: keeps L + eps M positive definite when L is singular (trivial holonomy, e.g. a
+  // flat torus); small enough not to change the eigenvector.
+  const double eps = 1e-8 * std::max(L.diagonal().sum(), 1.0) / mass.sum();
+  for (int k = 0; k < 2 * n; ++k) L.coeffRef(k, k) += eps * mass[k];
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(L);
+  if (cholesky.info() != Eigen::Success) {
+    *error = "initial field: the factorization of the connection Laplacian failed";
+    return false;
+  }
+  // Start: the constant 1 in every local frame (deterministic).
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+  for (int k = 0; k < n; ++k) x[2 * k] = 1.0;
+  std::vector<double> norm2(num_components);
+  auto normalize = [&](Eigen::VectorXd* v) {
+    std::fill(norm2.begin(), norm2.end(), 0.0);
+    for (int f = 0; f < num_faces; ++f) {
+      const int u = unknown_of_face[f];
+      if (u < 0) continue;
+      norm2[component_of_face[f]] +=
+          mass[2 * u] * ((*v)[2 * u] * (*v)[2 * u] + (*v)[2 * u + 1] * (*v)[2 * u + 1]);
+    }
+    for (int f = 0; f < num_faces; ++f) {
+      const int u = unknown_of_face[f];
+      if (u < 0 || !(norm2[component_of_face[f]] > 0)) continue;
+      const double s = 1.0 / std::sqrt(norm2[component_of_face[f]]);
+      (*v)[2 * u] *= s;
+      (*v)[2 * u + 1] *= s;
+    }
+  };
+  normalize(&x);
+  constexpr int kMaxPowerIterations = 50;
+  for (int it = 0; it < kMaxPowerIterations; ++it) {
+    Eigen::VectorXd next = cholesky.solve(mass.cwiseProduct(x));
+    if (cholesky.info() != Eigen::Success || !next.allFinite()) {
+      *error = "initial field: the inverse power iteration failed";
+      return false;
+    }
+    normalize(&next);
+    const double change = (next - x).cwiseAbs2().dot(mass);
+    x.swap(next);
+    ++info->power_iterations;
+    if (change < 1e-20) break;
+  }
+  for (int f = 0; f < num_faces; ++f) {
+    const int u = unknown_of_face[f];
+    if (u < 0) continue;
+    const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^4
+    // Knöppel et al. keep only the direction: |alpha| = 1 per face. (The eigenvector's
+    // magnitude varies strongly, e.g. it nearly vanishes around singularities; kept, it would
+    // start the barrier of Eq. 22 active on those faces.)
+    Complex alpha = std::abs(c) > 0.0 ? std::pow(c / std::abs(c), 0.25) : Complex(1.0, 0.0);
+    if (std::abs(c) == 0.0) ++info->nudged_faces;
+    field->set(f, alpha, Complex(0.0, 1.0) * alpha);
+  }
+  return true;
+}
+
+}  // namespace
+
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                          int num_components, std::vector<FaceConstraint>* constraints,
                          FrameField* field, InitialFieldInfo* info, std::string* error) {
@@ -107,206 +333,27 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
   *info = InitialFieldInfo();
   *field = FrameField(num_faces);
 
-  std::vector<const FaceConstraint*> constraint_of_face(num_faces, nullptr);
-  std::vector<bool> component_constrained(num_components, false);
+  ConstraintLayout layout{component_of_face, std::vector<const FaceConstraint*>(num_faces),
+                          std::vector<bool>(num_components, false)};
   for (const FaceConstraint& c : *constraints) {
-    constraint_of_face[c.face] = &c;
-    component_constrained[component_of_face[c.face]] = true;
+    layout.constraint_of_face[c.face] = &c;
+    layout.component_constrained[component_of_face[c.face]] = true;
   }
   for (int c = 0; c < num_components; ++c)
-    (component_constrained[c] ? info->constrained_components : info->cross_field_components)++;
+    (layout.component_constrained[c] ? info->constrained_components
+                                     : info->cross_field_components)++;
 
-  // ---- Constrained components: one linear least-squares solve in (C0, C2). ----
+  // Constrained components: one linear least-squares solve in (C0, C2).
   if (info->constrained_components > 0) {
-    std::vector<FaceMap> maps(num_faces);
     int num_unknowns = 0;
-    for (int f = 0; f < num_faces; ++f) {
-      if (!component_constrained[component_of_face[f]]) continue;
-      FaceMap& m = maps[f];
-      const FaceConstraint* c = constraint_of_face[f];
-      m.first_unknown = num_unknowns;
-      if (c == nullptr) {
-        m.num_unknowns = 4;
-        for (int k = 0; k < 4; ++k) m.T[k][k] = 1.0;
-      } else if (!c->full) {
-        // Partial: C0 = -a^4 - a^2 C2 (a is a root of the frame polynomial).
-        m.num_unknowns = 2;
-        const Complex p = c->alpha * c->alpha, q = p * p;
-        m.T[0][0] = -p.real();
-        m.T[0][1] = p.imag();
-        m.T[1][0] = -p.imag();
-        m.T[1][1] = -p.real();
-        m.T[2][0] = 1.0;
-        m.T[3][1] = 1.0;
-        m.c[0] = -q.real();
-        m.c[1] = -q.imag();
-      } else {
-        const Complex a2 = c->alpha * c->alpha, b2 = c->beta * c->beta;
-        const Complex c0 = a2 * b2, c2 = -(a2 + b2);
-        m.c[0] = c0.real();
-        m.c[1] = c0.imag();
-        m.c[2] = c2.real();
-        m.c[3] = c2.imag();
-      }
-      num_unknowns += m.num_unknowns;
-    }
-    Triplets triplets;
-    std::vector<int> rows_of_edges;
-    int num_rows = 0;
-    for (const InteriorEdge& e : geometry.interior_edges)
-      if (component_constrained[component_of_face[e.f]]) num_rows += 4;
-    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(num_rows);
-    int row = 0;
-    for (const InteriorEdge& e : geometry.interior_edges) {
-      if (!component_constrained[component_of_face[e.f]]) continue;
-      const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
-      AddComplexTerm(maps[e.f], 0, t4, row, &triplets, &rhs);        // C0_f t^4
-      AddComplexTerm(maps[e.g], 0, -1.0, row, &triplets, &rhs);      // - C0_g
-      AddComplexTerm(maps[e.f], 2, t2, row + 2, &triplets, &rhs);    // C2_f t^2
-      AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs);  // - C2_g
-      row += 4;
-    }
-    Eigen::VectorXd y = Eigen::VectorXd::Zero(num_unknowns);
-    if (num_unknowns > 0) {
-      Eigen::SparseMatrix<double> A(num_rows, num_unknowns);
-      A.setFromTriplets(triplets.begin(), triplets.end());
-      Eigen::SparseMatrix<double> N = A.transpose() * A;
-      // A tiny Tikhonov term keeps N positive definite where the constraints leave a
-      // zero-energy direction (flat regions with only partial constraints).
-      const double mean_diagonal = N.diagonal().sum() / std::max(1, num_unknowns);
-      for (int k = 0; k < num_unknowns; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
-      Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
-      if (cholesky.info() != Eigen::Success) {
-        *error = "initial field: the sparse Cholesky factorization failed";
-        return false;
-      }
-      y = cholesky.solve(A.transpose() * rhs);
-      if (cholesky.info() != Eigen::Success || !y.allFinite()) {
-        *error = "initial field: the sparse Cholesky solve failed";
-        return false;
-      }
-    }
-    for (int f = 0; f < num_faces; ++f) {
-      if (!component_constrained[component_of_face[f]]) continue;
-      const FaceMap& m = maps[f];
-      double x[4];
-      for (int j = 0; j < 4; ++j) {
-        x[j] = m.c[j];
-        for (int k = 0; k < m.num_unknowns; ++k) x[j] += m.T[j][k] * y[m.first_unknown + k];
-      }
-      const Complex c0(x[0], x[1]), c2(x[2], x[3]);
-      const FaceConstraint* c = constraint_of_face[f];
-      Complex alpha, beta;
-      if (c != nullptr && c->full) {
-        alpha = c->alpha;
-        beta = c->beta;
-      } else if (c != nullptr) {
-        // alpha is the constraint; the other root pair has beta^2 = C0 / alpha^2.
-        alpha = c->alpha;
-        beta = std::sqrt(c0 / (alpha * alpha));
-        if (std::imag(beta * std::conj(alpha)) < 0.0) beta = -beta;
-        if (!(std::imag(beta * std::conj(alpha)) >
-              kMinRelativeOrientation * std::abs(alpha) * std::abs(beta))) {
-          beta = Complex(0.0, 1.0) * alpha;
-          ++info->nudged_faces;
-        }
-      } else {
-        bool nudged = false;
-        FrameFromCoefficients(c0, c2, &alpha, &beta, &nudged);
-        info->nudged_faces += nudged;
-      }
-      field->set(f, alpha, beta);
-    }
+    const std::vector<FaceMap> maps = FaceMaps(layout, &num_unknowns);
+    Eigen::VectorXd y;
+    if (!SolveCoefficients(geometry, layout, maps, num_unknowns, &y, error)) return false;
+    SetConstrainedFrames(layout, maps, y, field, info);
   }
-
-  // ---- Unconstrained components: smoothest cross field (Knöppel et al. 2013). ----
-  if (info->cross_field_components > 0) {
-    std::vector<int> unknown_of_face(num_faces, -1);
-    int n = 0;
-    for (int f = 0; f < num_faces; ++f)
-      if (!component_constrained[component_of_face[f]]) unknown_of_face[f] = n++;
-    Triplets triplets;
-    int row = 0;
-    for (const InteriorEdge& e : geometry.interior_edges) {
-      if (component_constrained[component_of_face[e.f]]) continue;
-      const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
-      const int uf = 2 * unknown_of_face[e.f], ug = 2 * unknown_of_face[e.g];
-      // rows: (Re, Im) of c_f t^4 - c_g
-      triplets.emplace_back(row, uf, t4.real());
-      triplets.emplace_back(row, uf + 1, -t4.imag());
-      triplets.emplace_back(row, ug, -1.0);
-      triplets.emplace_back(row + 1, uf, t4.imag());
-      triplets.emplace_back(row + 1, uf + 1, t4.real());
-      triplets.emplace_back(row + 1, ug + 1, -1.0);
-      row += 2;
-    }
-    Eigen::SparseMatrix<double> A(row, 2 * n);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SparseMatrix<double> L = A.transpose() * A;
-    double mean_area = 0.0;
-    for (int f = 0; f < num_faces; ++f)
-      if (unknown_of_face[f] >= 0) mean_area += geometry.face_area[f];
-    mean_area /= std::max(1, n);
-    Eigen::VectorXd mass(2 * n);
-    for (int f = 0; f < num_faces; ++f)
-      if (unknown_of_face[f] >= 0)
-        mass[2 * unknown_of_face[f]] = mass[2 * unknown_of_face[f] + 1] =
-            geometry.face_area[f] / mean_area;
-    // Shift: keeps L + eps M positive definite when L is singular (trivial holonomy, e.g. a
-    // flat torus); small enough not to change the eigenvector.
-    const double eps = 1e-8 * std::max(L.diagonal().sum(), 1.0) / mass.sum();
-    for (int k = 0; k < 2 * n; ++k) L.coeffRef(k, k) += eps * mass[k];
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(L);
-    if (cholesky.info() != Eigen::Success) {
-      *error = "initial field: the factorization of the connection Laplacian failed";
-      return false;
-    }
-    // Start: the constant 1 in every local frame (deterministic).
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
-    for (int k = 0; k < n; ++k) x[2 * k] = 1.0;
-    std::vector<double> norm2(num_components);
-    auto normalize = [&](Eigen::VectorXd* v) {
-      std::fill(norm2.begin(), norm2.end(), 0.0);
-      for (int f = 0; f < num_faces; ++f) {
-        const int u = unknown_of_face[f];
-        if (u < 0) continue;
-        norm2[component_of_face[f]] +=
-            mass[2 * u] * ((*v)[2 * u] * (*v)[2 * u] + (*v)[2 * u + 1] * (*v)[2 * u + 1]);
-      }
-      for (int f = 0; f < num_faces; ++f) {
-        const int u = unknown_of_face[f];
-        if (u < 0 || !(norm2[component_of_face[f]] > 0)) continue;
-        const double s = 1.0 / std::sqrt(norm2[component_of_face[f]]);
-        (*v)[2 * u] *= s;
-        (*v)[2 * u + 1] *= s;
-      }
-    };
-    normalize(&x);
-    constexpr int kMaxPowerIterations = 50;
-    for (int it = 0; it < kMaxPowerIterations; ++it) {
-      Eigen::VectorXd next = cholesky.solve(mass.cwiseProduct(x));
-      if (cholesky.info() != Eigen::Success || !next.allFinite()) {
-        *error = "initial field: the inverse power iteration failed";
-        return false;
-      }
-      normalize(&next);
-      const double change = (next - x).cwiseAbs2().dot(mass);
-      x.swap(next);
-      ++info->power_iterations;
-      if (change < 1e-20) break;
-    }
-    for (int f = 0; f < num_faces; ++f) {
-      const int u = unknown_of_face[f];
-      if (u < 0) continue;
-      const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^4
-      // Knöppel et al. keep only the direction: |alpha| = 1 per face. (The eigenvector's
-      // magnitude varies strongly, e.g. it nearly vanishes around singularities; kept, it
-      // would start the barrier of Eq. 22 active on those faces.)
-      Complex alpha = std::abs(c) > 0.0 ? std::pow(c / std::abs(c), 0.25) : Complex(1.0, 0.0);
-      if (std::abs(c) == 0.0) ++info->nudged_faces;
-      field->set(f, alpha, Complex(0.0, 1.0) * alpha);
-    }
-  }
+  if (info->cross_field_components > 0 &&
+      !SmoothestCrossField(geometry, layout, num_components, field, info, error))
+    return false;
 
   const std::vector<double> scale = NormalizePerComponent(component_of_face, num_components, field);
   for (FaceConstraint& c : *constraints) {

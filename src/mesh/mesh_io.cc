@@ -320,16 +320,16 @@ class PlyBody {
   int line_;  // ASCII: the line of the next character
 };
 
-}  // namespace
+// What the header says: the body's format, the elements in order, and the header's last line.
+struct PlyHeader {
+  PlyBody::Format format = PlyBody::Format::kAscii;
+  std::vector<PlyElement> elements;
+  int lines = 0;
+};
 
-bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot be opened";
-    return false;
-  }
-  // ---- Header ----
-  int number = 0;
+bool ReadPlyHeader(const std::string& path, std::istream& in, PlyHeader* header,
+                   std::string* error) {
+  int& number = header->lines;
   std::string line;
   auto header_line = [&]() {
     if (!std::getline(in, line)) return false;
@@ -345,9 +345,8 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
     *error = path + ": not a PLY file (the first line is not 'ply')";
     return false;
   }
-  PlyBody::Format format = PlyBody::Format::kAscii;
   bool has_format = false;
-  std::vector<PlyElement> elements;
+  std::vector<PlyElement>& elements = header->elements;
   for (;;) {
     if (!header_line()) return fail_header("the file ends before 'end_header'");
     const std::vector<std::string> t = Tokens(line);
@@ -356,11 +355,11 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
     if (t[0] == "format") {
       if (t.size() != 3 || t[2] != "1.0") return fail_header("expected 'format <type> 1.0'");
       if (t[1] == "ascii") {
-        format = PlyBody::Format::kAscii;
+        header->format = PlyBody::Format::kAscii;
       } else if (t[1] == "binary_little_endian") {
-        format = PlyBody::Format::kBinaryLittleEndian;
+        header->format = PlyBody::Format::kBinaryLittleEndian;
       } else if (t[1] == "binary_big_endian") {
-        format = PlyBody::Format::kBinaryBigEndian;
+        header->format = PlyBody::Format::kBinaryBigEndian;
       } else {
         return fail_header("unknown format '" + t[1] + "'");
       }
@@ -393,18 +392,25 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
     }
   }
   if (!has_format) return fail_header("no 'format' line");
+  return true;
+}
 
-  // Which properties hold the positions and the face corners.
+// Which properties hold the positions and the face corners.
+struct PlyLayout {
   long num_vertices = -1;
   int xyz[3] = {-1, -1, -1}, corners = -1;
+};
+
+bool FindPlyLayout(const std::string& path, const std::vector<PlyElement>& elements,
+                   PlyLayout* layout, std::string* error) {
   for (const PlyElement& e : elements) {
     if (e.name == "vertex") {
-      num_vertices = e.count;
+      layout->num_vertices = e.count;
       for (size_t k = 0; k < e.properties.size(); ++k)
         for (int d = 0; d < 3; ++d)
           if (e.properties[k].name == std::string(1, "xyz"[d]) && !e.properties[k].list)
-            xyz[d] = static_cast<int>(k);
-      if (xyz[0] < 0 || xyz[1] < 0 || xyz[2] < 0) {
+            layout->xyz[d] = static_cast<int>(k);
+      if (layout->xyz[0] < 0 || layout->xyz[1] < 0 || layout->xyz[2] < 0) {
         *error = path + ": PLY: the vertex element has no x, y and z properties";
         return false;
       }
@@ -412,22 +418,27 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
       for (size_t k = 0; k < e.properties.size(); ++k)
         if ((e.properties[k].name == "vertex_indices" || e.properties[k].name == "vertex_index") &&
             e.properties[k].list && IsIntegerType(e.properties[k].type))
-          corners = static_cast<int>(k);
-      if (corners < 0) {
+          layout->corners = static_cast<int>(k);
+      if (layout->corners < 0) {
         *error = path + ": PLY: the face element has no integer list 'vertex_indices'";
         return false;
       }
     }
   }
-  if (num_vertices < 0) {
+  if (layout->num_vertices < 0) {
     *error = path + ": PLY: no vertex element";
     return false;
   }
+  return true;
+}
 
-  // ---- Body, element by element in the header's order ----
-  PlyBody body(&in, format, number + 1);
+// The body, element by element in the header's order: vertex positions and face corners into
+// the soup, every other property read and dropped.
+bool ReadPlyBody(const std::string& path, const PlyHeader& header, const PlyLayout& layout,
+                 std::istream& in, PolygonSoup* soup, std::string* error) {
+  PlyBody body(&in, header.format, header.lines + 1);
   std::string what;
-  for (const PlyElement& e : elements) {
+  for (const PlyElement& e : header.elements) {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
     for (long i = 0; i < e.count; ++i) {
       int item_line = 0;  // ASCII: the line of the item's first value
@@ -452,7 +463,7 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
           if (k == 0) item_line = body.line();
           if (is_vertex)
             for (int d = 0; d < 3; ++d)
-              if (static_cast<int>(k) == xyz[d]) p[d] = value;
+              if (static_cast<int>(k) == layout.xyz[d]) p[d] = value;
           continue;
         }
         double length = 0.0;
@@ -460,13 +471,13 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
         if (k == 0) item_line = body.line();
         if (length < 0 || length > kMaxPlyListLength)
           return fail("a list of " + std::to_string(static_cast<long>(length)) + " values");
-        const bool wanted = is_face && static_cast<int>(k) == corners;
+        const bool wanted = is_face && static_cast<int>(k) == layout.corners;
         for (long j = 0; j < static_cast<long>(length); ++j) {
           if (!body.Read(prop.type, &value, &what)) return fail(what);
           if (!wanted) continue;
-          if (value < 0 || value >= static_cast<double>(num_vertices))
+          if (value < 0 || value >= static_cast<double>(layout.num_vertices))
             return fail("vertex index " + std::to_string(static_cast<long>(value)) +
-                        " is out of range (" + std::to_string(num_vertices) + " vertices)");
+                        " is out of range (" + std::to_string(layout.num_vertices) + " vertices)");
           polygon.push_back(static_cast<int>(value));
         }
         if (wanted && polygon.size() < 3) return fail("a face needs at least 3 vertices");
@@ -481,6 +492,21 @@ bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
     }
   }
   return true;
+}
+
+}  // namespace
+
+bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *error = path + ": cannot be opened";
+    return false;
+  }
+  PlyHeader header;
+  PlyLayout layout;
+  return ReadPlyHeader(path, in, &header, error) &&
+         FindPlyLayout(path, header.elements, &layout, error) &&
+         ReadPlyBody(path, header, layout, in, soup, error);
 }
 
 }  // namespace ipvf

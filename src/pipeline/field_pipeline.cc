@@ -77,6 +77,203 @@ int CloseSingularities(const TriMesh& mesh, const MeshGeometry& geometry, const 
   return close;
 }
 
+// The user's constraints (text or DMAT) as read, and the file they came from.
+bool ReadUserConstraints(const FieldInputs& inputs, const MeshGeometry& geometry,
+                         std::vector<RawConstraint>* raw, std::string* source, std::string* error) {
+  if (!inputs.constraints_path.empty() && !inputs.constraints_b_path.empty()) {
+    *error = "give either --constraints or --constraints_dmat, not both";
+    return false;
+  }
+  if (!inputs.constraints_path.empty()) {
+    if (!ParseConstraintsText(inputs.constraints_path, raw, error)) return false;
+    *source = inputs.constraints_path;
+  } else if (!inputs.constraints_b_path.empty() && !inputs.constraints_bc_path.empty()) {
+    if (!ReadConstraintsDmat(inputs.constraints_b_path, inputs.constraints_bc_path,
+                             inputs.constraints_dmat_level, raw, error))
+      return false;
+    *source = inputs.constraints_bc_path;
+  } else if (!inputs.constraints_b_path.empty()) {
+    if (!ReadConstraintsDmatTable(inputs.constraints_b_path, geometry.num_faces(),
+                                  inputs.constraints_dmat_level, raw, error))
+      return false;
+    *source = inputs.constraints_b_path;
+  }
+  return true;
+}
+
+// Appends `more` to `raw`, skipping the faces already constrained; returns how many were
+// skipped and counts the added ones in `added`.
+int AppendOnFreeFaces(const std::vector<RawConstraint>& more, int num_faces,
+                      std::vector<RawConstraint>* raw, int* added) {
+  std::vector<bool> taken(num_faces, false);
+  for (const RawConstraint& c : *raw) taken[c.face] = true;
+  int skipped = 0;
+  for (const RawConstraint& c : more) {
+    if (taken[c.face]) {
+      ++skipped;
+      continue;
+    }
+    taken[c.face] = true;
+    raw->push_back(c);
+    ++*added;
+  }
+  return skipped;
+}
+
+// Constraints from the other sources, in order (an earlier one wins on a face): strokes,
+// features, curvature; counted in state->constraint_sources (features in
+// state->feature_constraints).
+bool AddGeneratedConstraints(const FieldInputs& inputs, FieldState* state,
+                             std::vector<RawConstraint>* raw, std::string* error) {
+  ConstraintSources& sources = state->constraint_sources;
+  const int num_faces = state->geometry.num_faces();
+  if (!inputs.strokes_path.empty()) {
+    std::vector<Stroke> strokes;
+    std::vector<RawConstraint> along;
+    if (!ReadStrokes(inputs.strokes_path, state->mesh, &strokes, error) ||
+        !StrokeConstraints(state->mesh, state->geometry, strokes, &along, error))
+      return false;
+    sources.strokes_overlapping = AppendOnFreeFaces(along, num_faces, raw, &sources.strokes);
+  }
+  if (inputs.features.sharp_angle_deg > 0.0 || inputs.features.boundary) {
+    FeatureOptions options = inputs.features;
+    // With quads, curves are followed at the quad scale: half a quad edge (QuadEdgeLength).
+    if (inputs.quad_size > 0.0 || inputs.target_quads > 0)
+      options.window = 0.5 * QuadEdgeLength(inputs, state->geometry);
+    state->features = DetectFeatures(state->mesh, state->geometry, options);
+    state->feature_constraints = AddFeatureConstraints(state->mesh, state->features, raw);
+  }
+  if (inputs.curvature_fraction > 0.0) {
+    std::vector<RawConstraint> principal;
+    if (!CurvatureConstraints(state->mesh, state->geometry, inputs.curvature_fraction,
+                              inputs.curvature_min_anisotropy, &principal, error,
+                              &sources.curvature_eligible))
+      return false;
+    sources.curvature_overlapping =
+        AppendOnFreeFaces(principal, num_faces, raw, &sources.curvature);
+  }
+  return true;
+}
+
+// The field of --init_field, in the mesh's frames (an empty field without the flag).
+bool ReadFieldFile(const FieldInputs& inputs, const MeshGeometry& geometry, FrameField* field,
+                   std::string* error) {
+  if (inputs.init_field_path.empty()) return true;
+  RawField raw_field;
+  const std::string& path = inputs.init_field_path;
+  const bool ffield = path.size() > 7 && path.compare(path.size() - 7, 7, ".ffield") == 0;
+  if (!(ffield ? ReadFfield(path, &raw_field, error) : ReadRawField(path, &raw_field, error)))
+    return false;
+  if (!RawFieldToFrameField(raw_field, geometry, path, field, error)) return false;
+  if (inputs.init_field_convention == "isoline") {
+    for (int f = 0; f < field->num_faces(); ++f) {
+      const std::complex<double> i(0.0, 1.0);
+      field->set(f, i * field->alpha(f), i * field->beta(f));
+    }
+  }
+  return true;
+}
+
+// The initial field on a design (the copy, or the mesh itself when design is null or has no
+// copy): the file's field carried there, or ComputeInitialField under `constraints`.
+bool InitialFieldOn(const FieldInputs& inputs, const FieldState& state,
+                    const FrameField& file_field, const DesignMesh* design, FrameField* field,
+                    InitialFieldInfo* info, std::vector<FaceConstraint>* constraints,
+                    std::string* error) {
+  const bool copy = design != nullptr && design->t > 0.0;
+  *info = InitialFieldInfo();
+  if (!inputs.init_field_path.empty()) {
+    *field = copy ? FaceTransfer(state.mesh, state.geometry, design->mesh, design->geometry)
+                        .Gradients(file_field)
+                  : file_field;
+    info->nudged_faces = RepairOrientation(field);
+    NormalizePerComponent(state.component_of_face, state.num_components, field);
+    return true;
+  }
+  return ComputeInitialField(copy ? design->geometry : state.geometry, state.component_of_face,
+                             state.num_components, constraints, field, info, error);
+}
+
+// The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
+// whose initial field has no two singularities closer than half a quad edge, else the one with
+// the fewest such), each with its copy, the constraints carried to it, its initial field and
+// the close +/- pairs cancelled. Sets state->design, initial_field and initial_info.
+bool DesignAtQuadScale(const FieldInputs& inputs, const std::vector<RawConstraint>& raw,
+                       const std::string& source, const FrameField& file_field, FieldState* state,
+                       std::string* error) {
+  const double length = QuadEdgeLength(inputs, state->geometry);
+  std::vector<double> factors = {inputs.design_smoothing};
+  if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
+  int best_close = -1;
+  int on_mesh = -1;  // singularities of the initial field on the mesh itself, once known
+  for (double factor : factors) {
+    DesignMesh design;
+    BuildDesignMesh(*state, length, factor, &design);
+    design.cancel_pairs = inputs.cancel_pairs;
+    const bool copy = design.t > 0.0;
+    if (copy) {
+      const FaceTransfer to_copy(state->mesh, state->geometry, design.mesh, design.geometry);
+      std::vector<RawConstraint> carried = raw;
+      for (RawConstraint& c : carried) {
+        c.a = to_copy.Tangent(c.face, c.a);
+        if (c.full) c.b = to_copy.Tangent(c.face, c.b);
+      }
+      if (!PrepareConstraints(carried, design.geometry, source, &design.constraints, error))
+        return false;
+    } else {
+      design.constraints = state->constraints;
+    }
+    FrameField field;
+    InitialFieldInfo info;
+    if (!InitialFieldOn(inputs, *state, file_field, &design, &field, &info, &design.constraints,
+                        error))
+      return false;
+    const TriMesh& m = copy ? design.mesh : state->mesh;
+    const MeshGeometry& g = copy ? design.geometry : state->geometry;
+    if (inputs.cancel_pairs) {
+      // Opposite singularities closer than a quad edge cannot both be quad vertices.
+      design.pairs = CancelSingularityPairs(m, g, state->constrained, length, &field);
+      design.singularities_on_copy = design.pairs.singularities_after;
+    } else {
+      design.singularities_on_copy = CountSingularities(m, g, field);
+    }
+    // Without a copy this is the initial field on the mesh itself: its count before any
+    // cancellation is the one the report gives as the mesh's (not computed again below).
+    if (!copy)
+      on_mesh =
+          inputs.cancel_pairs ? design.pairs.singularities_before : design.singularities_on_copy;
+    const int close = CloseSingularities(m, g, field, state->mesh, 0.5 * length);
+    design.ladder = state->design.ladder;
+    design.ladder.push_back({factor, design.t, design.singularities_on_copy, close});
+    const bool better = best_close < 0 || close < best_close;
+    if (better) {
+      best_close = close;
+      state->design = std::move(design);
+      state->initial_field = std::move(field);
+      state->initial_info = info;
+    } else {
+      state->design.ladder = design.ladder;
+    }
+    if (best_close == 0) break;
+  }
+  if (state->design.halvings >= 8)
+    state->warnings.push_back(
+        "the mesh smoothed for the quad scale has degenerate faces; the field is designed on "
+        "the mesh itself");
+  // Singularities of the initial field on the mesh itself, before any of the design.
+  if (on_mesh >= 0) {
+    state->design.singularities_on_mesh = on_mesh;
+  } else {
+    FrameField field;
+    InitialFieldInfo info;
+    std::vector<FaceConstraint> constraints = state->constraints;
+    std::string ignored;
+    if (InitialFieldOn(inputs, *state, file_field, nullptr, &field, &info, &constraints, &ignored))
+      state->design.singularities_on_mesh = CountSingularities(state->mesh, state->geometry, field);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
@@ -91,193 +288,32 @@ bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* err
 
   std::vector<RawConstraint> raw;
   std::string source;
-  if (!inputs.constraints_path.empty() && !inputs.constraints_b_path.empty()) {
-    *error = "give either --constraints or --constraints_dmat, not both";
-    return false;
-  }
-  if (!inputs.constraints_path.empty()) {
-    if (!ParseConstraintsText(inputs.constraints_path, &raw, error)) return false;
-    source = inputs.constraints_path;
-  } else if (!inputs.constraints_b_path.empty() && !inputs.constraints_bc_path.empty()) {
-    if (!ReadConstraintsDmat(inputs.constraints_b_path, inputs.constraints_bc_path,
-                             inputs.constraints_dmat_level, &raw, error))
-      return false;
-    source = inputs.constraints_bc_path;
-  } else if (!inputs.constraints_b_path.empty()) {
-    if (!ReadConstraintsDmatTable(inputs.constraints_b_path, state->geometry.num_faces(),
-                                  inputs.constraints_dmat_level, &raw, error))
-      return false;
-    source = inputs.constraints_b_path;
-  }
-  // Constraints from the other sources, in order (an earlier one wins on a face): strokes,
-  // features, curvature. The user's are checked first, so that a bad file is named as such.
-  ConstraintSources& sources = state->constraint_sources;
-  sources.user = static_cast<int>(raw.size());
+  if (!ReadUserConstraints(inputs, state->geometry, &raw, &source, error)) return false;
+  state->constraint_sources.user = static_cast<int>(raw.size());
   const bool generated = !inputs.strokes_path.empty() || inputs.features.sharp_angle_deg > 0.0 ||
                          inputs.features.boundary || inputs.curvature_fraction > 0.0;
   if (generated) {
+    // The user's are checked first, so that a bad file is named as such.
     std::vector<FaceConstraint> user;
     if (!PrepareConstraints(raw, state->geometry, source, &user, error)) return false;
     if (source.empty()) source = "generated constraints";
-  }
-  // Appends `more`, skipping the faces already constrained; returns how many were skipped.
-  auto append = [&](const std::vector<RawConstraint>& more, int* added) {
-    std::vector<bool> taken(state->geometry.num_faces(), false);
-    for (const RawConstraint& c : raw) taken[c.face] = true;
-    int skipped = 0;
-    for (const RawConstraint& c : more) {
-      if (taken[c.face]) {
-        ++skipped;
-        continue;
-      }
-      taken[c.face] = true;
-      raw.push_back(c);
-      ++*added;
-    }
-    return skipped;
-  };
-  if (!inputs.strokes_path.empty()) {
-    std::vector<Stroke> strokes;
-    std::vector<RawConstraint> along;
-    if (!ReadStrokes(inputs.strokes_path, state->mesh, &strokes, error) ||
-        !StrokeConstraints(state->mesh, state->geometry, strokes, &along, error))
-      return false;
-    sources.strokes_overlapping = append(along, &sources.strokes);
-  }
-  if (inputs.features.sharp_angle_deg > 0.0 || inputs.features.boundary) {
-    FeatureOptions options = inputs.features;
-    // With quads, curves are followed at the quad scale: half a quad edge (QuadEdgeLength).
-    if (inputs.quad_size > 0.0 || inputs.target_quads > 0)
-      options.window = 0.5 * QuadEdgeLength(inputs, state->geometry);
-    state->features = DetectFeatures(state->mesh, state->geometry, options);
-    state->feature_constraints = AddFeatureConstraints(state->mesh, state->features, &raw);
-  }
-  if (inputs.curvature_fraction > 0.0) {
-    std::vector<RawConstraint> principal;
-    if (!CurvatureConstraints(state->mesh, state->geometry, inputs.curvature_fraction,
-                              inputs.curvature_min_anisotropy, &principal, error,
-                              &sources.curvature_eligible))
-      return false;
-    sources.curvature_overlapping = append(principal, &sources.curvature);
+    if (!AddGeneratedConstraints(inputs, state, &raw, error)) return false;
   }
   if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
   if (generated) state->generated_constraints = raw;
   state->constrained.assign(state->geometry.num_faces(), false);
   for (const FaceConstraint& c : state->constraints) state->constrained[c.face] = true;
 
-  // The field read from a file, in the mesh's frames (carried to a design copy below).
   FrameField file_field;
-  if (!inputs.init_field_path.empty()) {
-    RawField raw_field;
-    const std::string& path = inputs.init_field_path;
-    const bool ffield = path.size() > 7 && path.compare(path.size() - 7, 7, ".ffield") == 0;
-    if (!(ffield ? ReadFfield(path, &raw_field, error) : ReadRawField(path, &raw_field, error)))
-      return false;
-    if (!RawFieldToFrameField(raw_field, state->geometry, inputs.init_field_path, &file_field,
-                              error))
-      return false;
-    if (inputs.init_field_convention == "isoline") {
-      for (int f = 0; f < file_field.num_faces(); ++f) {
-        const std::complex<double> i(0.0, 1.0);
-        file_field.set(f, i * file_field.alpha(f), i * file_field.beta(f));
-      }
-    }
-  }
-  // The initial field on the design (the copy, or the mesh itself when there is none).
-  auto initial_field = [&](const DesignMesh* design, FrameField* field, InitialFieldInfo* info,
-                           std::vector<FaceConstraint>* constraints) {
-    const bool copy = design != nullptr && design->t > 0.0;
-    *info = InitialFieldInfo();
-    if (!inputs.init_field_path.empty()) {
-      *field = copy ? FaceTransfer(state->mesh, state->geometry, design->mesh, design->geometry)
-                          .Gradients(file_field)
-                    : file_field;
-      info->nudged_faces = RepairOrientation(field);
-      NormalizePerComponent(state->component_of_face, state->num_components, field);
-      return true;
-    }
-    return ComputeInitialField(copy ? design->geometry : state->geometry, state->component_of_face,
-                               state->num_components, constraints, field, info, error);
-  };
-
+  if (!ReadFieldFile(inputs, state->geometry, &file_field, error)) return false;
   const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
   if (!quads || (inputs.design_smoothing == 0.0 && !inputs.cancel_pairs)) {
     // The field stage on the mesh itself, as without quads.
-    if (!initial_field(nullptr, &state->initial_field, &state->initial_info, &state->constraints))
+    if (!InitialFieldOn(inputs, *state, file_field, nullptr, &state->initial_field,
+                        &state->initial_info, &state->constraints, error))
       return false;
-  } else {
-    // The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
-    // whose initial field has no two singularities closer than half a quad edge, else the one
-    // with the fewest such), each with its copy, the constraints carried to it, its initial
-    // field and the close +/- pairs cancelled.
-    const double length = QuadEdgeLength(inputs, state->geometry);
-    std::vector<double> factors = {inputs.design_smoothing};
-    if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
-    int best_close = -1;
-    int on_mesh = -1;  // singularities of the initial field on the mesh itself, once known
-    for (double factor : factors) {
-      DesignMesh design;
-      BuildDesignMesh(*state, length, factor, &design);
-      design.cancel_pairs = inputs.cancel_pairs;
-      const bool copy = design.t > 0.0;
-      if (copy) {
-        const FaceTransfer to_copy(state->mesh, state->geometry, design.mesh, design.geometry);
-        std::vector<RawConstraint> carried = raw;
-        for (RawConstraint& c : carried) {
-          c.a = to_copy.Tangent(c.face, c.a);
-          if (c.full) c.b = to_copy.Tangent(c.face, c.b);
-        }
-        if (!PrepareConstraints(carried, design.geometry, source, &design.constraints, error))
-          return false;
-      } else {
-        design.constraints = state->constraints;
-      }
-      FrameField field;
-      InitialFieldInfo info;
-      if (!initial_field(&design, &field, &info, &design.constraints)) return false;
-      const TriMesh& m = copy ? design.mesh : state->mesh;
-      const MeshGeometry& g = copy ? design.geometry : state->geometry;
-      if (inputs.cancel_pairs) {
-        // Opposite singularities closer than a quad edge cannot both be quad vertices.
-        design.pairs = CancelSingularityPairs(m, g, state->constrained, length, &field);
-        design.singularities_on_copy = design.pairs.singularities_after;
-      } else {
-        design.singularities_on_copy = CountSingularities(m, g, field);
-      }
-      // Without a copy this is the initial field on the mesh itself: its count before any
-      // cancellation is the one the report gives as the mesh's (not computed again below).
-      if (!copy)
-        on_mesh =
-            inputs.cancel_pairs ? design.pairs.singularities_before : design.singularities_on_copy;
-      const int close = CloseSingularities(m, g, field, state->mesh, 0.5 * length);
-      design.ladder = state->design.ladder;
-      design.ladder.push_back({factor, design.t, design.singularities_on_copy, close});
-      const bool better = best_close < 0 || close < best_close;
-      if (better) {
-        best_close = close;
-        state->design = std::move(design);
-        state->initial_field = std::move(field);
-        state->initial_info = info;
-      } else {
-        state->design.ladder = design.ladder;
-      }
-      if (best_close == 0) break;
-    }
-    if (state->design.halvings >= 8)
-      state->warnings.push_back(
-          "the mesh smoothed for the quad scale has degenerate faces; the field is designed on "
-          "the mesh itself");
-    // Singularities of the initial field on the mesh itself, before any of the design.
-    if (on_mesh >= 0) {
-      state->design.singularities_on_mesh = on_mesh;
-    } else {
-      FrameField field;
-      InitialFieldInfo info;
-      std::vector<FaceConstraint> constraints = state->constraints;
-      if (initial_field(nullptr, &field, &info, &constraints))
-        state->design.singularities_on_mesh =
-            CountSingularities(state->mesh, state->geometry, field);
-    }
+  } else if (!DesignAtQuadScale(inputs, raw, source, file_field, state, error)) {
+    return false;
   }
   if (inputs.init_noise > 0.0)
     state->initial_info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,

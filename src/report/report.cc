@@ -46,59 +46,57 @@ json Diagnostics(const FieldDiagnostics& d) {
               {"reversed_faces", d.reversed_faces}};
 }
 
-}  // namespace
+json Inputs(const FieldInputs& inputs) {
+  return {{"mesh", inputs.mesh_path},
+          {"constraints", inputs.constraints_path},
+          {"constraints_dmat", inputs.constraints_bc_path.empty()
+                                   ? inputs.constraints_b_path
+                                   : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
+          {"init_field", inputs.init_field_path}};
+}
 
-std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
-                            const std::map<std::string, std::string>& flags, double total_seconds) {
-  json j;
-  j["ipvf_version"] = "0.1.0";
-  j["inputs"] = {
-      {"mesh", inputs.mesh_path},
-      {"constraints", inputs.constraints_path},
-      {"constraints_dmat", inputs.constraints_bc_path.empty()
-                               ? inputs.constraints_b_path
-                               : inputs.constraints_b_path + "," + inputs.constraints_bc_path},
-      {"init_field", inputs.init_field_path}};
+json Constraints(const FieldState& state) {
   int full = 0;
   for (const FaceConstraint& c : state.constraints) full += c.full;
-  j["mesh"] = {{"vertices", state.mesh.n_vertices()},
-               {"faces", state.mesh.n_faces()},
-               {"interior_edges", state.geometry.interior_edges.size()},
-               {"components", state.num_components}};
-  j["warnings"] = state.warnings;
-  j["constraints"] = {{"faces", state.constraints.size()},
-                      {"full", full},
-                      {"partial", static_cast<int>(state.constraints.size()) - full}};
-  if (state.features.sharp_edges + state.features.boundary_edges > 0) {
-    const Features& f = state.features;
-    j["features"] = {{"sharp_edges", f.sharp_edges},
-                     {"boundary_edges", f.boundary_edges},
-                     {"chains", f.chains.size()},
-                     {"corners", f.corners},
-                     {"ignored_chains", f.ignored_chains},
-                     {"ignored_edges", f.ignored_edges},
-                     {"length", f.length},
-                     {"partial_constraints", state.feature_constraints.partial},
-                     {"full_constraints", state.feature_constraints.full},
-                     {"faces_with_an_earlier_constraint", state.feature_constraints.user_kept}};
-  }
   const ConstraintSources& src = state.constraint_sources;
-  j["constraints"]["sources"] = {
-      {"user", src.user},
-      {"strokes", src.strokes},
-      {"strokes_on_faces_taken_earlier", src.strokes_overlapping},
-      {"features", state.feature_constraints.partial + state.feature_constraints.full},
-      {"curvature", src.curvature},
-      {"curvature_eligible", src.curvature_eligible},
-      {"curvature_on_faces_taken_earlier", src.curvature_overlapping}};
-  j["flags"] = flags;
-  j["initial_field"] = {{"source", state.initial_source},
-                        {"seconds", state.initial_info.seconds},
-                        {"cross_field_components", state.initial_info.cross_field_components},
-                        {"power_iterations", state.initial_info.power_iterations},
-                        {"nudged_faces", state.initial_info.nudged_faces},
-                        {"perturbed_faces", state.initial_info.perturbed_faces},
-                        {"diagnostics", Diagnostics(state.initial_diagnostics)}};
+  return {{"faces", state.constraints.size()},
+          {"full", full},
+          {"partial", static_cast<int>(state.constraints.size()) - full},
+          {"sources",
+           {{"user", src.user},
+            {"strokes", src.strokes},
+            {"strokes_on_faces_taken_earlier", src.strokes_overlapping},
+            {"features", state.feature_constraints.partial + state.feature_constraints.full},
+            {"curvature", src.curvature},
+            {"curvature_eligible", src.curvature_eligible},
+            {"curvature_on_faces_taken_earlier", src.curvature_overlapping}}}};
+}
+
+json FeaturesJson(const FieldState& state) {
+  const Features& f = state.features;
+  return {{"sharp_edges", f.sharp_edges},
+          {"boundary_edges", f.boundary_edges},
+          {"chains", f.chains.size()},
+          {"corners", f.corners},
+          {"ignored_chains", f.ignored_chains},
+          {"ignored_edges", f.ignored_edges},
+          {"length", f.length},
+          {"partial_constraints", state.feature_constraints.partial},
+          {"full_constraints", state.feature_constraints.full},
+          {"faces_with_an_earlier_constraint", state.feature_constraints.user_kept}};
+}
+
+json InitialField(const FieldState& state) {
+  return {{"source", state.initial_source},
+          {"seconds", state.initial_info.seconds},
+          {"cross_field_components", state.initial_info.cross_field_components},
+          {"power_iterations", state.initial_info.power_iterations},
+          {"nudged_faces", state.initial_info.nudged_faces},
+          {"perturbed_faces", state.initial_info.perturbed_faces},
+          {"diagnostics", Diagnostics(state.initial_diagnostics)}};
+}
+
+json Stages(const FieldState& state) {
   json stages = json::array();
   for (size_t i = 0; i < state.solve.stages.size(); ++i) {
     const StageReport& s = state.solve.stages[i];
@@ -130,7 +128,11 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
     }
     stages.push_back(js);
   }
-  j["stages"] = stages;
+  return stages;
+}
+
+// The solve as a whole: the stages' times and counts summed, the final diagnostics.
+json Result(const FieldState& state, double total_seconds) {
   const FieldDiagnostics final_d =
       state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
   double jac = 0, lin = 0, res = 0, pre = 0;
@@ -148,178 +150,225 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
     res += s.residual_seconds;
   }
   const int steps = state.solve.total_accepted_steps;
-  j["result"] = {
-      {"ok", state.solve.ok},
-      {"error", state.solve.error},
-      {"termination", state.solve.termination},
-      {"iterations", steps},
-      {"stages", state.solve.stages.size()},
-      {"solve_seconds", state.solve.seconds},
-      {"jacobian_seconds", jac},
-      {"residual_seconds", res},
-      {"linear_solver_seconds", lin},
-      {"preprocessor_seconds", pre},
-      {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
-      {"total_seconds", total_seconds},
-      {"curl_max_reduction",
-       final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
-      {"diagnostics", Diagnostics(final_d)}};
+  json r = {{"ok", state.solve.ok},
+            {"error", state.solve.error},
+            {"termination", state.solve.termination},
+            {"iterations", steps},
+            {"stages", state.solve.stages.size()},
+            {"solve_seconds", state.solve.seconds},
+            {"jacobian_seconds", jac},
+            {"residual_seconds", res},
+            {"linear_solver_seconds", lin},
+            {"preprocessor_seconds", pre},
+            {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
+            {"total_seconds", total_seconds},
+            {"curl_max_reduction",
+             final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
+            {"diagnostics", Diagnostics(final_d)}};
   if (counted) {
-    j["result"]["factorizations"] = factorizations;
-    j["result"]["cg_iterations"] = cg_iterations;
+    r["factorizations"] = factorizations;
+    r["cg_iterations"] = cg_iterations;
   }
+  return r;
+}
+
+json FinalIntegration(const FieldState& state) {
   const IntegrationResult& ir = state.integration;
   const ParamMeasures& m = state.measures;
-  j["integration"] = {{"ok", ir.ok},
-                      {"error", ir.error},
-                      {"flipped_faces", m.flipped_faces},
-                      {"first_flipped_face", m.first_flipped_face},
-                      {"poisson_mean", m.poisson_mean},
-                      {"poisson_max", m.poisson_max},
-                      {"seam_mismatch", m.seam_mismatch},
-                      {"seam_mismatch_relative", m.seam_mismatch_relative},
-                      {"singularities", ir.singularities.vertex.size()},
-                      {"singularity_index_sum_quarter_turns", ir.singularities.index_sum},
-                      {"singularity_index_sum", ir.singularities.index_sum / 4.0},
-                      {"inconsistent_vertices", ir.singularities.inconsistent},
-                      {"seam_edges", ir.cut.num_seam_edges},
-                      {"cut_length", ir.cut.length},
-                      {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
-                      {"comb_mismatches", ir.param.comb_mismatches},
-                      {"seconds", ir.seconds}};
-  if (state.has_integer_grid) {
-    // The integer-grid map (quad issue): scale, what was rounded, and Fig. 12's measure.
-    const IntegerGridMap& g = state.integer_grid;
-    j["integer_grid"] = {{"scale", g.scale},
-                         {"quads_per_length", g.quads_per_length},
-                         {"integer_translations", g.integer_translations},
-                         {"integer_vertices", g.integer_vertices},
-                         {"solves", g.solves},
-                         {"not_integer", g.not_integer},
-                         {"extra_passes", g.passes},
-                         {"alternative_roundings", g.alternative_roundings},
-                         {"flip_check", g.avoid_flips},
-                         {"roundings", g.roundings},
-                         {"max_integer_residual", g.max_integer_residual},
-                         {"corner_change_mean", g.corner_change_mean},
-                         {"corner_change_max", g.corner_change_max},
-                         {"flipped_faces_before", g.seamless_measures.flipped_faces},
-                         {"flipped_faces_after", g.rounded_measures.flipped_faces},
-                         {"poisson_mean_after", g.rounded_measures.poisson_mean},
-                         {"poisson_max_after", g.rounded_measures.poisson_max},
-                         {"seam_mismatch_after", g.rounded_measures.seam_mismatch},
-                         {"constraint_rows", g.constraint_rows},
-                         {"integer_relations", g.integer_relations},
-                         {"unresolved_relations", g.unresolved_relations},
-                         {"time_limit_hit", g.time_limit_hit},
-                         {"aligned_edges", g.aligned_edges},
-                         {"unaligned_edges", g.unaligned_edges},
-                         {"alignment_contradicted", g.unaligned_edges_contradicted},
-                         {"integer_chains", g.integer_chains},
-                         {"flip_repair",
-                          {{"flips_before", g.flip_repair.flips_before},
-                           {"flips_after", g.flip_repair.flips_after},
-                           {"rounds", g.flip_repair.rounds},
-                           {"moved_vertices", g.flip_repair.moved_vertices},
-                           {"seconds", g.flip_repair.seconds}}},
-                         {"seconds", g.seconds}};
-    const QuadExtractionReport& q = state.quad_report;
-    int singular_valence_mismatch = 0;  // quad vertices on singularities with valence != 4 - index
-    for (size_t k = 0; k < g.rounded.singularities.vertex.size(); ++k) {
-      const int v = g.rounded.singularities.vertex[k], index = g.rounded.singularities.index[k];
-      bool found = false;
-      for (size_t i = 0; i < state.quads.mesh_vertex.size(); ++i)
-        if (state.quads.mesh_vertex[i] == v) {
-          found = true;
-          singular_valence_mismatch += state.quads.valence[i] != 4 - index;
-        }
-      singular_valence_mismatch += !found;
+  return {{"ok", ir.ok},
+          {"error", ir.error},
+          {"flipped_faces", m.flipped_faces},
+          {"first_flipped_face", m.first_flipped_face},
+          {"poisson_mean", m.poisson_mean},
+          {"poisson_max", m.poisson_max},
+          {"seam_mismatch", m.seam_mismatch},
+          {"seam_mismatch_relative", m.seam_mismatch_relative},
+          {"singularities", ir.singularities.vertex.size()},
+          {"singularity_index_sum_quarter_turns", ir.singularities.index_sum},
+          {"singularity_index_sum", ir.singularities.index_sum / 4.0},
+          {"inconsistent_vertices", ir.singularities.inconsistent},
+          {"seam_edges", ir.cut.num_seam_edges},
+          {"cut_length", ir.cut.length},
+          {"cut_mesh_euler_characteristic", ir.param.cut_mesh_euler},
+          {"comb_mismatches", ir.param.comb_mismatches},
+          {"seconds", ir.seconds}};
+}
+
+// The integer-grid map (quad issue): scale, what was rounded, and Fig. 12's measure.
+json IntegerGrid(const IntegerGridMap& g) {
+  return {{"scale", g.scale},
+          {"quads_per_length", g.quads_per_length},
+          {"integer_translations", g.integer_translations},
+          {"integer_vertices", g.integer_vertices},
+          {"solves", g.solves},
+          {"not_integer", g.not_integer},
+          {"extra_passes", g.passes},
+          {"alternative_roundings", g.alternative_roundings},
+          {"flip_check", g.avoid_flips},
+          {"roundings", g.roundings},
+          {"max_integer_residual", g.max_integer_residual},
+          {"corner_change_mean", g.corner_change_mean},
+          {"corner_change_max", g.corner_change_max},
+          {"flipped_faces_before", g.seamless_measures.flipped_faces},
+          {"flipped_faces_after", g.rounded_measures.flipped_faces},
+          {"poisson_mean_after", g.rounded_measures.poisson_mean},
+          {"poisson_max_after", g.rounded_measures.poisson_max},
+          {"seam_mismatch_after", g.rounded_measures.seam_mismatch},
+          {"constraint_rows", g.constraint_rows},
+          {"integer_relations", g.integer_relations},
+          {"unresolved_relations", g.unresolved_relations},
+          {"time_limit_hit", g.time_limit_hit},
+          {"aligned_edges", g.aligned_edges},
+          {"unaligned_edges", g.unaligned_edges},
+          {"alignment_contradicted", g.unaligned_edges_contradicted},
+          {"integer_chains", g.integer_chains},
+          {"flip_repair",
+           {{"flips_before", g.flip_repair.flips_before},
+            {"flips_after", g.flip_repair.flips_after},
+            {"rounds", g.flip_repair.rounds},
+            {"moved_vertices", g.flip_repair.moved_vertices},
+            {"seconds", g.flip_repair.seconds}}},
+          {"seconds", g.seconds}};
+}
+
+json QuadsJson(const FieldState& state) {
+  const IntegerGridMap& g = state.integer_grid;
+  const QuadExtractionReport& q = state.quad_report;
+  int singular_valence_mismatch = 0;  // quad vertices on singularities with valence != 4 - index
+  for (size_t k = 0; k < g.rounded.singularities.vertex.size(); ++k) {
+    const int v = g.rounded.singularities.vertex[k], index = g.rounded.singularities.index[k];
+    bool found = false;
+    for (size_t i = 0; i < state.quads.mesh_vertex.size(); ++i)
+      if (state.quads.mesh_vertex[i] == v) {
+        found = true;
+        singular_valence_mismatch += state.quads.valence[i] != 4 - index;
+      }
+    singular_valence_mismatch += !found;
+  }
+  return {{"pure_quad_mesh", q.IsPureQuadMesh()},
+          {"vertices", q.vertices},
+          {"quads", q.quads},
+          {"non_quad_faces", q.non_quad_faces},
+          {"non_quad_boundary_faces", q.non_quad_boundary_faces},
+          {"polygons", q.polygons},
+          {"degenerate_faces", q.degenerate_faces},
+          {"unclosed_faces", q.unclosed_faces},
+          {"open_lines", q.open_lines},
+          {"unmatched_lines", q.unmatched_lines},
+          {"non_manifold_edges", q.non_manifold_edges},
+          {"irregular_vertices", q.irregular_vertices},
+          {"boundary_vertices", q.boundary_vertices},
+          {"boundary_crossings", q.boundary_crossings},
+          {"boundary_loops_without_vertices", q.boundary_loops_without_vertices},
+          {"singularities", g.rounded.singularities.vertex.size()},
+          {"singular_valence_mismatch", singular_valence_mismatch},
+          {"seconds", q.seconds}};
+}
+
+// The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the
+// stages' diagnostics are measured there, result_on_mesh on the mesh.
+json QuadScaleDesign(const FieldState& state) {
+  const DesignMesh& d = state.design;
+  json ladder = json::array();
+  for (const DesignMesh::Rung& r : d.ladder)
+    ladder.push_back({{"smoothing_factor", r.factor},
+                      {"smoothing_t", r.t},
+                      {"singularities", r.singularities},
+                      {"closer_than_half_a_quad", r.close}});
+  return {{"active", d.active},
+          {"quad_edge_length", d.length},
+          {"smoothing_factor", d.factor},
+          {"copy", d.t > 0.0},
+          {"smoothing_t", d.t},
+          {"halvings", d.halvings},
+          {"folded_faces", d.folded_faces},
+          {"min_area_ratio", d.min_area_ratio},
+          {"singularities_initial_on_mesh", d.singularities_on_mesh},
+          {"singularities_initial_on_copy", d.singularities_on_copy},
+          {"close_opposite_pairs", d.pairs.close_pairs},
+          {"cancelled_pairs", d.pairs.cancelled},
+          {"cancelled_between_stages", d.stage_cancellations},
+          {"singularities_result", state.integration.singularities.vertex.size()},
+          {"seconds", d.seconds},
+          {"tried", ladder}};
+}
+
+// Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
+// is one piece of the surface; the solve treats all at once (their terms do not interact).
+json Components(const FieldState& state) {
+  const IntegrationResult& ir = state.integration;
+  const ParamMeasures& m = state.measures;
+  const int nc = state.num_components;
+  std::vector<int> faces(nc, 0), flips(nc, 0), singular(nc, 0), index_sum(nc, 0);
+  std::vector<double> mean(nc, 0.0), max(nc, 0.0);
+  for (size_t f = 0; f < state.component_of_face.size(); ++f) {
+    const int c = state.component_of_face[f];
+    ++faces[c];
+    flips[c] += m.face_flipped[f] ? 1 : 0;
+    mean[c] += m.face_poisson_error[f];
+    max[c] = std::max(max[c], m.face_poisson_error[f]);
+  }
+  for (size_t k = 0; k < ir.singularities.vertex.size(); ++k) {
+    const auto vh = state.mesh.vertex_handle(ir.singularities.vertex[k]);
+    for (const auto& fh : state.mesh.vf_range(vh)) {
+      const int c = state.component_of_face[fh.idx()];
+      ++singular[c];
+      index_sum[c] += ir.singularities.index[k];
+      break;
     }
-    j["quads"] = {{"pure_quad_mesh", q.IsPureQuadMesh()},
-                  {"vertices", q.vertices},
-                  {"quads", q.quads},
-                  {"non_quad_faces", q.non_quad_faces},
-                  {"non_quad_boundary_faces", q.non_quad_boundary_faces},
-                  {"polygons", q.polygons},
-                  {"degenerate_faces", q.degenerate_faces},
-                  {"unclosed_faces", q.unclosed_faces},
-                  {"open_lines", q.open_lines},
-                  {"unmatched_lines", q.unmatched_lines},
-                  {"non_manifold_edges", q.non_manifold_edges},
-                  {"irregular_vertices", q.irregular_vertices},
-                  {"boundary_vertices", q.boundary_vertices},
-                  {"boundary_crossings", q.boundary_crossings},
-                  {"boundary_loops_without_vertices", q.boundary_loops_without_vertices},
-                  {"singularities", g.rounded.singularities.vertex.size()},
-                  {"singular_valence_mismatch", singular_valence_mismatch},
-                  {"seconds", q.seconds}};
+  }
+  json components = json::array();
+  for (int c = 0; c < nc; ++c)
+    components.push_back({{"faces", faces[c]},
+                          {"flipped_faces", flips[c]},
+                          {"poisson_mean", faces[c] > 0 ? mean[c] / faces[c] : 0.0},
+                          {"poisson_max", max[c]},
+                          {"singularities", singular[c]},
+                          {"singularity_index_sum", index_sum[c] / 4.0}});
+  return components;
+}
+
+json StoppingTestJson(const FieldState& state) {
+  json t = {{"met", state.stopping_test_met},
+            {"ended_by", !state.stopping_test_met ? state.solve.termination
+                         : state.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
+                                                  : "stopping test (no flips, Poisson error)"}};
+  if (state.stop_curl > 0.0) t["curl_max"] = state.stop_curl;
+  return t;
+}
+
+}  // namespace
+
+std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
+                            const std::map<std::string, std::string>& flags, double total_seconds) {
+  json j;
+  j["ipvf_version"] = "0.1.0";
+  j["inputs"] = Inputs(inputs);
+  j["mesh"] = {{"vertices", state.mesh.n_vertices()},
+               {"faces", state.mesh.n_faces()},
+               {"interior_edges", state.geometry.interior_edges.size()},
+               {"components", state.num_components}};
+  j["warnings"] = state.warnings;
+  j["constraints"] = Constraints(state);
+  if (state.features.sharp_edges + state.features.boundary_edges > 0)
+    j["features"] = FeaturesJson(state);
+  j["flags"] = flags;
+  j["initial_field"] = InitialField(state);
+  j["stages"] = Stages(state);
+  j["result"] = Result(state, total_seconds);
+  j["integration"] = FinalIntegration(state);
+  if (state.has_integer_grid) {
+    j["integer_grid"] = IntegerGrid(state.integer_grid);
+    j["quads"] = QuadsJson(state);
   }
   if (state.design.active) {
-    // The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the
-    // stages' diagnostics are measured there, result_on_mesh on the mesh.
-    const DesignMesh& d = state.design;
-    j["quad_scale_design"] = {{"active", d.active},
-                              {"quad_edge_length", d.length},
-                              {"smoothing_factor", d.factor},
-                              {"copy", d.t > 0.0},
-                              {"smoothing_t", d.t},
-                              {"halvings", d.halvings},
-                              {"folded_faces", d.folded_faces},
-                              {"min_area_ratio", d.min_area_ratio},
-                              {"singularities_initial_on_mesh", d.singularities_on_mesh},
-                              {"singularities_initial_on_copy", d.singularities_on_copy},
-                              {"close_opposite_pairs", d.pairs.close_pairs},
-                              {"cancelled_pairs", d.pairs.cancelled},
-                              {"cancelled_between_stages", d.stage_cancellations},
-                              {"singularities_result", ir.singularities.vertex.size()},
-                              {"seconds", d.seconds}};
-    json ladder = json::array();
-    for (const DesignMesh::Rung& r : d.ladder)
-      ladder.push_back({{"smoothing_factor", r.factor},
-                        {"smoothing_t", r.t},
-                        {"singularities", r.singularities},
-                        {"closer_than_half_a_quad", r.close}});
-    j["quad_scale_design"]["tried"] = ladder;
+    j["quad_scale_design"] = QuadScaleDesign(state);
     j["result_on_mesh"] = Diagnostics(state.result_on_mesh);
   }
-  // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
-  // is one piece of the surface; the solve treats all at once (their terms do not interact).
-  if (ir.ok && m.face_poisson_error.size() == state.component_of_face.size()) {
-    const int nc = state.num_components;
-    std::vector<int> faces(nc, 0), flips(nc, 0), singular(nc, 0), index_sum(nc, 0);
-    std::vector<double> mean(nc, 0.0), max(nc, 0.0);
-    for (size_t f = 0; f < state.component_of_face.size(); ++f) {
-      const int c = state.component_of_face[f];
-      ++faces[c];
-      flips[c] += m.face_flipped[f] ? 1 : 0;
-      mean[c] += m.face_poisson_error[f];
-      max[c] = std::max(max[c], m.face_poisson_error[f]);
-    }
-    for (size_t k = 0; k < ir.singularities.vertex.size(); ++k) {
-      const auto vh = state.mesh.vertex_handle(ir.singularities.vertex[k]);
-      for (const auto& fh : state.mesh.vf_range(vh)) {
-        const int c = state.component_of_face[fh.idx()];
-        ++singular[c];
-        index_sum[c] += ir.singularities.index[k];
-        break;
-      }
-    }
-    json components = json::array();
-    for (int c = 0; c < nc; ++c)
-      components.push_back({{"faces", faces[c]},
-                            {"flipped_faces", flips[c]},
-                            {"poisson_mean", faces[c] > 0 ? mean[c] / faces[c] : 0.0},
-                            {"poisson_max", max[c]},
-                            {"singularities", singular[c]},
-                            {"singularity_index_sum", index_sum[c] / 4.0}});
-    j["components"] = components;
-  }
-  j["stopping_test"] = {
-      {"met", state.stopping_test_met},
-      {"ended_by", !state.stopping_test_met ? state.solve.termination
-                   : state.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
-                                            : "stopping test (no flips, Poisson error)"}};
-  if (state.stop_curl > 0.0) j["stopping_test"]["curl_max"] = state.stop_curl;
+  if (state.integration.ok &&
+      state.measures.face_poisson_error.size() == state.component_of_face.size())
+    j["components"] = Components(state);
+  j["stopping_test"] = StoppingTestJson(state);
   return j.dump(2) + "\n";
 }
 
