@@ -20,7 +20,13 @@
 
 DEFINE_string(mesh, "", "Input mesh.");
 DEFINE_int32(repeats, 5, "Factorizations to time (median reported).");
-DEFINE_string(ordering, "amd", "amd (CHOLMOD's default, as Ceres uses) or nesdis (METIS).");
+DEFINE_string(ordering, "amd",
+              "amd (CHOLMOD's default, as Ceres uses), nesdis (CHOLMOD's nested dissection) or "
+              "metis (METIS_NodeND).");
+DEFINE_string(relax, "",
+              "Supernode relaxation nrelax0,nrelax1,nrelax2,zrelax0,zrelax1,zrelax2 (empty: "
+              "CHOLMOD's defaults 4,16,48,0.8,0.1,0.05; 'none' = 0,0,0,0,0,0: only fundamental "
+              "supernodes, no explicit zeros).");
 DEFINE_bool(header, false, "Print the table header first.");
 DEFINE_int32(blas_threads, 1, "OpenBLAS threads (0 = OpenBLAS default).");
 
@@ -54,12 +60,24 @@ int main(int argc, char** argv) {
   cholmod_common common;
   cholmod_start(&common);
   common.supernodal = CHOLMOD_SUPERNODAL;
-  if (FLAGS_ordering == "nesdis") {
+  if (FLAGS_ordering == "nesdis" || FLAGS_ordering == "metis") {
     common.nmethods = 1;
-    common.method[0].ordering = CHOLMOD_NESDIS;
+    common.method[0].ordering = FLAGS_ordering == "nesdis" ? CHOLMOD_NESDIS : CHOLMOD_METIS;
   } else {
     common.nmethods = 1;
     common.method[0].ordering = CHOLMOD_AMD;
+  }
+  if (!FLAGS_relax.empty()) {
+    double r[6] = {0, 0, 0, 0, 0, 0};
+    if (FLAGS_relax != "none" && std::sscanf(FLAGS_relax.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf", &r[0],
+                                             &r[1], &r[2], &r[3], &r[4], &r[5]) != 6) {
+      std::fprintf(stderr, "factorization_floor: --relax needs 6 numbers or 'none'\n");
+      return 1;
+    }
+    for (int k = 0; k < 3; ++k) {
+      common.nrelax[k] = static_cast<size_t>(r[k]);
+      common.zrelax[k] = r[3 + k];
+    }
   }
   // J is m x n in CRS; its arrays are J^T (n x m) in CSC, the form CHOLMOD factors as A A^T.
   cholmod_sparse At;
@@ -104,12 +122,16 @@ int main(int argc, char** argv) {
   if (FLAGS_header)
     std::printf(
         "| mesh | faces | unknowns | nnz(J) | ordering | J^T J s | analyze s | factorize s | solve "
-        "s | nnz(L) |\n"
-        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n");
-  std::printf("| %s | %zu | %d | %zu | %s | %.3f | %.3f | %.3f | %.3f | %.3g |\n",
+        "s | nnz(L) | factor values MB | relax |\n"
+        "|---|---:|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n");
+  // The supernodal factor stores xsize values (nnz(L) plus the explicit zeros of relaxed
+  // supernodes) and ssize row indices.
+  const double factor_mb = (L->xsize * sizeof(double) + L->ssize * sizeof(int)) / 1e6;
+  std::printf("| %s | %zu | %d | %zu | %s | %.3f | %.3f | %.3f | %.3f | %.3g | %.1f | %s |\n",
               FLAGS_mesh.c_str(), state.mesh.n_faces(), J.num_cols, J.values.size(),
               FLAGS_ordering.c_str(), form_normal, analyze, Median(factor_times),
-              Median(solve_times), nnz_l);
+              Median(solve_times), nnz_l, factor_mb,
+              FLAGS_relax.empty() ? "default" : FLAGS_relax.c_str());
   cholmod_free_dense(&b, &common);
   cholmod_free_factor(&L, &common);
   cholmod_free_sparse(&N, &common);

@@ -137,6 +137,26 @@ class NanJacobianCost final : public ceres::SizedCostFunction<1, kFaceBlockSize>
   }
 };
 
+TEST(GaussNewtonTest, ReleasedFactorIsFactorizedAgainInsteadOfReused) {
+  NoisyTorusProblem a, b;
+  SolverOptions options;
+  options.num_threads = 1;
+  options.max_cg_iterations = 200;  // the kept factor always preconditions CG to convergence
+  IntegrableFieldProblem pa(a.geometry, {}, options, &a.field),
+      pb(b.geometry, {}, options, &b.field);
+  GaussNewtonMinimizer ga(&pa.problem(), &a.field, options), gb(&pb.problem(), &b.field, options);
+  std::string error;
+  ASSERT_TRUE(ga.Initialize(&error) && gb.Initialize(&error)) << error;
+  ASSERT_GE(ga.RunStage(5).factorizations, 1);
+  ASSERT_GE(gb.RunStage(5).factorizations, 1);
+  gb.ReleaseFactor();
+  const MinimizerStage kept = ga.RunStage(1), released = gb.RunStage(1);
+  ASSERT_FALSE(kept.failed || released.failed) << released.termination;
+  EXPECT_EQ(kept.factorizations, 0);  // CG with the factor of the last exact step
+  EXPECT_EQ(released.factorizations, 1);
+  EXPECT_LT(released.final_cost, released.initial_cost);
+}
+
 TEST(GaussNewtonTest, NanInTheJacobianStopsWithAMessageAndKeepsTheField) {
   NoisyTorusProblem p;
   const std::vector<double> before = p.field.data();

@@ -91,6 +91,25 @@ TEST(StagedSolverTest, MetisOrderingGivesTheSameSteps) {
     EXPECT_NEAR(a.field.data()[i], b.field.data()[i], 1e-7);
 }
 
+TEST(StagedSolverTest, ReleasingTheFactorBetweenStagesStartsEachStageWithAnExactStep) {
+  Problem a, b;
+  SolverOptions options;
+  options.max_iterations = 15;  // 3 stages
+  options.num_threads = 1;
+  const SolveReport kept = StagedSolver(options).Solve(a.geometry, {}, &a.field);
+  options.release_factor_between_stages = true;
+  const SolveReport released = StagedSolver(options).Solve(b.geometry, {}, &b.field);
+  ASSERT_TRUE(kept.ok && released.ok) << released.error;
+  ASSERT_EQ(released.stages.size(), 3u);
+  int kept_factorizations = 0;
+  for (const StageReport& s : released.stages) EXPECT_GE(s.factorizations, 1) << s.stage;
+  for (const StageReport& s : kept.stages) kept_factorizations += s.factorizations;
+  EXPECT_GE(kept_factorizations, 1);
+  // Same objective and schedule: the energies agree to the inexactness of the CG steps.
+  EXPECT_NEAR(released.stages.back().end.Total(), kept.stages.back().end.Total(),
+              0.05 * kept.stages.back().end.Total());
+}
+
 TEST(StagedSolverTest, ObserverCanStopTheRun) {
   Problem p;
   SolverOptions options;

@@ -154,6 +154,10 @@ DEFINE_double(cg_tolerance, 1e-2,
 DEFINE_double(max_step_growth, 1.0,
               "--minimizer=gauss_newton: after a full step accepted at once, try 2x, 4x, ... up "
               "to this factor while the cost falls (1 = off).");
+DEFINE_bool(release_factor_between_stages, false,
+            "--minimizer=gauss_newton: free the factor of J^T J during each stage's integration "
+            "(lower peak memory; each stage then starts with an exact step, a new "
+            "factorization).");
 DEFINE_int32(blas_threads, 1,
              "OpenBLAS threads for CHOLMOD (0 = OpenBLAS default). 1 measured fastest on 2 cores: "
              "see benchmarks/README.md.");
@@ -189,6 +193,7 @@ bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
   o.max_cg_iterations = FLAGS_max_cg_iterations;
   o.cg_tolerance = FLAGS_cg_tolerance;
   o.max_step_growth = FLAGS_max_step_growth;
+  o.release_factor_between_stages = FLAGS_release_factor_between_stages;
   return true;
 }
 

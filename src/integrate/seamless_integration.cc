@@ -232,76 +232,150 @@ Unknowns ChooseUnknowns(const Parameterization& param, const Eliminator& elimina
   return u;
 }
 
-// Least squares: 4 rows per face, sqrt(A_f) (grad u - alpha~, grad v - beta~). The normal
-// equations N = A^T A (upper triangle, as triplets) and rhs = A^T b are accumulated face by
-// face: each face's rows touch only the unknowns of its three corners' expressions, so its
-// 4 x K block of A gives a dense K x K contribution to N (measured on koala: 0.94 s to assemble
-// A and form A^T A with Eigen's sparse product, against 0.25 s this way; both measured with
-// other runs on the second core).
-void AssembleNormalEquations(const TriMesh& mesh, const MeshGeometry& geometry,
-                             const Parameterization& param,
-                             const std::vector<std::array<int, 3>>& face_vertices,
-                             const Unknowns& unknowns,
-                             std::vector<Eigen::Triplet<double>>* triplets, Eigen::VectorXd* rhs) {
-  const int num_faces = static_cast<int>(mesh.n_faces());
-  triplets->reserve(size_t(num_faces) * 36);
-  *rhs = Eigen::VectorXd::Zero(2 * unknowns.count);
+// One face's 4 rows of the least-squares matrix A, sqrt(A_f) (grad u - alpha~, grad v - beta~):
+// the columns they touch (the unknowns of the three corners' expressions, u and v each) with
+// the 4 coefficients of each, and the right-hand side b_f minus the rows times the fixed values.
+struct FaceRows {
   std::vector<int> cols;
   std::vector<double> rows;  // per entry of cols: its column of the face's 4 rows of A
-  for (int f = 0; f < num_faces; ++f) {
-    Complex p[3];
-    const auto q0 = mesh.point(mesh.vertex_handle(face_vertices[f][0]));
-    for (int j = 0; j < 3; ++j) {
-      const auto q = mesh.point(mesh.vertex_handle(face_vertices[f][j])) - q0;
-      p[j] = geometry.ToLocal(f, Eigen::Vector3d(q[0], q[1], q[2]));
+  double b[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+void ComputeFaceRows(const TriMesh& mesh, const MeshGeometry& geometry,
+                     const Parameterization& param,
+                     const std::vector<std::array<int, 3>>& face_vertices, const Unknowns& unknowns,
+                     int f, FaceRows* out) {
+  Complex p[3];
+  const auto q0 = mesh.point(mesh.vertex_handle(face_vertices[f][0]));
+  for (int j = 0; j < 3; ++j) {
+    const auto q = mesh.point(mesh.vertex_handle(face_vertices[f][j])) - q0;
+    p[j] = geometry.ToLocal(f, Eigen::Vector3d(q[0], q[1], q[2]));
+  }
+  const double area = geometry.face_area[f];
+  const double w = std::sqrt(area);
+  std::vector<int>& cols = out->cols;
+  std::vector<double>& rows = out->rows;
+  cols.clear();
+  rows.clear();
+  double fixed_part[4] = {0.0, 0.0, 0.0, 0.0};  // rows of A times the fixed values
+  for (int j = 0; j < 3; ++j) {
+    // Hat-function gradient: i (p_{j+2} - p_{j+1}) / (2A), the opposite edge turned by +pi/2.
+    const Complex G = Complex(0.0, 1.0) * (p[(j + 2) % 3] - p[(j + 1) % 3]) / (2.0 * area);
+    Complex constant;
+    const std::vector<LinearTerm> terms = unknowns.Expression(param.corner[f][j], &constant);
+    if (constant != 0.0) {
+      const double gr = w * G.real(), gi = w * G.imag();
+      fixed_part[0] += gr * constant.real(), fixed_part[1] += gi * constant.real();
+      fixed_part[2] += gr * constant.imag(), fixed_part[3] += gi * constant.imag();
     }
-    const double area = geometry.face_area[f];
-    const double w = std::sqrt(area);
-    cols.clear();
-    rows.clear();
-    double fixed_part[4] = {0.0, 0.0, 0.0, 0.0};  // rows of A times the fixed values
-    for (int j = 0; j < 3; ++j) {
-      // Hat-function gradient: i (p_{j+2} - p_{j+1}) / (2A), the opposite edge turned by +pi/2.
-      const Complex G = Complex(0.0, 1.0) * (p[(j + 2) % 3] - p[(j + 1) % 3]) / (2.0 * area);
-      Complex constant;
-      const std::vector<LinearTerm> terms = unknowns.Expression(param.corner[f][j], &constant);
-      if (constant != 0.0) {
-        const double gr = w * G.real(), gi = w * G.imag();
-        fixed_part[0] += gr * constant.real(), fixed_part[1] += gi * constant.real();
-        fixed_part[2] += gr * constant.imag(), fixed_part[3] += gi * constant.imag();
-      }
-      for (const auto& [m, a] : terms) {
-        const double gr = w * G.real(), gi = w * G.imag();
-        // Column u of copy m, then column v: the four rows (grad u)_x, (grad u)_y, (grad v)_x,
-        // (grad v)_y of psi = u + i v times a.
-        const double cu[4] = {gr * a.real(), gi * a.real(), gr * a.imag(), gi * a.imag()};
-        const double cv[4] = {-gr * a.imag(), -gi * a.imag(), gr * a.real(), gi * a.real()};
-        for (int uv = 0; uv < 2; ++uv) {
-          const int col = 2 * unknowns.column[m] + uv;
-          const double* c = uv == 0 ? cu : cv;
-          auto it = std::find(cols.begin(), cols.end(), col);
-          if (it == cols.end()) {
-            cols.push_back(col);
-            rows.insert(rows.end(), c, c + 4);
-          } else {
-            double* dst = rows.data() + 4 * (it - cols.begin());
-            for (int r = 0; r < 4; ++r) dst[r] += c[r];
-          }
+    for (const auto& [m, a] : terms) {
+      const double gr = w * G.real(), gi = w * G.imag();
+      // Column u of copy m, then column v: the four rows (grad u)_x, (grad u)_y, (grad v)_x,
+      // (grad v)_y of psi = u + i v times a.
+      const double cu[4] = {gr * a.real(), gi * a.real(), gr * a.imag(), gi * a.imag()};
+      const double cv[4] = {-gr * a.imag(), -gi * a.imag(), gr * a.real(), gi * a.real()};
+      for (int uv = 0; uv < 2; ++uv) {
+        const int col = 2 * unknowns.column[m] + uv;
+        const double* c = uv == 0 ? cu : cv;
+        auto it = std::find(cols.begin(), cols.end(), col);
+        if (it == cols.end()) {
+          cols.push_back(col);
+          rows.insert(rows.end(), c, c + 4);
+        } else {
+          double* dst = rows.data() + 4 * (it - cols.begin());
+          for (int r = 0; r < 4; ++r) dst[r] += c[r];
         }
       }
     }
-    const Complex alpha = param.combed.alpha(f), beta = param.combed.beta(f);
-    const double bf[4] = {w * alpha.real() - fixed_part[0], w * alpha.imag() - fixed_part[1],
-                          w * beta.real() - fixed_part[2], w * beta.imag() - fixed_part[3]};
+  }
+  const Complex alpha = param.combed.alpha(f), beta = param.combed.beta(f);
+  out->b[0] = w * alpha.real() - fixed_part[0];
+  out->b[1] = w * alpha.imag() - fixed_part[1];
+  out->b[2] = w * beta.real() - fixed_part[2];
+  out->b[3] = w * beta.imag() - fixed_part[3];
+}
+
+// The normal equations N = A^T A (upper triangle) and rhs = A^T b, accumulated face by face:
+// each face's rows touch only the unknowns of its corners' expressions, so its 4 x K block of A
+// gives a dense K x K contribution to N (measured on koala: 0.94 s to assemble A and form A^T A
+// with Eigen's sparse product, against 0.25 s this way; both measured with other runs on the
+// second core). N's pattern is found first (the columns of every face, and per column the faces
+// that touch it), so that the values go straight into N: a list of triplets for setFromTriplets
+// took 58 MB on koala (16 bytes per face contribution, before duplicates were summed), more than
+// the Poisson factor, at the run's peak (benchmarks/README.md, "Peak memory").
+void AssembleNormalEquations(const TriMesh& mesh, const MeshGeometry& geometry,
+                             const Parameterization& param,
+                             const std::vector<std::array<int, 3>>& face_vertices,
+                             const Unknowns& unknowns, Eigen::SparseMatrix<double>* N,
+                             Eigen::VectorXd* rhs) {
+  const int num_faces = static_cast<int>(mesh.n_faces());
+  const int n = 2 * unknowns.count;
+  FaceRows face;
+  // The columns of every face, and the faces of every column.
+  std::vector<int> face_start(num_faces + 1, 0), face_cols;
+  for (int f = 0; f < num_faces; ++f) {
+    ComputeFaceRows(mesh, geometry, param, face_vertices, unknowns, f, &face);
+    face_cols.insert(face_cols.end(), face.cols.begin(), face.cols.end());
+    face_start[f + 1] = static_cast<int>(face_cols.size());
+  }
+  std::vector<int> col_start(n + 1, 0), col_faces(face_cols.size());
+  for (int c : face_cols) ++col_start[c + 1];
+  for (int c = 0; c < n; ++c) col_start[c + 1] += col_start[c];
+  {
+    std::vector<int> fill(col_start.begin(), col_start.end() - 1);
+    for (int f = 0; f < num_faces; ++f)
+      for (int e = face_start[f]; e < face_start[f + 1]; ++e) col_faces[fill[face_cols[e]]++] = f;
+  }
+  // Column j of the upper triangle: the rows i <= j of every face that touches j.
+  N->resize(n, n);
+  int* outer = N->outerIndexPtr();
+  std::vector<int> mark(n, -1);
+  outer[0] = 0;
+  for (int j = 0; j < n; ++j) {
+    int count = 0;
+    for (int e = col_start[j]; e < col_start[j + 1]; ++e) {
+      const int f = col_faces[e];
+      for (int k = face_start[f]; k < face_start[f + 1]; ++k) {
+        const int i = face_cols[k];
+        if (i <= j && mark[i] != j) mark[i] = j, ++count;
+      }
+    }
+    outer[j + 1] = outer[j] + count;
+  }
+  N->resizeNonZeros(outer[n]);
+  outer = N->outerIndexPtr();
+  int* inner = N->innerIndexPtr();
+  double* values = N->valuePtr();
+  std::fill(mark.begin(), mark.end(), -1);
+  for (int j = 0; j < n; ++j) {
+    int next = outer[j];
+    for (int e = col_start[j]; e < col_start[j + 1]; ++e) {
+      const int f = col_faces[e];
+      for (int k = face_start[f]; k < face_start[f + 1]; ++k) {
+        const int i = face_cols[k];
+        if (i <= j && mark[i] != j) mark[i] = j, inner[next++] = i;
+      }
+    }
+    std::sort(inner + outer[j], inner + outer[j + 1]);
+  }
+  std::fill(values, values + outer[n], 0.0);
+  std::vector<int>().swap(face_cols);
+  std::vector<int>().swap(col_faces);
+  // The values, face by face in the same order as the pattern's columns were found.
+  *rhs = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < num_faces; ++f) {
+    ComputeFaceRows(mesh, geometry, param, face_vertices, unknowns, f, &face);
+    const std::vector<int>& cols = face.cols;
+    const double* bf = face.b;
     const size_t k = cols.size();
     for (size_t a = 0; a < k; ++a) {
-      const double* ra = rows.data() + 4 * a;
+      const double* ra = face.rows.data() + 4 * a;
       (*rhs)[cols[a]] += ra[0] * bf[0] + ra[1] * bf[1] + ra[2] * bf[2] + ra[3] * bf[3];
       for (size_t c = 0; c < k; ++c) {
         if (cols[c] < cols[a]) continue;  // upper triangle only
-        const double* rc = rows.data() + 4 * c;
-        triplets->emplace_back(cols[a], cols[c],
-                               ra[0] * rc[0] + ra[1] * rc[1] + ra[2] * rc[2] + ra[3] * rc[3]);
+        const double* rc = face.rows.data() + 4 * c;
+        int* at = std::lower_bound(inner + outer[cols[c]], inner + outer[cols[c] + 1], cols[a]);
+        values[at - inner] += ra[0] * rc[0] + ra[1] * rc[1] + ra[2] * rc[2] + ra[3] * rc[3];
       }
     }
   }
@@ -425,14 +499,11 @@ SeamlessSystem::SeamlessSystem(const TriMesh& mesh, const MeshGeometry& geometry
                                            static_cast<int>(component_seed.size()), options, one);
   result.elimination_seconds = lap();
 
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::VectorXd rhs;
-  AssembleNormalEquations(mesh, geometry, param, face_vertices, unknowns, &triplets, &rhs);
   Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * unknowns.count);
   if (unknowns.count > 0) {
-    Eigen::SparseMatrix<double> N(2 * unknowns.count, 2 * unknowns.count);
-    N.setFromTriplets(triplets.begin(), triplets.end());
-    triplets = {};
+    Eigen::SparseMatrix<double> N;
+    Eigen::VectorXd rhs;
+    AssembleNormalEquations(mesh, geometry, param, face_vertices, unknowns, &N, &rhs);
     result.assembly_seconds = lap();
     factor_ = std::make_unique<Factor>();
     if (!FactorAndSolve(N, rhs, &factor_->cholesky, &y, &result.error)) return;

@@ -27,20 +27,21 @@ constexpr int kMaxBlockParams = 8;
 }  // namespace
 
 struct GaussNewtonMinimizer::Impl {
+  // 24 bytes per residual block (koala: 650k blocks): the loss as an index into `losses`.
   struct Block {
     ceres::CostFunction* cost = nullptr;
-    const ceres::LossFunction* loss = nullptr;
-    int num_residuals = 0;
     int row = 0;          // first row of the block in r
-    int first_param = 0;  // into faces / pair_of
-    int num_params = 0;
+    int first_param = 0;  // into faces
+    int16_t num_residuals = 0;
+    int8_t num_params = 0;
+    int8_t loss = -1;  // index into losses, or -1
   };
   ceres::Problem* problem;
   FrameField* field;
   SolverOptions options;
   std::vector<Block> blocks;
-  std::vector<double*> params;  // parameter blocks of every block, in the problem's order
-  std::vector<int> faces;       // their face indices
+  std::vector<const ceres::LossFunction*> losses;  // the distinct loss functions of the blocks
+  std::vector<int> faces;  // the faces of every block's parameter blocks, in the problem's order
   // For every block, the face pair (index into pairs) of each of its (j < k) parameter pairs,
   // row-major over j < k: num_params (num_params - 1) / 2 entries from pair_start[block].
   std::vector<int> pair_start, pair_of;
@@ -48,8 +49,6 @@ struct GaussNewtonMinimizer::Impl {
   std::vector<int> pair_offset;            // per pair: where its 4 rows start in column 4 * upper
   int num_rows = 0, num_cols = 0, num_faces = 0;
   std::vector<double> residuals, step, gradient, saved;
-  // J^T J as dense 4x4 blocks, row-major: one per face (diagonal) and one per face pair.
-  std::vector<double> diag_blocks, pair_blocks;
   std::vector<double> jacobian_scratch;
 
   cholmod_common common;
@@ -101,27 +100,40 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   std::vector<double*> block_params;
   std::vector<std::vector<std::pair<int, int>>> lower(num_faces);  // (lower face, pair) per face
   size_t max_scratch = 0;
+  blocks.reserve(ids.size());
+  pair_start.reserve(ids.size() + 1);
   for (ceres::ResidualBlockId id : ids) {
     Block b;
     b.cost = const_cast<ceres::CostFunction*>(problem->GetCostFunctionForResidualBlock(id));
-    b.loss = problem->GetLossFunctionForResidualBlock(id);
-    b.num_residuals = b.cost->num_residuals();
+    const ceres::LossFunction* loss = problem->GetLossFunctionForResidualBlock(id);
+    if (b.cost->num_residuals() > 32767) {
+      *error = "gauss_newton: a residual block has more than 32767 residuals";
+      return false;
+    }
+    b.num_residuals = static_cast<int16_t>(b.cost->num_residuals());
     b.row = num_rows;
     problem->GetParameterBlocksForResidualBlock(id, &block_params);
-    b.first_param = static_cast<int>(params.size());
-    b.num_params = static_cast<int>(block_params.size());
-    if (b.num_params > kMaxBlockParams) {
+    b.first_param = static_cast<int>(faces.size());
+    if (block_params.size() > kMaxBlockParams) {
       *error = "gauss_newton: a residual block has more than 8 parameter blocks";
       return false;
     }
-    if (b.loss) {
+    b.num_params = static_cast<int8_t>(block_params.size());
+    if (loss) {
       double rho[3];
-      b.loss->Evaluate(1.0, rho);
+      loss->Evaluate(1.0, rho);
       if (rho[2] != 0.0) {
         *error =
             "gauss_newton: a loss function with rho'' != 0 (only scaled losses are exact here)";
         return false;
       }
+      const auto known = std::find(losses.begin(), losses.end(), loss);
+      if (known == losses.end() && losses.size() == 127) {
+        *error = "gauss_newton: more than 127 distinct loss functions";
+        return false;
+      }
+      b.loss = static_cast<int8_t>(known - losses.begin());
+      if (known == losses.end()) losses.push_back(loss);
     }
     for (size_t j = 0; j < block_params.size(); ++j) {
       double* p = block_params[j];
@@ -130,7 +142,6 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
         *error = "gauss_newton: a parameter block is not one face of the field";
         return false;
       }
-      params.push_back(p);
       faces.push_back(static_cast<int>((p - base) / kFaceBlockSize));
     }
     pair_start.push_back(static_cast<int>(pair_of.size()));
@@ -190,8 +201,6 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   residuals.assign(num_rows, 0.0);
   step.assign(num_cols, 0.0);
   gradient.assign(num_cols, 0.0);
-  diag_blocks.assign(size_t(num_faces) * 16, 0.0);
-  pair_blocks.assign(pairs.size() * 16, 0.0);
   jacobian_scratch.assign(max_scratch, 0.0);
   if (options.ordering == Ordering::kMetis) {
     std::vector<int> position;
@@ -216,27 +225,33 @@ bool GaussNewtonMinimizer::Impl::Evaluate(bool with_normal_equations, double* co
   constexpr int n = kFaceBlockSize;
   double total = 0.0;
   double* jac_ptrs[kMaxBlockParams];
+  double* param_ptrs[kMaxBlockParams];
+  double* base = field->data().data();
+  // J^T J goes straight into the fixed CSC pattern of `normal`: column 4f + d holds the pair
+  // blocks' column d (4 rows each, consecutive columns 4 entries + 1 diagonal row apart) and
+  // then rows 4f .. 4f + d of the diagonal block.
+  double* x = static_cast<double*>(normal->x);
+  const int* cp = static_cast<const int*>(normal->p);
   if (with_normal_equations) {
     std::fill(gradient.begin(), gradient.end(), 0.0);
-    std::fill(diag_blocks.begin(), diag_blocks.end(), 0.0);
-    std::fill(pair_blocks.begin(), pair_blocks.end(), 0.0);
+    std::fill(x, x + cp[num_cols], 0.0);
   }
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const Block& b = blocks[bi];
     double* r = residuals.data() + b.row;
+    const int* fs = faces.data() + b.first_param;
+    for (int j = 0; j < b.num_params; ++j) param_ptrs[j] = base + size_t(fs[j]) * n;
     if (with_normal_equations) {
       for (int j = 0; j < b.num_params; ++j)
         jac_ptrs[j] = jacobian_scratch.data() + j * b.num_residuals * n;
     }
-    if (!b.cost->Evaluate(params.data() + b.first_param, r,
-                          with_normal_equations ? jac_ptrs : nullptr))
-      return false;
+    if (!b.cost->Evaluate(param_ptrs, r, with_normal_equations ? jac_ptrs : nullptr)) return false;
     double sq = 0.0;
     for (int k = 0; k < b.num_residuals; ++k) sq += r[k] * r[k];
     double scale = 1.0;
-    if (b.loss) {
+    if (b.loss >= 0) {
       double rho[3];
-      b.loss->Evaluate(sq, rho);
+      losses[b.loss]->Evaluate(sq, rho);
       total += 0.5 * rho[0];
       scale = std::sqrt(rho[1]);
     } else {
@@ -246,16 +261,16 @@ bool GaussNewtonMinimizer::Impl::Evaluate(bool with_normal_equations, double* co
     // With the loss folded in, the block's rows are scale * (r, J); J^T J and J^T r pick up
     // scale^2.
     const double s2 = scale * scale;
-    const int* fs = faces.data() + b.first_param;
     for (int j = 0; j < b.num_params; ++j) {
       const double* Jj = jac_ptrs[j];
-      double* g = gradient.data() + size_t(fs[j]) * n;
-      double* D = diag_blocks.data() + size_t(fs[j]) * 16;
+      const int col0 = n * fs[j];
+      double* g = gradient.data() + col0;
       for (int k = 0; k < b.num_residuals; ++k) {
         const double* row = Jj + k * n;
-        for (int c = 0; c < n; ++c) {
-          g[c] += s2 * row[c] * r[k];
-          for (int d = 0; d < n; ++d) D[c * n + d] += s2 * row[c] * row[d];
+        for (int c = 0; c < n; ++c) g[c] += s2 * row[c] * r[k];
+        for (int d = 0; d < n; ++d) {
+          double* D = x + cp[col0 + d + 1] - (d + 1);  // rows 4f .. 4f + d of column 4f + d
+          for (int c = 0; c <= d; ++c) D[c] += s2 * row[c] * row[d];
         }
       }
     }
@@ -267,36 +282,17 @@ bool GaussNewtonMinimizer::Impl::Evaluate(bool with_normal_equations, double* co
         const bool j_lower = fs[j] < fs[l];
         const double* Ja = jac_ptrs[j_lower ? j : l];
         const double* Jb = jac_ptrs[j_lower ? l : j];
-        double* P = pair_blocks.data() + size_t(pair_of[q]) * 16;
+        const int pi = pair_of[q];
+        const int col0 = n * pairs[pi].second;
+        const int offset0 = pair_offset[pi] - cp[col0];
         for (int k = 0; k < b.num_residuals; ++k) {
           const double* ra = Ja + k * n;
           const double* rb = Jb + k * n;
-          for (int c = 0; c < n; ++c)
-            for (int d = 0; d < n; ++d) P[c * n + d] += s2 * ra[c] * rb[d];
+          for (int d = 0; d < n; ++d) {
+            double* P = x + cp[col0 + d] + offset0;
+            for (int c = 0; c < n; ++c) P[c] += s2 * ra[c] * rb[d];
+          }
         }
-      }
-    }
-  }
-  if (with_normal_equations) {
-    // Scatter the dense blocks into the fixed CSC pattern: column 4f + d holds the pair blocks'
-    // column d (4 rows each, consecutive columns 4 entries + 1 diagonal row apart) and then
-    // rows 4f .. 4f + d of the diagonal block.
-    double* x = static_cast<double*>(normal->x);
-    const int* cp = static_cast<const int*>(normal->p);
-    for (size_t pi = 0; pi < pairs.size(); ++pi) {
-      const int f = pairs[pi].second;
-      const double* P = pair_blocks.data() + pi * 16;
-      const int offset0 = pair_offset[pi] - cp[n * f];
-      for (int d = 0; d < n; ++d) {
-        double* dst = x + cp[n * f + d] + offset0;
-        for (int c = 0; c < n; ++c) dst[c] = P[c * n + d];
-      }
-    }
-    for (int f = 0; f < num_faces; ++f) {
-      const double* D = diag_blocks.data() + size_t(f) * 16;
-      for (int d = 0; d < n; ++d) {
-        double* dst = x + cp[n * f + d + 1] - (d + 1);
-        for (int c = 0; c <= d; ++c) dst[c] = D[c * n + d];
       }
     }
   }
@@ -317,9 +313,9 @@ bool GaussNewtonMinimizer::Impl::ComputeStep(std::string* error) {
     }
     if (mu == 0.0) {
       double max_diag = 1e-300;
-      for (size_t i = 0; i < diag_blocks.size(); i += 16)
-        for (int c = 0; c < kFaceBlockSize; ++c)
-          max_diag = std::max(max_diag, diag_blocks[i + c * kFaceBlockSize + c]);
+      const double* x = static_cast<const double*>(normal->x);
+      const int* cp = static_cast<const int*>(normal->p);
+      for (int col = 0; col < num_cols; ++col) max_diag = std::max(max_diag, x[cp[col + 1] - 1]);
       mu = 1e-8 * max_diag;
     } else {
       mu *= 100.0;
@@ -425,6 +421,15 @@ bool GaussNewtonMinimizer::Initialize(std::string* error) {
   const bool ok = impl_->Build(error);
   setup_seconds_ = Now() - t0;
   return ok;
+}
+
+void GaussNewtonMinimizer::ReleaseFactor() {
+  Impl& m = *impl_;
+  if (!m.have_factor) return;
+  // Numeric supernodal -> symbolic supernodal: L->x is freed, the analysis kept.
+  cholmod_change_factor(CHOLMOD_PATTERN, /*to_ll=*/m.factor->is_ll, /*to_super=*/1,
+                        /*to_packed=*/1, /*to_monotonic=*/1, m.factor, &m.common);
+  m.have_factor = false;
 }
 
 bool GaussNewtonMinimizer::Linearize(Eigen::SparseMatrix<double>* normal_upper,

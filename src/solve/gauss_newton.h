@@ -76,6 +76,8 @@ class GaussNewtonMinimizer {
   double setup_seconds() const { return setup_seconds_; }
   // Up to `budget` accepted steps on the problem's current objective; moves `field`.
   MinimizerStage RunStage(int budget);
+  // Frees the numerical factor, keeping the symbolic analysis: the next step factorizes again.
+  void ReleaseFactor();
   // The normal equations at the field's current value as the minimizer forms them (for tests):
   // the upper triangle of J^T J, g = J^T r, and the cost 1/2 sum r^2. False where the cost
   // cannot be evaluated. After Initialize only.

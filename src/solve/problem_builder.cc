@@ -36,6 +36,7 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
     : field_(field), w_s_(options.w_smooth) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // we own the wrapper
+  problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // costs_ owns them
   problem_ = std::make_unique<ceres::Problem>(problem_options);
   const int num_faces = field->num_faces();
   CHECK_EQ(num_faces, geometry.num_faces()) << "the field and the mesh differ in size";
@@ -44,6 +45,10 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   for (const InteriorEdge& e : geometry.interior_edges)
     DCHECK(e.f >= 0 && e.f < num_faces && e.g >= 0 && e.g < num_faces && e.f != e.g);
   anchor_ = field->data();
+  // At most 3 blocks per interior edge and 3 per face (barrier, constraint, regularization).
+  const size_t max_blocks = 3 * geometry.interior_edges.size() + 3 * size_t(num_faces);
+  costs_.reserve(max_blocks);
+  block_terms_.reserve(max_blocks);
   target_.assign(field->data().size(), 0.0);
   for (int f = 0; f < num_faces; ++f) problem_->AddParameterBlock(field->face(f), kFaceBlockSize);
 
@@ -130,6 +135,7 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
 void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost,
                                       ceres::LossFunction* loss, double* z0, double* z1) {
   block_terms_.emplace_back(term, cost->num_residuals());
+  costs_.emplace_back(cost);
   if (z1 == nullptr) {
     problem_->AddResidualBlock(cost, loss, z0);
   } else {

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "ceres/cost_function.h"
 #include "ceres/loss_function.h"
 #include "ceres/problem.h"
 #include "field/constraints.h"
@@ -64,6 +65,10 @@ class IntegrableFieldProblem {
                 double* z1 = nullptr);
 
   FrameField* field_;
+  // The cost functions, owned here (declared before problem_, so destroyed after it): a Problem
+  // that owns them keeps a map node per cost function to count references, about 50 bytes per
+  // residual block (33 MB on koala; benchmarks/README.md, "Peak memory").
+  std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::unique_ptr<ceres::Problem> problem_;
   std::unique_ptr<ceres::LossFunctionWrapper> smoothness_loss_;  // shared by all S blocks
   std::vector<double> anchor_;                                   // z_prev, 4 per face

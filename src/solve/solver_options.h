@@ -85,6 +85,12 @@ struct SolverOptions {
   // 4, ... up to this factor and keep the lowest cost (the authors' code doubles without a cap,
   // docs/paper_notes.md item 13). 1 = off: backtracking from t = 1 only.
   double max_step_growth = 1.0;
+  // minimizer=gauss_newton only: free the numerical factor of J^T J before each stage's
+  // stopping test (its integration then does not hold the Poisson factor on top of it); the
+  // next stage's first step is then an exact Gauss-Newton step (a new factorization) instead of
+  // CG preconditioned with the old factor, so the iterates differ slightly. Off by default
+  // (benchmarks/README.md, "Peak memory").
+  bool release_factor_between_stages = false;
 
   // Checks ranges and names; on failure writes one line naming the option and the range.
   bool IsValid(std::string* error) const;

@@ -207,6 +207,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       report.termination = "numerical failure";
       break;
     }
+    if (gauss_newton && options_.release_factor_between_stages) gn->ReleaseFactor();
     const bool keep_going = observer ? observer(s, *field) : true;
     if (!keep_going) {
       report.termination = "stopping test met";
