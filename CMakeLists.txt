@@ -161,8 +161,15 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 ipvf_layer(render USES common util cost_functions mesh field solve integrate quad pipeline
   SOURCES src/render/image.cc src/render/render_scene.cc src/render/surface_render.cc
-          src/render/uv_layout.cc src/render/render_results.cc
-  LINK ipvf_pipeline PRIVATE PkgConfig::OSMESA PkgConfig::CAIRO)
+          src/render/uv_layout.cc src/render/render_results.cc src/render/gl_api.cc
+  LINK ipvf_pipeline PRIVATE PkgConfig::CAIRO ${CMAKE_DL_LIBS})
+# OSMesa is not linked but loaded with dlopen when the first picture is drawn
+# (src/render/gl_api.h says why): its headers only, and the real path of its library.
+target_include_directories(ipvf_render SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+list(GET OSMESA_LINK_LIBRARIES 0 ipvf_osmesa_library)
+get_filename_component(ipvf_osmesa_library "${ipvf_osmesa_library}" REALPATH)
+set_source_files_properties(src/render/gl_api.cc PROPERTIES
+  COMPILE_DEFINITIONS "IPVF_OSMESA_LIBRARY=\"${ipvf_osmesa_library}\"")
 
 add_executable(ipvf tools/ipvf.cc)
 target_link_libraries(ipvf PRIVATE ipvf_core ipvf_render gflags)

@@ -1,8 +1,5 @@
 #include "render/surface_render.h"
 
-#include <GL/gl.h>
-#include <GL/osmesa.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -11,11 +8,15 @@
 #include <vector>
 
 #include "render/cairo_image.h"
+#include "render/gl_api.h"
 
 namespace ipvf {
 namespace {
 
 constexpr int kSupersample = 2;
+
+// OpenGL and OSMesa, loaded by SurfaceRenderer::MakeCurrent before anything is drawn.
+const GlApi* gl = nullptr;
 
 // Colours (RGB 0-255). None of them passes IsFlipRed except kFlipped.
 constexpr float kBase[3] = {0.78f, 0.80f, 0.86f};   // the mesh without texture
@@ -78,7 +79,7 @@ std::vector<uint8_t> GridTexture() {
   return t;
 }
 
-void SetColor(const float* c) { glColor3f(c[0], c[1], c[2]); }
+void SetColor(const float* c) { gl->Color3f(c[0], c[1], c[2]); }
 
 // Cairo over an image: drawing goes to a copy, written back when the overlay ends.
 class Overlay {
@@ -123,7 +124,7 @@ struct SurfaceRenderer::Impl {
 SurfaceRenderer::SurfaceRenderer() : impl_(new Impl) {}
 
 SurfaceRenderer::~SurfaceRenderer() {
-  if (impl_->context) OSMesaDestroyContext(impl_->context);
+  if (impl_->context) gl->DestroyContext(impl_->context);
 }
 
 namespace {
@@ -165,28 +166,28 @@ bool CheckScene(const RenderScene& scene, SurfaceStyle style, const SurfaceView&
 // Projection, view matrix and lights for the camera.
 void SetUpView(const Camera& cam) {
   const double r = cam.radius;
-  glViewport(0, 0, cam.pixels, cam.pixels);
-  glClearColor(1, 1, 1, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(-r, r, -r, r, -3 * r, 3 * r);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  gl->Viewport(0, 0, cam.pixels, cam.pixels);
+  gl->ClearColor(1, 1, 1, 1);
+  gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl->Enable(GL_DEPTH_TEST);
+  gl->MatrixMode(GL_PROJECTION);
+  gl->LoadIdentity();
+  gl->Ortho(-r, r, -r, r, -3 * r, 3 * r);
+  gl->MatrixMode(GL_MODELVIEW);
+  gl->LoadIdentity();
   // A headlight from the upper left, in eye coordinates, and two-sided lighting (open meshes
   // show their back side).
   const GLfloat light_dir[4] = {-0.3f, 0.4f, 1.0f, 0.0f};
   const GLfloat diffuse[4] = {0.72f, 0.72f, 0.72f, 1.0f};
   const GLfloat ambient[4] = {0.38f, 0.38f, 0.38f, 1.0f};
-  glLightfv(GL_LIGHT0, GL_POSITION, light_dir);
-  glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
-  glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
-  glEnable(GL_LIGHT0);
-  glEnable(GL_COLOR_MATERIAL);
-  glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
-  glEnable(GL_NORMALIZE);
+  gl->Lightfv(GL_LIGHT0, GL_POSITION, light_dir);
+  gl->Lightfv(GL_LIGHT0, GL_DIFFUSE, diffuse);
+  gl->LightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+  gl->LightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);
+  gl->Enable(GL_LIGHT0);
+  gl->Enable(GL_COLOR_MATERIAL);
+  gl->ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+  gl->Enable(GL_NORMALIZE);
   // View matrix (column-major): rows right, up, back. Positions are sent relative to the
   // centre (float precision on meshes far from the origin), so there is no translation.
   GLdouble mv[16] = {0};
@@ -196,7 +197,7 @@ void SetUpView(const Camera& cam) {
     mv[4 * k + 2] = cam.back[k];
   }
   mv[15] = 1.0;
-  glLoadMatrixd(mv);
+  gl->LoadMatrixd(mv);
 }
 
 // Face normals, flipped faces and the texture's cell size.
@@ -240,39 +241,40 @@ void DrawSurface(const Frame& frame, GLuint* texture) {
           tex.push_back(static_cast<float>(scene.corner_uv[f][k][c] / (2.0 * frame.cell)));
     }
   };
-  glEnable(GL_LIGHTING);
-  glEnable(GL_POLYGON_OFFSET_FILL);
-  glPolygonOffset(1.0f, 1.0f);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_NORMAL_ARRAY);
+  gl->Enable(GL_LIGHTING);
+  gl->Enable(GL_POLYGON_OFFSET_FILL);
+  gl->PolygonOffset(1.0f, 1.0f);
+  gl->EnableClientState(GL_VERTEX_ARRAY);
+  gl->EnableClientState(GL_NORMAL_ARRAY);
   auto draw = [&]() {
-    glVertexPointer(3, GL_FLOAT, 0, pos.data());
-    glNormalPointer(GL_FLOAT, 0, nor.data());
-    if (!tex.empty()) glTexCoordPointer(2, GL_FLOAT, 0, tex.data());
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / 3));
+    gl->VertexPointer(3, GL_FLOAT, 0, pos.data());
+    gl->NormalPointer(GL_FLOAT, 0, nor.data());
+    if (!tex.empty()) gl->TexCoordPointer(2, GL_FLOAT, 0, tex.data());
+    gl->DrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(pos.size() / 3));
   };
   if (param) {
     if (!*texture) {
       const std::vector<uint8_t> grid = GridTexture();
-      glGenTextures(1, texture);
-      glBindTexture(GL_TEXTURE_2D, *texture);
-      glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
-      glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE, grid.data());
+      gl->GenTextures(1, texture);
+      gl->BindTexture(GL_TEXTURE_2D, *texture);
+      gl->TexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+      gl->TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 256, 256, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     grid.data());
     }
-    glBindTexture(GL_TEXTURE_2D, *texture);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl->BindTexture(GL_TEXTURE_2D, *texture);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    gl->TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     for (size_t f = 0; f < nf; ++f)
       if (!frame.flipped[f]) push_face(f);
-    glEnable(GL_TEXTURE_2D);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glColor3f(1, 1, 1);
+    gl->Enable(GL_TEXTURE_2D);
+    gl->EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->Color3f(1, 1, 1);
     draw();
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    glDisable(GL_TEXTURE_2D);
+    gl->DisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->Disable(GL_TEXTURE_2D);
     pos.clear(), nor.clear(), tex.clear();
     for (size_t f = 0; f < nf; ++f)
       if (frame.flipped[f]) push_face(f);
@@ -283,9 +285,9 @@ void DrawSurface(const Frame& frame, GLuint* texture) {
     SetColor(kBase);
     draw();
   }
-  glDisableClientState(GL_NORMAL_ARRAY);
-  glDisable(GL_LIGHTING);
-  glDisable(GL_POLYGON_OFFSET_FILL);
+  gl->DisableClientState(GL_NORMAL_ARRAY);
+  gl->Disable(GL_LIGHTING);
+  gl->Disable(GL_POLYGON_OFFSET_FILL);
 }
 
 // Field glyphs on evenly spread faces: one face per cell of a 3D grid whose spacing is about
@@ -332,13 +334,13 @@ int DrawGlyphs(const Frame& frame) {
         for (int i = 0; i < 3; ++i) out.push_back(static_cast<float>(p[i]));
     }
   }
-  glLineWidth(1.6f * kSupersample);
-  glEnable(GL_LINE_SMOOTH);
+  gl->LineWidth(1.6f * kSupersample);
+  gl->Enable(GL_LINE_SMOOTH);
   for (int k = 0; k < 2; ++k) {
     const std::vector<float>& lines = k == 0 ? lines_alpha : lines_beta;
     SetColor(k == 0 ? kAlpha : kBeta);
-    glVertexPointer(3, GL_FLOAT, 0, lines.data());
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
+    gl->VertexPointer(3, GL_FLOAT, 0, lines.data());
+    gl->DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
   }
   return static_cast<int>(faces.size());
 }
@@ -355,10 +357,10 @@ void DrawQuadEdges(const Frame& frame) {
         const Eigen::Vector3d q = scene.quad_vertices[v] - cam.center + lift * cam.back;
         for (int i = 0; i < 3; ++i) lines.push_back(static_cast<float>(q[i]));
       }
-  glLineWidth(1.3f * kSupersample);
-  glColor3f(0.1f, 0.1f, 0.12f);
-  glVertexPointer(3, GL_FLOAT, 0, lines.data());
-  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
+  gl->LineWidth(1.3f * kSupersample);
+  gl->Color3f(0.1f, 0.1f, 0.12f);
+  gl->VertexPointer(3, GL_FLOAT, 0, lines.data());
+  gl->DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size() / 3));
 }
 
 // The Cairo marks in output pixels: singularities (kField) or circled flipped faces (the
@@ -447,6 +449,7 @@ std::vector<std::string> LegendLines(const Frame& frame, const SurfaceView& view
 
 bool SurfaceRenderer::MakeCurrent(int pixels, std::string* error) {
   Impl& m = *impl_;
+  if (!gl && !(gl = LoadGl(error))) return false;
   if (!m.context) {
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,
@@ -459,7 +462,7 @@ bool SurfaceRenderer::MakeCurrent(int pixels, std::string* error) {
                            OSMESA_CONTEXT_MINOR_VERSION,
                            1,
                            0};
-    m.context = OSMesaCreateContextAttribs(attribs, nullptr);
+    m.context = gl->CreateContextAttribs(attribs, nullptr);
     if (!m.context) {
       *error = "render: OSMesa could not create an OpenGL context";
       return false;
@@ -469,7 +472,7 @@ bool SurfaceRenderer::MakeCurrent(int pixels, std::string* error) {
     m.buffer.assign(static_cast<size_t>(pixels) * pixels * 4, 0);
     m.buffer_size = pixels;
   }
-  if (!OSMesaMakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, pixels, pixels)) {
+  if (!gl->MakeCurrent(m.context, m.buffer.data(), GL_UNSIGNED_BYTE, pixels, pixels)) {
     *error = "render: OSMesa could not bind a " + std::to_string(pixels) + " pixel buffer";
     return false;
   }
@@ -489,10 +492,10 @@ bool SurfaceRenderer::Render(const RenderScene& scene, SurfaceStyle style, const
   if (style == SurfaceStyle::kField && scene.frame.size() == scene.faces.size())
     glyphs = DrawGlyphs(frame);
   if (style == SurfaceStyle::kQuads) DrawQuadEdges(frame);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glFinish();
+  gl->DisableClientState(GL_VERTEX_ARRAY);
+  gl->Finish();
   std::vector<float> depth(static_cast<size_t>(pixels) * pixels);
-  glReadPixels(0, 0, pixels, pixels, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  gl->ReadPixels(0, 0, pixels, pixels, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
 
   // OSMesa's buffer is bottom row first.
   Image big(pixels, pixels);
