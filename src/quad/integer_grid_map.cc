@@ -342,6 +342,110 @@ class GreedyPass {
 
 }  // namespace
 
+namespace {
+
+// The scale of the map from the unscaled parameterization (out->scale, quads_per_length): g =
+// UV length per unit of 3D length (RMS). False with out->error set if no scale can be chosen.
+bool ChooseScale(const MeshGeometry& geometry, const Parameterization& unit,
+                 const IntegerGridOptions& options, IntegerGridMap* out) {
+  double uv_area = 0.0, area = 0.0;
+  for (size_t f = 0; f < unit.corner.size(); ++f) {
+    const auto& c = unit.corner[f];
+    const Complex a = unit.uv[c[1]] - unit.uv[c[0]];
+    const Complex b = unit.uv[c[2]] - unit.uv[c[0]];
+    uv_area += 0.5 * std::abs(a.real() * b.imag() - a.imag() * b.real());
+    area += geometry.face_area[f];
+  }
+  if (!(uv_area > 0.0)) {
+    out->error = "integer grid: the parameterization has zero area";
+    return false;
+  }
+  if (options.surface_area > 0.0) area = options.surface_area;
+  const double mean_edge =
+      options.mean_edge_length > 0.0 ? options.mean_edge_length : geometry.mean_edge_length;
+  const double g = std::sqrt(uv_area / area);
+  if (options.target_quads > 0) {
+    out->scale = std::sqrt(static_cast<double>(options.target_quads) / uv_area);
+  } else if (options.quad_size > 0.0) {
+    out->scale = 1.0 / (g * options.quad_size * mean_edge);
+  } else {
+    out->error = "integer grid: quad_size must be > 0 or target_quads given";
+    return false;
+  }
+  out->quads_per_length = out->scale * g;
+  return true;
+}
+
+// Up to four greedy passes: a candidate left non-integer goes first in the next pass (its value
+// is then free when it is fixed); the pass with the fewest non-integer quantities, then the
+// fewest flips, is kept and returned. Fills the passes' counts in `out`.
+PassResult RoundInPasses(const SeamlessSystem& system, const Candidates& candidates,
+                         const Parameterization& p0, const IntegerGridOptions& options,
+                         Clock::time_point start, IntegerGridMap* out) {
+  const bool has_deadline = options.time_limit_s > 0.0;
+  const auto deadline =
+      start + std::chrono::duration_cast<Clock::duration>(
+                  std::chrono::duration<double>(has_deadline ? options.time_limit_s : 0.0));
+  std::vector<bool> first(candidates.quantity.size(), false);
+  PassResult best;
+  out->not_integer = -1;
+  int best_flips = 0;
+  PassSettings settings;
+  settings.scale = out->scale;
+  settings.batch_fraction = options.batch_fraction;
+  settings.avoid_flips = options.avoid_flips;
+  settings.has_deadline = has_deadline;
+  settings.deadline = deadline;
+  for (int pass = 0; pass < 4; ++pass) {
+    PassResult result = GreedyPass(system, candidates, settings).Run(first, &out->solves);
+    const int left = static_cast<int>(std::count(result.failed.begin(), result.failed.end(), true));
+    const int result_flips = CountFlippedFaces(p0, result.uv);
+    out->time_limit_hit |= result.time_limit_hit;
+    if (out->not_integer < 0 || left < out->not_integer ||
+        (left == out->not_integer && result_flips < best_flips)) {
+      out->not_integer = left;
+      best_flips = result_flips;
+      out->alternative_roundings = result.alternatives;
+      out->constraint_rows = result.rows;
+      out->unaligned_edges_contradicted = result.misaligned;
+      best = std::move(result);
+    }
+    if (left == 0 || out->time_limit_hit) break;
+    for (size_t k = 0; k < first.size(); ++k)
+      if (best.failed[k]) first[k] = true;
+    ++out->passes;
+  }
+  return best;
+}
+
+// How far the rounding moved the corners, up to one translation per component (a translated
+// grid is the same grid): out->corner_change_mean and corner_change_max.
+void MeasureCornerChange(const TriMesh& mesh, const Parameterization& p0, IntegerGridMap* out) {
+  std::vector<int> component;
+  const int num_components = FaceComponents(mesh, &component);
+  std::vector<Complex> shift(num_components, 0.0);
+  std::vector<long> count(num_components, 0);
+  auto change = [&](size_t f, int j) {
+    return out->rounded.param.uv[out->rounded.param.corner[f][j]] - p0.uv[p0.corner[f][j]];
+  };
+  for (size_t f = 0; f < p0.corner.size(); ++f)
+    for (int j = 0; j < 3; ++j) shift[component[f]] += change(f, j), ++count[component[f]];
+  for (int c = 0; c < num_components; ++c)
+    if (count[c] > 0) shift[c] /= static_cast<double>(count[c]);
+  double sum = 0.0;
+  long corners = 0;
+  for (size_t f = 0; f < p0.corner.size(); ++f)
+    for (int j = 0; j < 3; ++j) {
+      const double d = std::abs(change(f, j) - shift[component[f]]);
+      sum += d;
+      out->corner_change_max = std::max(out->corner_change_max, d);
+      ++corners;
+    }
+  out->corner_change_mean = corners ? sum / corners : 0.0;
+}
+
+}  // namespace
+
 IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& geometry,
                                      const FrameField& field, const IntegerGridOptions& options) {
   const auto start = Clock::now();
@@ -357,32 +461,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
     out.error = unit.error;
     return out;
   }
-  // Scale from the unscaled parameterization: g = UV length per unit of 3D length (RMS).
-  double uv_area = 0.0, area = 0.0;
-  for (size_t f = 0; f < unit.param.corner.size(); ++f) {
-    const auto& c = unit.param.corner[f];
-    const Complex a = unit.param.uv[c[1]] - unit.param.uv[c[0]];
-    const Complex b = unit.param.uv[c[2]] - unit.param.uv[c[0]];
-    uv_area += 0.5 * std::abs(a.real() * b.imag() - a.imag() * b.real());
-    area += geometry.face_area[f];
-  }
-  if (!(uv_area > 0.0)) {
-    out.error = "integer grid: the parameterization has zero area";
-    return out;
-  }
-  if (options.surface_area > 0.0) area = options.surface_area;
-  const double mean_edge =
-      options.mean_edge_length > 0.0 ? options.mean_edge_length : geometry.mean_edge_length;
-  const double g = std::sqrt(uv_area / area);
-  if (options.target_quads > 0) {
-    out.scale = std::sqrt(static_cast<double>(options.target_quads) / uv_area);
-  } else if (options.quad_size > 0.0) {
-    out.scale = 1.0 / (g * options.quad_size * mean_edge);
-  } else {
-    out.error = "integer grid: quad_size must be > 0 or target_quads given";
-    return out;
-  }
-  out.quads_per_length = out.scale * g;
+  if (!ChooseScale(geometry, unit.param, options, &out)) return out;
 
   // The scaled seamless map is the unit one times the scale: the least-squares problem is
   // linear in the field, its seam equalities are homogeneous and its gauge vertex sits at 0.
@@ -402,42 +481,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   out.unresolved_relations = candidates.relations.unresolved;
   out.integer_vertices = candidates.copies;
 
-  // Up to four passes: a candidate left non-integer goes first in the next pass (its value is
-  // then free when it is fixed); the pass with the fewest non-integer quantities, then the
-  // fewest flips, is kept.
-  const bool has_deadline = options.time_limit_s > 0.0;
-  const auto deadline =
-      start + std::chrono::duration_cast<Clock::duration>(
-                  std::chrono::duration<double>(has_deadline ? options.time_limit_s : 0.0));
-  std::vector<bool> first(candidates.quantity.size(), false);
-  PassResult best;
-  out.not_integer = -1;
-  int best_flips = 0;
-  PassSettings settings;
-  settings.scale = out.scale;
-  settings.batch_fraction = options.batch_fraction;
-  settings.avoid_flips = options.avoid_flips;
-  settings.has_deadline = has_deadline;
-  settings.deadline = deadline;
-  for (int pass = 0; pass < 4; ++pass) {
-    PassResult result = GreedyPass(system, candidates, settings).Run(first, &out.solves);
-    const int left = static_cast<int>(std::count(result.failed.begin(), result.failed.end(), true));
-    const int result_flips = CountFlippedFaces(p0, result.uv);
-    out.time_limit_hit |= result.time_limit_hit;
-    if (out.not_integer < 0 || left < out.not_integer ||
-        (left == out.not_integer && result_flips < best_flips)) {
-      out.not_integer = left;
-      best_flips = result_flips;
-      out.alternative_roundings = result.alternatives;
-      out.constraint_rows = result.rows;
-      out.unaligned_edges_contradicted = result.misaligned;
-      best = std::move(result);
-    }
-    if (left == 0 || out.time_limit_hit) break;
-    for (size_t k = 0; k < first.size(); ++k)
-      if (best.failed[k]) first[k] = true;
-    ++out.passes;
-  }
+  PassResult best = RoundInPasses(system, candidates, p0, options, start, &out);
   out.rounded = out.seamless;
   out.rounded.param.uv = std::move(best.uv);
   for (const Quantity& q : candidates.quantity)
@@ -451,28 +495,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   }
   out.seamless_measures = MeasureParameterization(mesh, geometry, out.seamless.param);
   out.rounded_measures = MeasureParameterization(mesh, geometry, out.rounded.param);
-  // Corner changes up to one translation per component (a translated grid is the same grid).
-  std::vector<int> component;
-  const int num_components = FaceComponents(mesh, &component);
-  std::vector<Complex> shift(num_components, 0.0);
-  std::vector<long> count(num_components, 0);
-  auto change = [&](size_t f, int j) {
-    return out.rounded.param.uv[out.rounded.param.corner[f][j]] - p0.uv[p0.corner[f][j]];
-  };
-  for (size_t f = 0; f < p0.corner.size(); ++f)
-    for (int j = 0; j < 3; ++j) shift[component[f]] += change(f, j), ++count[component[f]];
-  for (int c = 0; c < num_components; ++c)
-    if (count[c] > 0) shift[c] /= static_cast<double>(count[c]);
-  double sum = 0.0;
-  long corners = 0;
-  for (size_t f = 0; f < p0.corner.size(); ++f)
-    for (int j = 0; j < 3; ++j) {
-      const double d = std::abs(change(f, j) - shift[component[f]]);
-      sum += d;
-      out.corner_change_max = std::max(out.corner_change_max, d);
-      ++corners;
-    }
-  out.corner_change_mean = corners ? sum / corners : 0.0;
+  MeasureCornerChange(mesh, p0, &out);
   out.avoid_flips = options.avoid_flips;
   out.ok = true;
   out.seconds = std::chrono::duration<double>(Clock::now() - start).count();

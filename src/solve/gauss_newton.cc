@@ -73,6 +73,9 @@ struct GaussNewtonMinimizer::Impl {
   }
 
   bool Build(std::string* error);
+  // The fixed CSC pattern of J^T J's upper triangle in `normal` (from the lower neighbour faces
+  // of every face, with their pair indices), the step buffers, and CHOLMOD's symbolic analysis.
+  bool BuildNormalPattern(std::vector<std::vector<std::pair<int, int>>>* lower, std::string* error);
   // Evaluates the cost at the field's current value, and with `with_normal_equations` also
   // g = J^T r and J^T J (into `normal`). False if some block cannot be evaluated (the barrier's
   // x <= 0) or the cost is not finite.
@@ -170,6 +173,13 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   }
   pair_start.push_back(static_cast<int>(pair_of.size()));
 
+  jacobian_scratch.assign(max_scratch, 0.0);
+  return BuildNormalPattern(&lower, error);
+}
+
+bool GaussNewtonMinimizer::Impl::BuildNormalPattern(
+    std::vector<std::vector<std::pair<int, int>>>* lower_faces, std::string* error) {
+  std::vector<std::vector<std::pair<int, int>>>& lower = *lower_faces;
   // Pattern of the upper triangle, column 4f + c: the 4 rows of every lower neighbour face
   // (ascending), then rows 4f .. 4f + c.
   size_t nnz = 0;
@@ -201,7 +211,6 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
   residuals.assign(num_rows, 0.0);
   step.assign(num_cols, 0.0);
   gradient.assign(num_cols, 0.0);
-  jacobian_scratch.assign(max_scratch, 0.0);
   if (options.ordering == Ordering::kMetis) {
     std::vector<int> position;
     if (!NestedDissectionOrder(num_faces, pairs, &position, error)) return false;

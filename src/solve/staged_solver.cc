@@ -113,6 +113,50 @@ MinimizerStage RunCeresStage(int budget, ceres::Problem* problem,
 
 }  // namespace
 
+namespace {
+
+// A stage's counts and times from its minimizer.
+void CopyMinimizerCounts(const MinimizerStage& m, StageReport* s) {
+  s->accepted_steps = m.accepted_steps;
+  s->ceres_iterations = m.iterations;
+  s->ended_by_callback = m.ended_by_budget;
+  s->ceres_termination = m.termination;
+  s->ceres_initial_cost = m.initial_cost;
+  s->ceres_final_cost = m.final_cost;
+  s->max_step_ratio = m.max_step_ratio;
+  s->seconds = m.seconds;
+  s->jacobian_seconds = m.jacobian_seconds;
+  s->residual_seconds = m.residual_seconds;
+  s->linear_solver_seconds = m.linear_solver_seconds;
+  s->preprocessor_seconds = m.preprocessor_seconds;
+  s->factorizations = m.factorizations;
+  s->cg_iterations = m.cg_iterations;
+  s->backtracks = m.backtracks;
+  s->grown_steps = m.grown_steps;
+}
+
+// Why the run has converged after the last of `stages`, or "" to go on. Nothing left to gain:
+// the smoothness term (the only one the schedule still changes) holds at most 1e-9 of the
+// energy, and either the minimizer converged inside the stage with a relative change of 1e-9 at
+// most, or the stage changed the energy by at most 1e-12 of the run's initial energy (a field
+// that is already integrable approaches zero energy geometrically, so the relative change alone
+// never becomes small). Or two stages in a row without an accepted step.
+std::string ConvergedAfter(const std::vector<StageReport>& stages) {
+  const StageReport& s = stages.back();
+  const double smoothness = s.end.energy[static_cast<int>(Term::kSmoothness)];
+  const double change = s.start.Total() - s.end.Total();
+  const double floor = 1e-12 * stages.front().start.Total();
+  if (smoothness <= std::max(1e-9 * s.end.Total(), floor) &&
+      (change <= floor || (!s.ended_by_callback && change <= 1e-9 * s.start.Total())))
+    return "converged: the energy no longer decreases and w_s has decayed";
+  if (!s.ended_by_callback && s.accepted_steps == 0 && stages.size() > 1 &&
+      stages[stages.size() - 2].accepted_steps == 0)
+    return "converged: two stages in a row without an accepted step";
+  return "";
+}
+
+}  // namespace
+
 SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
                                 const std::vector<FaceConstraint>& constraints, FrameField* field,
                                 const StageObserver& observer, const StageEditor& editor) const {
@@ -177,22 +221,7 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       m = RunCeresStage(budget, &problem.problem(), &ceres_options);
     }
     problem.EvaluateEnergies(&s.end);
-    s.accepted_steps = m.accepted_steps;
-    s.ceres_iterations = m.iterations;
-    s.ended_by_callback = m.ended_by_budget;
-    s.ceres_termination = m.termination;
-    s.ceres_initial_cost = m.initial_cost;
-    s.ceres_final_cost = m.final_cost;
-    s.max_step_ratio = m.max_step_ratio;
-    s.seconds = m.seconds;
-    s.jacobian_seconds = m.jacobian_seconds;
-    s.residual_seconds = m.residual_seconds;
-    s.linear_solver_seconds = m.linear_solver_seconds;
-    s.preprocessor_seconds = m.preprocessor_seconds;
-    s.factorizations = m.factorizations;
-    s.cg_iterations = m.cg_iterations;
-    s.backtracks = m.backtracks;
-    s.grown_steps = m.grown_steps;
+    CopyMinimizerCounts(m, &s);
     const std::string failure =
         m.failed ? (gauss_newton ? "Gauss-Newton failed: " : "Ceres failed: ") + m.termination
                  : std::string();
@@ -217,24 +246,8 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
       report.termination = "converged (" + s.ceres_termination + ")";
       break;
     }
-    // Nothing left to gain: the smoothness term (the only one the schedule still changes) holds
-    // at most 1e-9 of the energy, and either the minimizer converged inside the stage with a
-    // relative change of 1e-9 at most, or the stage changed the energy by at most 1e-12 of the
-    // run's initial energy (a field that is already integrable approaches zero energy
-    // geometrically, so the relative change alone never becomes small).
-    const double smoothness = s.end.energy[static_cast<int>(Term::kSmoothness)];
-    const double change = s.start.Total() - s.end.Total();
-    const double floor = 1e-12 * report.stages.front().start.Total();
-    if (smoothness <= std::max(1e-9 * s.end.Total(), floor) &&
-        (change <= floor || (!s.ended_by_callback && change <= 1e-9 * s.start.Total()))) {
-      report.termination = "converged: the energy no longer decreases and w_s has decayed";
-      break;
-    }
-    if (!s.ended_by_callback && s.accepted_steps == 0 && stage > 0 &&
-        report.stages[stage - 1].accepted_steps == 0) {
-      report.termination = "converged: two stages in a row without an accepted step";
-      break;
-    }
+    report.termination = ConvergedAfter(report.stages);
+    if (!report.termination.empty()) break;
   }
   if (report.termination.empty()) report.termination = "max_iterations reached";
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
