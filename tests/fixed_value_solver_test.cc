@@ -62,7 +62,7 @@ struct LSlabField {
     const int n = FaceComponents(mesh, &components);
     InitialFieldInfo info;
     std::vector<FaceConstraint> none;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, n, &none, &field, &info, &error));
+    EXPECT_TRUE(ComputeInitialField(geometry, components, n, none, &field, &info, &error));
   }
   TriMesh mesh;
   MeshGeometry geometry;

@@ -39,9 +39,10 @@ struct Fixture {
   FrameField Initial(std::vector<FaceConstraint>* constraints, InitialFieldInfo* info) const {
     FrameField field;
     std::string error;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, num_components, constraints, &field, info,
-                                    &error))
+    EXPECT_TRUE(ComputeInitialField(geometry, components, num_components, *constraints, &field,
+                                    info, &error))
         << error;
+    ScaleConstraints(info->component_scale, components, constraints);
     return field;
   }
 };

@@ -65,7 +65,7 @@ TEST_P(PoincareHopfTest, IndexSumIsEulerCharacteristic) {
   std::vector<FaceConstraint> none;
   FrameField field;
   InitialFieldInfo info;
-  ASSERT_TRUE(ComputeInitialField(g, components, n, &none, &field, &info, &error)) << error;
+  ASSERT_TRUE(ComputeInitialField(g, components, n, none, &field, &info, &error)) << error;
   const Singularities s = ComputeSingularities(mesh, g, field, ComputeMatchings(mesh, g, field));
   const int genus = GetParam().second;
   const int chi = static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) +
@@ -99,7 +99,7 @@ TEST(SingularitiesTest, ProceduralTorusSumsToZero) {
   std::vector<FaceConstraint> none;
   FrameField field;
   InitialFieldInfo info;
-  ASSERT_TRUE(ComputeInitialField(g, components, n, &none, &field, &info, &error));
+  ASSERT_TRUE(ComputeInitialField(g, components, n, none, &field, &info, &error));
   const Singularities s = ComputeSingularities(mesh, g, field, ComputeMatchings(mesh, g, field));
   EXPECT_EQ(s.index_sum, 0);
 }

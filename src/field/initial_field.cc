@@ -326,7 +326,7 @@ bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& l
 }  // namespace
 
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
-                         int num_components, std::vector<FaceConstraint>* constraints,
+                         int num_components, const std::vector<FaceConstraint>& constraints,
                          FrameField* field, InitialFieldInfo* info, std::string* error) {
   const auto start = std::chrono::steady_clock::now();
   const int num_faces = geometry.num_faces();
@@ -335,7 +335,7 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
 
   ConstraintLayout layout{component_of_face, std::vector<const FaceConstraint*>(num_faces),
                           std::vector<bool>(num_components, false)};
-  for (const FaceConstraint& c : *constraints) {
+  for (const FaceConstraint& c : constraints) {
     layout.constraint_of_face[c.face] = &c;
     layout.component_constrained[component_of_face[c.face]] = true;
   }
@@ -355,13 +355,18 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
       !SmoothestCrossField(geometry, layout, num_components, field, info, error))
     return false;
 
-  const std::vector<double> scale = NormalizePerComponent(component_of_face, num_components, field);
-  for (FaceConstraint& c : *constraints) {
-    c.alpha *= scale[component_of_face[c.face]];
-    c.beta *= scale[component_of_face[c.face]];
-  }
+  info->component_scale = NormalizePerComponent(component_of_face, num_components, field);
   info->seconds = Seconds(start);
   return true;
+}
+
+void ScaleConstraints(const std::vector<double>& component_scale,
+                      const std::vector<int>& component_of_face,
+                      std::vector<FaceConstraint>* constraints) {
+  for (FaceConstraint& c : *constraints) {
+    c.alpha *= component_scale[component_of_face[c.face]];
+    c.beta *= component_scale[component_of_face[c.face]];
+  }
 }
 
 int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep, FrameField* field) {

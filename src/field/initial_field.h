@@ -36,12 +36,23 @@ struct InitialFieldInfo {
   int power_iterations = 0;
   int nudged_faces = 0;     // degenerate roots replaced by a local cross
   int perturbed_faces = 0;  // PerturbField (--init_noise)
+  // Per component: the factor the field was scaled by so that its mean vector length is 1
+  // (NormalizePerComponent); the constraints must be scaled by it too (ScaleConstraints).
+  std::vector<double> component_scale;
   double seconds = 0.0;
 };
 
+// The initial field z^(0) (paper §5): the constrained components by linear least squares in
+// (C0, C2), the others as the smoothest cross field; normalized per component to mean length 1.
+// The constraints are read, not changed: scale them with info->component_scale.
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
-                         int num_components, std::vector<FaceConstraint>* constraints,
+                         int num_components, const std::vector<FaceConstraint>& constraints,
                          FrameField* field, InitialFieldInfo* info, std::string* error);
+
+// Multiplies every constraint by its component's scale, so that the initial field meets it.
+void ScaleConstraints(const std::vector<double>& component_scale,
+                      const std::vector<int>& component_of_face,
+                      std::vector<FaceConstraint>* constraints);
 
 // Roots of z^4 + C2 z^2 + C0 (Eq. 17) as a frame with Im(beta conj(alpha)) > 0; *nudged when
 // the roots are degenerate and replaced by a cross.

@@ -190,8 +190,12 @@ bool InitialFieldOn(const FieldInputs& inputs, const FieldState& state,
     NormalizePerComponent(state.component_of_face, state.num_components, field);
     return true;
   }
-  return ComputeInitialField(copy ? design->geometry : state.geometry, state.component_of_face,
-                             state.num_components, constraints, field, info, error);
+  if (!ComputeInitialField(copy ? design->geometry : state.geometry, state.component_of_face,
+                           state.num_components, *constraints, field, info, error))
+    return false;
+  // The solve's constraints at the field's scale, so that z^(0) meets them exactly.
+  ScaleConstraints(info->component_scale, state.component_of_face, constraints);
+  return true;
 }
 
 // The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
