@@ -30,3 +30,7 @@ ipvf_warnings(field_stats)
 add_executable(edit_constraints edit_constraints.cc)
 target_link_libraries(edit_constraints PRIVATE ipvf_core gflags)
 ipvf_warnings(edit_constraints)
+
+add_executable(curl_map curl_map.cc)
+target_link_libraries(curl_map PRIVATE ipvf_core gflags)
+ipvf_warnings(curl_map)
