@@ -10,6 +10,7 @@
 #include "pipeline/field_pipeline.h"
 #include "solve/staged_solver.h"
 #include "test_meshes.h"
+#include "util/blas_threads.h"
 
 namespace ipvf {
 namespace {
@@ -120,10 +121,13 @@ TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
 }
 
 TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
-  // horsers.off at quad size 1: rounding every quantity to its nearest integer gave 4 flipped
-  // faces (measured before the flip check); the flip check rounds some to another of their
-  // four integer neighbours and ends without a flip.
+  // horsers.off at quad size 1.25: rounding every quantity to its nearest integer gives 2
+  // flipped faces; the flip check rounds 7 to another of their four integer neighbours and ends
+  // without a flip. One OpenBLAS thread, as ipvf runs by default (--blas_threads=1): the field
+  // depends on the BLAS thread count in its last bits, and which roundings flip with it (at
+  // quad size 1 the nearest rounding flipped 4 faces with two threads and none with one).
   IPVF_REQUIRE_SHARED_MESH(path, "horsers.off");
+  SetBlasThreads(1);
   FieldInputs inputs;
   inputs.mesh_path = path;
   FieldState state;
@@ -132,7 +136,7 @@ TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
   SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
   ASSERT_TRUE(state.stopping_test_met);
   IntegerGridOptions grid;
-  grid.quad_size = 1.0;
+  grid.quad_size = 1.25;
   const IntegerGridMap igm = ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
   ASSERT_TRUE(igm.ok) << igm.error;
   EXPECT_EQ(igm.seamless_measures.flipped_faces, 0);
