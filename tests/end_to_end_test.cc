@@ -92,6 +92,41 @@ TEST(EndToEndTest, StopCurlRunsOnUntilEveryEdgeIsCurlFree) {
   EXPECT_FALSE(fs::exists(out + "_bad"));
 }
 
+TEST(EndToEndTest, CeresMinimizersMeetTheStrictTestInTheSameIterations) {
+  // Ceres' trust-region minimizers stay a first-class path (speed issue, item 4): on the sample
+  // both meet the paper's test and --stop_curl=1e-3 in the same 99 iterations as the default
+  // Gauss-Newton (measured), with the same largest curl to 1e-6.
+  const std::string base = testing::TempDir() + "/e2e_ceres_";
+  std::string log;
+  const std::string gn = base + "gauss_newton";
+  fs::remove_all(gn);
+  ASSERT_EQ(RunIpvf(SampleArgs() + " --stop_curl=1e-3 --output_dir=" + gn, &log), 0) << log;
+  const auto reference = ReadJson(gn + "/report.json");
+  for (const std::string minimizer : {"dogleg", "levenberg_marquardt"}) {
+    const std::string out = base + minimizer;
+    fs::remove_all(out);
+    ASSERT_EQ(RunIpvf(SampleArgs() + " --stop_curl=1e-3 --minimizer=" + minimizer +
+                          " --output_dir=" + out,
+                      &log),
+              0)
+        << minimizer << ": " << log;
+    const auto report = ReadJson(out + "/report.json");
+    EXPECT_EQ(report["flags"]["minimizer"].get<std::string>(), minimizer);
+    EXPECT_TRUE(report["stopping_test"]["met"].get<bool>()) << minimizer;
+    const auto& d = report["result"]["diagnostics"];
+    EXPECT_LT(d["curl_max_excluding_constrained_pairs"].get<double>(), 1e-3) << minimizer;
+    EXPECT_NEAR(
+        d["curl_max_excluding_constrained_pairs"].get<double>(),
+        reference["result"]["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>(),
+        1e-6)
+        << minimizer;
+    EXPECT_EQ(report["result"]["iterations"].get<int>(),
+              reference["result"]["iterations"].get<int>())
+        << minimizer;
+    EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0) << minimizer;
+  }
+}
+
 TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   // The core issue's figures, with the stopping test off and 100 iterations.
   const std::string out = testing::TempDir() + "/e2e_solver";
