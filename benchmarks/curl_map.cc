@@ -78,8 +78,8 @@ int main(int argc, char** argv) {
   const std::vector<double> curl = ipvf::OrderPreservingCurl(state.mesh, geometry, field);
   const ipvf::Singularities singularities = ipvf::ComputeSingularities(
       state.mesh, geometry, field, ipvf::ComputeMatchings(state.mesh, geometry, field));
-  std::vector<bool> constrained = state.constrained, singular_face(geometry.num_faces(), false);
-  constrained.resize(geometry.num_faces(), false);
+  const std::vector<bool>& constrained = state.constrained;  // one entry per face
+  std::vector<bool> singular_face(geometry.num_faces(), false);
   for (int v : singularities.vertex)
     for (const auto& fh : state.mesh.vf_range(state.mesh.vertex_handle(v)))
       singular_face[fh.idx()] = true;

@@ -94,17 +94,20 @@ TEST(StagedSolverTest, MetisOrderingGivesTheSameSteps) {
 TEST(StagedSolverTest, ReleasingTheFactorBetweenStagesStartsEachStageWithAnExactStep) {
   Problem a, b;
   SolverOptions options;
-  options.max_iterations = 15;  // 3 stages
+  options.max_iterations = 15;      // 3 stages
+  options.max_cg_iterations = 200;  // a kept factor always preconditions CG to convergence
   options.num_threads = 1;
   const SolveReport kept = StagedSolver(options).Solve(a.geometry, {}, &a.field);
   options.release_factor_between_stages = true;
   const SolveReport released = StagedSolver(options).Solve(b.geometry, {}, &b.field);
   ASSERT_TRUE(kept.ok && released.ok) << released.error;
   ASSERT_EQ(released.stages.size(), 3u);
-  int kept_factorizations = 0;
-  for (const StageReport& s : released.stages) EXPECT_GE(s.factorizations, 1) << s.stage;
-  for (const StageReport& s : kept.stages) kept_factorizations += s.factorizations;
-  EXPECT_GE(kept_factorizations, 1);
+  ASSERT_EQ(kept.stages.size(), 3u);
+  // After the first stage, the kept factor is reused (CG) and the released one is not.
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(kept.stages[k].factorizations, 0) << k;
+    EXPECT_GE(released.stages[k].factorizations, 1) << k;
+  }
   // Same objective and schedule: the energies agree to the inexactness of the CG steps.
   EXPECT_NEAR(released.stages.back().end.Total(), kept.stages.back().end.Total(),
               0.05 * kept.stages.back().end.Total());

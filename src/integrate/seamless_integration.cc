@@ -327,41 +327,33 @@ void AssembleNormalEquations(const TriMesh& mesh, const MeshGeometry& geometry,
       for (int e = face_start[f]; e < face_start[f + 1]; ++e) col_faces[fill[face_cols[e]]++] = f;
   }
   // Column j of the upper triangle: the rows i <= j of every face that touches j.
-  N->resize(n, n);
-  int* outer = N->outerIndexPtr();
-  std::vector<int> mark(n, -1);
-  outer[0] = 0;
+  std::vector<int> column_start(n + 1, 0), rows_of_columns, mark(n, -1);
   for (int j = 0; j < n; ++j) {
-    int count = 0;
     for (int e = col_start[j]; e < col_start[j + 1]; ++e) {
       const int f = col_faces[e];
       for (int k = face_start[f]; k < face_start[f + 1]; ++k) {
         const int i = face_cols[k];
-        if (i <= j && mark[i] != j) mark[i] = j, ++count;
+        if (i <= j && mark[i] != j) mark[i] = j, rows_of_columns.push_back(i);
       }
     }
-    outer[j + 1] = outer[j] + count;
+    column_start[j + 1] = static_cast<int>(rows_of_columns.size());
+    std::sort(rows_of_columns.begin() + column_start[j], rows_of_columns.end());
   }
-  N->resizeNonZeros(outer[n]);
-  outer = N->outerIndexPtr();
-  int* inner = N->innerIndexPtr();
-  double* values = N->valuePtr();
-  std::fill(mark.begin(), mark.end(), -1);
-  for (int j = 0; j < n; ++j) {
-    int next = outer[j];
-    for (int e = col_start[j]; e < col_start[j + 1]; ++e) {
-      const int f = col_faces[e];
-      for (int k = face_start[f]; k < face_start[f + 1]; ++k) {
-        const int i = face_cols[k];
-        if (i <= j && mark[i] != j) mark[i] = j, inner[next++] = i;
-      }
-    }
-    std::sort(inner + outer[j], inner + outer[j + 1]);
-  }
-  std::fill(values, values + outer[n], 0.0);
   std::vector<int>().swap(face_cols);
   std::vector<int>().swap(col_faces);
-  // The values, face by face in the same order as the pattern's columns were found.
+  N->resize(n, n);
+  N->resizeNonZeros(column_start[n]);
+  int* outer = N->outerIndexPtr();
+  int* inner = N->innerIndexPtr();
+  double* values = N->valuePtr();
+  std::copy(column_start.begin(), column_start.end(), outer);
+  std::copy(rows_of_columns.begin(), rows_of_columns.end(), inner);
+  std::vector<int>().swap(rows_of_columns);
+  std::fill(values, values + outer[n], 0.0);
+  // The values, face by face. Each face's rows are computed again rather than kept from the
+  // first pass (that would be 4 doubles per entry of every face's column list); both passes
+  // together took 0.22 s on koala against 0.32 s for the triplet list and setFromTriplets (one
+  // run each, one core).
   *rhs = Eigen::VectorXd::Zero(n);
   for (int f = 0; f < num_faces; ++f) {
     ComputeFaceRows(mesh, geometry, param, face_vertices, unknowns, f, &face);

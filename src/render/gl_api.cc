@@ -26,38 +26,11 @@ bool Load(GlApi* gl, std::string* error) {
     return false;
   }
   // Kept loaded for the process' lifetime (contexts may be destroyed at exit).
-  return Resolve(library, "OSMesaCreateContextAttribs", &gl->CreateContextAttribs, error) &&
-         Resolve(library, "OSMesaMakeCurrent", &gl->MakeCurrent, error) &&
-         Resolve(library, "OSMesaDestroyContext", &gl->DestroyContext, error) &&
-         Resolve(library, "glBindTexture", &gl->BindTexture, error) &&
-         Resolve(library, "glClear", &gl->Clear, error) &&
-         Resolve(library, "glClearColor", &gl->ClearColor, error) &&
-         Resolve(library, "glColor3f", &gl->Color3f, error) &&
-         Resolve(library, "glColorMaterial", &gl->ColorMaterial, error) &&
-         Resolve(library, "glDisable", &gl->Disable, error) &&
-         Resolve(library, "glDisableClientState", &gl->DisableClientState, error) &&
-         Resolve(library, "glDrawArrays", &gl->DrawArrays, error) &&
-         Resolve(library, "glEnable", &gl->Enable, error) &&
-         Resolve(library, "glEnableClientState", &gl->EnableClientState, error) &&
-         Resolve(library, "glFinish", &gl->Finish, error) &&
-         Resolve(library, "glGenTextures", &gl->GenTextures, error) &&
-         Resolve(library, "glLightModelfv", &gl->LightModelfv, error) &&
-         Resolve(library, "glLightModeli", &gl->LightModeli, error) &&
-         Resolve(library, "glLightfv", &gl->Lightfv, error) &&
-         Resolve(library, "glLineWidth", &gl->LineWidth, error) &&
-         Resolve(library, "glLoadIdentity", &gl->LoadIdentity, error) &&
-         Resolve(library, "glLoadMatrixd", &gl->LoadMatrixd, error) &&
-         Resolve(library, "glMatrixMode", &gl->MatrixMode, error) &&
-         Resolve(library, "glNormalPointer", &gl->NormalPointer, error) &&
-         Resolve(library, "glOrtho", &gl->Ortho, error) &&
-         Resolve(library, "glPolygonOffset", &gl->PolygonOffset, error) &&
-         Resolve(library, "glReadPixels", &gl->ReadPixels, error) &&
-         Resolve(library, "glTexCoordPointer", &gl->TexCoordPointer, error) &&
-         Resolve(library, "glTexEnvi", &gl->TexEnvi, error) &&
-         Resolve(library, "glTexImage2D", &gl->TexImage2D, error) &&
-         Resolve(library, "glTexParameteri", &gl->TexParameteri, error) &&
-         Resolve(library, "glVertexPointer", &gl->VertexPointer, error) &&
-         Resolve(library, "glViewport", &gl->Viewport, error);
+#define IPVF_RESOLVE_OSMESA(name) &&Resolve(library, "OSMesa" #name, &gl->name, error)
+#define IPVF_RESOLVE_GL(name) &&Resolve(library, "gl" #name, &gl->name, error)
+  return true IPVF_OSMESA_FUNCTIONS(IPVF_RESOLVE_OSMESA) IPVF_GL_FUNCTIONS(IPVF_RESOLVE_GL);
+#undef IPVF_RESOLVE_OSMESA
+#undef IPVF_RESOLVE_GL
 }
 
 }  // namespace

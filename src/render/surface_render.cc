@@ -132,12 +132,12 @@ namespace {
 // One scene, style and view on its way into a picture: what the drawing steps below share.
 struct Frame {
   Frame(const RenderScene& s, SurfaceStyle st, const Camera& c, int sz)
-      : scene(s), style(st), cam(c), size(sz), pixels(c.pixels) {}
+      : scene(s), style(st), cam(c), size(sz) {}
   const RenderScene& scene;
   SurfaceStyle style;
   Camera cam;
-  int size = 0, pixels = 0;             // output size and rendered (supersampled) size
-  std::vector<bool> flipped;            // per face (kParam only)
+  int size = 0;               // output pixels; the rendered (supersampled) size is cam.pixels
+  std::vector<bool> flipped;  // per face (kParam only)
   std::vector<Eigen::Vector3d> normal;  // per face
   double cell = 1.0;                    // UV length of one grid cell of the texture
 };
@@ -368,7 +368,7 @@ void DrawQuadEdges(const Frame& frame) {
 int DrawMarks(const Frame& frame, const std::vector<float>& depth, cairo_t* cr) {
   const RenderScene& scene = frame.scene;
   const Camera& cam = frame.cam;
-  const int pixels = frame.pixels;
+  const int pixels = cam.pixels;
   Camera out_cam = cam;
   out_cam.pixels = frame.size;
   auto visible = [&](const Eigen::Vector3d& p) {
@@ -449,7 +449,8 @@ std::vector<std::string> LegendLines(const Frame& frame, const SurfaceView& view
 
 bool SurfaceRenderer::MakeCurrent(int pixels, std::string* error) {
   Impl& m = *impl_;
-  if (!gl && !(gl = LoadGl(error))) return false;
+  gl = LoadGl(error);  // loads once; later calls return the same table
+  if (!gl) return false;
   if (!m.context) {
     const int attribs[] = {OSMESA_FORMAT,
                            OSMESA_RGBA,

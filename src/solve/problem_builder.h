@@ -66,8 +66,8 @@ class IntegrableFieldProblem {
 
   FrameField* field_;
   // The cost functions, owned here (declared before problem_, so destroyed after it): a Problem
-  // that owns them keeps a map node per cost function to count references, about 50 bytes per
-  // residual block (33 MB on koala; benchmarks/README.md, "Peak memory").
+  // that owns them keeps a map node per cost function to count references, about 48 bytes per
+  // residual block (31 MB on koala; benchmarks/README.md, "Peak memory").
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::unique_ptr<ceres::Problem> problem_;
   std::unique_ptr<ceres::LossFunctionWrapper> smoothness_loss_;  // shared by all S blocks
