@@ -137,7 +137,7 @@ ipvf_layer(integrate USES common util mesh field
   LINK ipvf_field)
 ipvf_layer(quad USES common util cost_functions mesh field integrate
   SOURCES src/quad/integer_grid_map.cc src/quad/integer_relations.cc src/quad/flip_repair.cc
-          src/quad/quad_extraction.cc
+          src/quad/quad_extraction.cc src/quad/quad_relaxation.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
   SOURCES src/pipeline/field_pipeline.cc

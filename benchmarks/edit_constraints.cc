@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/closest_point.h"
 #include "field/constraints.h"
+#include "mesh/closest_point.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "util/atomic_file.h"
@@ -41,8 +41,8 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-ipvf::benchmarks::Tri Triangle(const ipvf::TriMesh& mesh, int f) {
-  ipvf::benchmarks::Tri t;
+ipvf::Triangle3 Triangle(const ipvf::TriMesh& mesh, int f) {
+  ipvf::Triangle3 t;
   int k = 0;
   for (auto v : mesh.fv_range(mesh.face_handle(f))) {
     const auto& p = mesh.point(v);
@@ -51,7 +51,7 @@ ipvf::benchmarks::Tri Triangle(const ipvf::TriMesh& mesh, int f) {
   return t;
 }
 
-Eigen::Vector3d Normal(const ipvf::benchmarks::Tri& t) {
+Eigen::Vector3d Normal(const ipvf::Triangle3& t) {
   return (t[1] - t[0]).cross(t[2] - t[0]).normalized();
 }
 
@@ -82,15 +82,15 @@ int main(int argc, char** argv) {
   std::vector<bool> taken(transfer ? target.n_faces() : mesh.n_faces(), false);
   int dropped = 0;
   for (ipvf::RawConstraint c : raw) {
-    const ipvf::benchmarks::Tri t = Triangle(mesh, c.face);
+    const ipvf::Triangle3 t = Triangle(mesh, c.face);
     Eigen::Vector3d n = Normal(t);
     if (transfer) {
       const Eigen::Vector3d centroid = (t[0] + t[1] + t[2]) / 3.0;
       double best = std::numeric_limits<double>::infinity();
       int best_face = -1;
       for (int g = 0; g < static_cast<int>(target.n_faces()); ++g) {
-        const double d = (ipvf::benchmarks::ClosestPoint(centroid, Triangle(target, g)) - centroid)
-                             .squaredNorm();
+        const double d =
+            (ipvf::ClosestPoint(centroid, Triangle(target, g)) - centroid).squaredNorm();
         if (d < best) best = d, best_face = g;
       }
       c.face = best_face;

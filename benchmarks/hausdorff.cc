@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/closest_point.h"
+#include "mesh/closest_point.h"
 #include "mesh/mesh_validation.h"
 #include "mesh/tri_mesh.h"
 
@@ -24,9 +24,9 @@ DEFINE_string(b, "", "Second mesh (e.g. quads.obj).");
 
 namespace {
 
-using ipvf::benchmarks::ClosestPoint;
-using ipvf::benchmarks::Tri;
-using ipvf::benchmarks::Vec;
+using ipvf::ClosestPoint;
+using Tri = ipvf::Triangle3;
+using Vec = Eigen::Vector3d;
 
 std::vector<Tri> Triangles(const ipvf::TriMesh& mesh) {
   std::vector<Tri> out;

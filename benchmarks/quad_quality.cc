@@ -34,7 +34,7 @@
 #include <utility>
 #include <vector>
 
-#include "benchmarks/closest_point.h"
+#include "mesh/closest_point.h"
 #include "mesh/tri_mesh.h"
 
 DEFINE_string(input, "", "The input triangle mesh (OBJ or OFF).");
@@ -44,9 +44,9 @@ DEFINE_bool(json, false, "Print one JSON object instead of a markdown row.");
 
 namespace {
 
-using ipvf::benchmarks::ClosestPoint;
-using ipvf::benchmarks::Tri;
-using ipvf::benchmarks::Vec;
+using ipvf::ClosestPoint;
+using Tri = ipvf::Triangle3;
+using Vec = Eigen::Vector3d;
 
 struct PolyMesh {
   std::vector<Vec> points;

@@ -8,11 +8,12 @@
 # markdown table to stdout. Installs blender if missing (apt-get); needs ./build with the
 # benchmarks built and python3.
 #   benchmarks/quads_vs_peers.sh [MESH...]      default: ../shared/meshes/*.obj *.off
-# SIZES="target_quads=1000" benchmarks/quads_vs_peers.sh M... runs fewer sizes (a quick check).
+# SIZES="target_quads=1000" benchmarks/quads_vs_peers.sh M... runs fewer sizes (a quick check);
+# IPVF_FLAGS="--quad_relax_sweeps=0" passes more flags to every ipvf run.
 # seconds: ipvf, the whole run (wall clock, date +%s.%N, reading the mesh and writing every output
 # included); QuadriFlow, the remesh operator alone (not Blender's start, import or export). The
 # last two columns are ipvf's own timers from report.json (result.solve_seconds, and
-# integer_grid + quads seconds), used for nothing else. Seed 0, sharp-edge preservation off; on
+# integer_grid + quads + quads.relaxation seconds), used for nothing else. Seed 0, sharp-edge preservation off; on
 # meshes with a boundary QuadriFlow runs with --preserve_boundary (without it, it folds quads
 # along the boundary: inspired_mesh at 1000 quads, minimum scaled Jacobian -0.995 against 0.561
 # with it), as a user would run it. One process at a time.
@@ -33,6 +34,7 @@ done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 read -r -a sizes <<<"${SIZES:-target_quads=1000 target_quads=3000 quad_size=1}"
+read -r -a ipvf_flags <<<"${IPVF_FLAGS:-}"
 blank=" | | | | | | | |"  # the 8 quality cells after the first, on a failure row
 
 echo "| mesh | faces | size | method | quads | non-quad faces | irregular vertices | boundary edges | angle dev mean ° | angle dev p95 ° | min scaled Jacobian | mean per-quad min SJ | Hausdorff / diagonal | seconds | ipvf field solve s | ipvf quad stage s |"
@@ -89,7 +91,7 @@ PY
     # ipvf
     rc=0
     t0=$(date +%s.%N)
-    ./build/ipvf --mesh="$mesh" --output_dir="$d" --"$size" --quiet >"$out/ipvf.log" 2>&1 || rc=$?
+    ./build/ipvf --mesh="$mesh" --output_dir="$d" --"$size" --quiet ${ipvf_flags[@]+"${ipvf_flags[@]}"} >"$out/ipvf.log" 2>&1 || rc=$?
     t1=$(date +%s.%N)
     seconds=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", b - a }')
     read -r solve quad_stage < <(python3 - "$d/report.json" <<'PY'
@@ -101,6 +103,8 @@ except (OSError, ValueError):
 solve = r.get("result", {}).get("solve_seconds")
 g, q = r.get("integer_grid", {}), r.get("quads", {})
 stage = g["seconds"] + q["seconds"] if "seconds" in g and "seconds" in q else None
+if stage is not None:
+    stage += q.get("relaxation", {}).get("seconds", 0.0)
 print(f"{solve:.2f}" if solve is not None else "–", f"{stage:.2f}" if stage is not None else "–")
 PY
     )

@@ -38,6 +38,7 @@ add_executable(ipvf_tests
   flip_repair_test.cc
   quad_pipeline_test.cc
   quad_extraction_test.cc
+  quad_relaxation_test.cc
   mesh_smoothing_test.cc
   field_transfer_test.cc
   singularity_pairs_test.cc

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mesh/closest_point.h"
 #include "pipeline/field_pipeline.h"
 #include "quad_test_util.h"
 #include "test_meshes.h"
@@ -73,6 +74,25 @@ TEST(QuadPipelineTest, DetailFinerThanTheQuadsGivesAPureQuadMesh) {
                                   << state.integer_grid.rounded_measures.flipped_faces << " flips";
   EXPECT_EQ(EulerCharacteristic(state.quads), 2);
   EXPECT_NEAR(r.quads, 100, 30);
+  // The relaxation squared the corners, folded nothing, and left every vertex on the surface
+  // (the mesh as read back from the OBJ file).
+  const QuadRelaxReport& relax = state.quad_relax;
+  EXPECT_GT(relax.sweeps, 0);
+  EXPECT_LT(relax.angle_deviation_after, 0.8 * relax.angle_deviation_before);
+  EXPECT_GT(relax.min_scaled_jacobian_after, 0.0);
+  for (const Eigen::Vector3d& p : state.quads.vertices) {
+    double nearest = INFINITY;
+    for (const auto& fh : state.mesh.faces()) {
+      Triangle3 t;
+      int k = 0;
+      for (const auto& vh : fh.vertices()) {
+        const auto& x = state.mesh.point(vh);
+        t[k++] = Eigen::Vector3d(x[0], x[1], x[2]);
+      }
+      nearest = std::min(nearest, (ClosestPoint(p, t) - p).norm());
+    }
+    EXPECT_LT(nearest, 1e-9);
+  }
   // The field and the map are the mesh's: the same UVs, measured on the mesh.
   EXPECT_EQ(state.measures.flipped_faces, 0);
   EXPECT_LT(state.measures.poisson_mean, 5e-3);

@@ -88,6 +88,10 @@ DEFINE_bool(cancel_singularity_pairs, true,
 DEFINE_double(quad_time_limit_s, 300.0,
               "Rounding budget in seconds: past it, what is left is rounded to the nearest "
               "integers at once and the quads are extracted from that (<= 0: no limit).");
+DEFINE_int32(
+    quad_relax_sweeps, 100,
+    "With the quad flags: at most this many sweeps of the relaxation that squares the quads' "
+    "corners over the surface after extraction (0: the integer-grid map's positions).");
 DEFINE_bool(write_ply, true,
             "Also write param.ply (and quads.ply with the quad flags): the same meshes as ASCII "
             "PLY with per-corner texture coordinates, which MeshLab reads.");
@@ -232,6 +236,9 @@ bool CheckRunFlags(std::string* error) {
   if (FLAGS_target_quads < 0)
     return fail("--target_quads must be >= 0 (got " + std::to_string(FLAGS_target_quads) + ")");
   if (std::isnan(FLAGS_quad_time_limit_s)) return fail("--quad_time_limit_s must be a number");
+  if (FLAGS_quad_relax_sweeps < 0)
+    return fail("--quad_relax_sweeps must be >= 0 (got " + std::to_string(FLAGS_quad_relax_sweeps) +
+                ")");
   return true;
 }
 
@@ -354,6 +361,7 @@ int main(int argc, char** argv) {
   grid.quad_size = FLAGS_quad_size;
   grid.target_quads = FLAGS_target_quads;
   grid.time_limit_s = FLAGS_quad_time_limit_s;
+  grid.relax.sweeps = FLAGS_quad_relax_sweeps;
   // Quad-mode default (quad issue, item 4; paper Fig. 11: "s close to 1 ... particularly useful
   // for quadrangulation"): s = 0.7 unless --barrier_s was given (on the command line or in a
   // flag file); run.flags and report.json show the value used. Measured on six closed shared

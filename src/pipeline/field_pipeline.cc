@@ -480,6 +480,8 @@ bool ComputeIntegerGrid(const IntegerGridOptions& grid_options, FieldState* stat
       state->integer_grid.roundings = 2;
     }
   }
+  state->quad_relax =
+      RelaxQuads(state->mesh, state->features.feature_edge, options.relax, &state->quads);
   return true;
 }
 

@@ -170,6 +170,7 @@ struct FieldState {
   // The quad mesh extracted from it (ComputeIntegerGrid does both).
   QuadMesh quads;
   QuadExtractionReport quad_report;
+  QuadRelaxReport quad_relax;  // the relaxation of `quads` after extraction
   DesignMesh design;
   // The diagnostics of the returned field measured on the mesh (after FinishOnMesh; with a
   // design mesh the stage diagnostics are measured on the copy).

@@ -34,6 +34,7 @@
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "quad/flip_repair.h"
+#include "quad/quad_relaxation.h"
 
 namespace ipvf {
 
@@ -62,6 +63,9 @@ struct IntegerGridOptions {
   // the edge), and each chain's iso-value is rounded to an integer with the other quantities,
   // so that the quad mesh has edges along the chain.
   std::vector<std::vector<int>> aligned_chains;
+  // After extraction (the pipeline's ComputeIntegerGrid): the quads' corners squared over the
+  // surface (quad_relaxation.h; sweeps = 0 keeps the map's own positions).
+  QuadRelaxOptions relax;
 };
 
 struct IntegerGridMap {

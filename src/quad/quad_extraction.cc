@@ -666,6 +666,7 @@ void QuadExtractor::WriteVertices(QuadMesh* quads) {
     const int valence = static_cast<int>(qv.rays.size()) + (qv.boundary ? 1 : 0);
     quads->valence.push_back(valence);
     quads->mesh_vertex.push_back(qv.mesh_vertex);
+    quads->mesh_face.push_back(qv.face);
     quads->on_boundary.push_back(qv.boundary);
     report_.boundary_vertices += qv.boundary;
     report_.irregular_vertices += !qv.boundary && valence != 4;

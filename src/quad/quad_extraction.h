@@ -35,7 +35,8 @@ struct QuadMesh {
   // distinct vertices are kept: every face is a simple polygon.
   std::vector<std::vector<int>> faces;
   std::vector<int> valence;       // quad edges per vertex
-  std::vector<int> mesh_vertex;   // the input vertex a quad vertex sits on, or -1
+  std::vector<int> mesh_vertex;   // the input vertex a quad vertex was extracted on, or -1
+  std::vector<int> mesh_face;     // a triangle of the input the quad vertex lies on
   std::vector<bool> on_boundary;  // on the input mesh's boundary
 };
 

@@ -231,6 +231,21 @@ json IntegerGrid(const IntegerGridMap& g) {
           {"seconds", g.seconds}};
 }
 
+// The corners squared after extraction (src/quad/quad_relaxation.h); the angle and scaled
+// Jacobian figures are over the quads' corners, measured by the relaxation itself.
+json RelaxationJson(const QuadRelaxReport& r) {
+  return {{"sweeps", r.sweeps},
+          {"free_vertices", r.free_vertices},
+          {"fixed_vertices", r.fixed_vertices},
+          {"accepted_moves", r.accepted_moves},
+          {"rejected_moves", r.rejected_moves},
+          {"angle_deviation_mean_before", r.angle_deviation_before},
+          {"angle_deviation_mean_after", r.angle_deviation_after},
+          {"min_scaled_jacobian_before", r.min_scaled_jacobian_before},
+          {"min_scaled_jacobian_after", r.min_scaled_jacobian_after},
+          {"seconds", r.seconds}};
+}
+
 json QuadsJson(const FieldState& state) {
   const IntegerGridMap& g = state.integer_grid;
   const QuadExtractionReport& q = state.quad_report;
@@ -262,7 +277,8 @@ json QuadsJson(const FieldState& state) {
           {"boundary_loops_without_vertices", q.boundary_loops_without_vertices},
           {"singularities", g.rounded.singularities.vertex.size()},
           {"singular_valence_mismatch", singular_valence_mismatch},
-          {"seconds", q.seconds}};
+          {"seconds", q.seconds},
+          {"relaxation", RelaxationJson(state.quad_relax)}};
 }
 
 // The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the

@@ -114,6 +114,14 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
              q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces,
              q.open_lines, q.unmatched_lines, q.non_manifold_edges,
              q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds));
+  const QuadRelaxReport& r = state.quad_relax;
+  if (r.sweeps > 0)
+    out(
+        Format("relaxation: %d sweeps over %d free vertices (%d fixed): mean corner-angle "
+               "deviation %.2f -> %.2f deg, smallest scaled Jacobian %.3f -> %.3f (%.2fs)",
+               r.sweeps, r.free_vertices, r.fixed_vertices, r.angle_deviation_before,
+               r.angle_deviation_after, r.min_scaled_jacobian_before, r.min_scaled_jacobian_after,
+               r.seconds));
   return lines;
 }
 

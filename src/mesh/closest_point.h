@@ -1,28 +1,28 @@
-// The closest point of a triangle to a point, for the distance tools (benchmarks/hausdorff,
-// benchmarks/quad_quality).
-#ifndef IPVF_BENCHMARKS_CLOSEST_POINT_H_
-#define IPVF_BENCHMARKS_CLOSEST_POINT_H_
+// The closest point of a triangle to a point: the quad relaxation's projection onto the input
+// surface (src/quad/quad_relaxation.cc) and the distance tools (benchmarks/hausdorff,
+// benchmarks/quad_quality, benchmarks/edit_constraints).
+#ifndef IPVF_MESH_CLOSEST_POINT_H_
+#define IPVF_MESH_CLOSEST_POINT_H_
 
 #include <Eigen/Core>
 #include <array>
 
-namespace ipvf::benchmarks {
+namespace ipvf {
 
-using Vec = Eigen::Vector3d;
-using Tri = std::array<Vec, 3>;
+using Triangle3 = std::array<Eigen::Vector3d, 3>;
 
 // Ericson, Real-Time Collision Detection, 5.1.5: the closest point of triangle abc to p.
-inline Vec ClosestPoint(const Vec& p, const Tri& t) {
-  const Vec &a = t[0], &b = t[1], &c = t[2];
-  const Vec ab = b - a, ac = c - a, ap = p - a;
+inline Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, const Triangle3& t) {
+  const Eigen::Vector3d &a = t[0], &b = t[1], &c = t[2];
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0) return a;
-  const Vec bp = p - b;
+  const Eigen::Vector3d bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
   if (d3 >= 0 && d4 <= d3) return b;
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-  const Vec cp = p - c;
+  const Eigen::Vector3d cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d6 >= 0 && d5 <= d6) return c;
   const double vb = d5 * d2 - d1 * d6;
@@ -34,6 +34,6 @@ inline Vec ClosestPoint(const Vec& p, const Tri& t) {
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-}  // namespace ipvf::benchmarks
+}  // namespace ipvf
 
-#endif  // IPVF_BENCHMARKS_CLOSEST_POINT_H_
+#endif  // IPVF_MESH_CLOSEST_POINT_H_
