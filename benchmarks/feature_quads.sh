@@ -47,7 +47,7 @@ q, g = r.get("quads", {}), r.get("integer_grid", {})
 print(q.get("non_quad_faces", "–"), q.get("non_quad_boundary_faces", "–"),
       r.get("integration", {}).get("singularities", "–"),
       f"{r['result']['solve_seconds']:.1f}",
-      f"{g.get('seconds', 0) + q.get('seconds', 0):.1f}")
+      f"{g.get('seconds', 0) + q.get('seconds', 0) + q.get('relaxation', {}).get('seconds', 0):.1f}")
 PY
     )
     echo "| $name | $label | $align | $quads | $nonquad ($boundary) | $sings | $irregular | $angle | $hausdorff | $solve | $stage | $seconds |"

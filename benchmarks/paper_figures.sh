@@ -5,7 +5,8 @@
 #   benchmarks/paper_figures.sh [MESH [OUT]]   MESH an OBJ or OFF; default: ../shared/meshes/bumpy.off, out/paper_figures
 # NCONSTRAINTS=20 (the curvature frames, as in the authors' own examples). Needs ./build with the
 # benchmarks (edit_constraints, mesh_variants, field_stats) and python3. Default flags otherwise
-# (the paper's weights and schedule; the stopping test on).
+# (the paper's weights and schedule; the stopping test on); IPVF_FLAGS="--partial_constraints=direction"
+# passes more flags to every ipvf run.
 #
 # Base: --curvature_constraints on the NCONSTRAINTS most anisotropic faces (full frames, the
 # principal directions, Rusinkiewicz 2004); the run's constraints.txt is the base constraint file.
@@ -79,7 +80,8 @@ run() {
   shift
   local t0 t1
   t0=$(date +%s.%N)
-  build/ipvf --output_dir="$out/$name" --render --render_size=400 --quiet "$@" >"$out/$name.log" 2>&1 || true
+  # shellcheck disable=SC2086  # IPVF_FLAGS: whitespace-separated flags
+  build/ipvf --output_dir="$out/$name" --render --render_size=400 --quiet "$@" ${IPVF_FLAGS:-} >"$out/$name.log" 2>&1 || true
   t1=$(date +%s.%N)
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }' >"$out/$name.seconds"
 }

@@ -60,6 +60,55 @@ class ClosenessCost final : public ceres::SizedCostFunction<kCount, kFaceBlockSi
   double scale_;
 };
 
+// A direction-only partial constraint (DEPARTURE FROM THE PAPER, opt-in with
+// --partial_constraints=direction): Eq. 23 pulls alpha to the constraint vector, its length
+// as well as its direction (the authors' code does the same). One residual instead,
+//   r = scale * (alpha x d) = scale * (alpha_re d_im - alpha_im d_re),  d = alpha_cn / |alpha_cn|,
+// zero for every alpha parallel to the constraint (either sign: a cross field's line), so
+// alpha's length is left to the regularization and to curl-freeness. Why: a curl-free field
+// along a long curve over a curved surface needs its length to vary along the curve, which a
+// fixed-length constraint forbids (benchmarks/README.md, the paper's experiments).
+template <typename T>
+void DirectionResidual(const T* z, const double* direction, double scale, T* residual) {
+  residual[0] = scale * (z[0] * direction[1] - z[1] * direction[0]);
+}
+
+struct DirectionFunctor {
+  DirectionFunctor(double d_re, double d_im, double scale)
+      : direction_{d_re, d_im}, scale_(scale) {}
+  template <typename T>
+  bool operator()(const T* z, T* residual) const {
+    DirectionResidual(z, direction_, scale_, residual);
+    return true;
+  }
+  static ceres::CostFunction* Create(double d_re, double d_im, double scale) {
+    return new ceres::AutoDiffCostFunction<DirectionFunctor, 1, kFaceBlockSize>(
+        new DirectionFunctor(d_re, d_im, scale));
+  }
+  double direction_[2];  // unit
+  double scale_;
+};
+
+class DirectionCost final : public ceres::SizedCostFunction<1, kFaceBlockSize> {
+ public:
+  // (d_re, d_im): the constraint's unit direction.
+  DirectionCost(double d_re, double d_im, double scale) : direction_{d_re, d_im}, scale_(scale) {}
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    DirectionResidual(parameters[0], direction_, scale_, residuals);
+    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+    double* j = jacobians[0];
+    j[0] = scale_ * direction_[1];
+    j[1] = -scale_ * direction_[0];
+    for (int i = 2; i < kFaceBlockSize; ++i) j[i] = 0.0;
+    return true;
+  }
+
+ private:
+  double direction_[2];
+  double scale_;
+};
+
 }  // namespace ipvf
 
 #endif  // IPVF_COST_FUNCTIONS_CLOSENESS_TERM_H_

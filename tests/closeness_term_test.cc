@@ -186,5 +186,41 @@ TEST(ClosenessTermTest, TargetIsReadThroughThePointer) {
   });
 }
 
+// ---- The direction-only partial constraint (DirectionCost) ----------------------------
+
+TEST(DirectionTermTest, HandCodedMatchesAutodiffAndTheGradientChecker) {
+  std::mt19937 rng(23);
+  for (int k = 0; k < kNumRandomPoints; ++k) {
+    SCOPED_TRACE("random point " + std::to_string(k));
+    const Complex d = RandomUnit(&rng);
+    const Face z = RandomEntries(&rng);
+    const std::unique_ptr<ceres::CostFunction> autodiff(
+        DirectionFunctor::Create(d.real(), d.imag(), kScale));
+    const DirectionCost hand_coded(d.real(), d.imag(), kScale);
+    const std::vector<const double*> params = {z.data()};
+    const Evaluation expected = EvaluateCost(*autodiff, params, {true});
+    ASSERT_TRUE(expected.ok);
+    ExpectEvaluationsAgree(expected, EvaluateCost(hand_coded, params, {true}), kTolerance);
+    ExpectGradientCheckerPasses(hand_coded, params);
+  }
+}
+
+// Zero for alpha along the direction at any length and either sign, whatever beta is; the
+// length of alpha across it (times the scale) otherwise.
+TEST(DirectionTermTest, HoldsTheDirectionOnly) {
+  std::mt19937 rng(5);
+  for (int k = 0; k < 20; ++k) {
+    const Complex d = RandomUnit(&rng), beta = RandomUnit(&rng);
+    const DirectionCost cost(d.real(), d.imag(), kScale);
+    for (double length : {-3.0, -0.5, 0.1, 1.0, 7.0}) {
+      const Face along = MakeFace(length * d, 2.0 * beta);
+      EXPECT_NEAR(EvaluateCost(cost, {along.data()}, {}).residuals[0], 0.0, 1e-12);
+      const Face across = MakeFace(length * d * Complex(0.0, 1.0), beta);
+      EXPECT_NEAR(std::abs(EvaluateCost(cost, {across.data()}, {}).residuals[0]),
+                  kScale * std::abs(length), 1e-12);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ipvf

@@ -123,20 +123,45 @@ TEST(ProblemBuilderTest, EveryOtherTermScalesWithItsPaperWeight) {
   }
 
   // Regularization, w_r |z - z_prev|^2 on the free entries: zero at construction (the anchor is
-  // the field), so measured after a step away from the anchor.
-  SolverOptions options = base;
-  options.w_regularization = 0.25;
-  IntegrableFieldProblem problem(p.geometry, constraints, options, &p.field);
-  double expected = 0.0;
-  for (int f = 0; f < p.field.num_faces(); ++f) {
-    const std::complex<double> da(0.01 * (f % 7), -0.02), db(0.03, 0.001 * f);
-    p.field.set(f, p.field.alpha(f) + da, p.field.beta(f) + db);
-    if (f == 3) continue;  // full constraint: no regularization
-    expected += 0.25 * ((f == 50 ? 0.0 : std::norm(da)) + std::norm(db));  // partial: beta only
+  // the field), so measured after a step away from the anchor. A partial constraint leaves beta
+  // to it (vector, Eq. 23), or beta and alpha's length, i.e. the whole face (direction).
+  for (PartialConstraint mode : {PartialConstraint::kVector, PartialConstraint::kDirection}) {
+    SCOPED_TRACE(Name(mode));
+    NoisyTorusProblem q;
+    SolverOptions options = base;
+    options.w_regularization = 0.25;
+    options.partial_constraints = mode;
+    IntegrableFieldProblem problem(q.geometry, constraints, options, &q.field);
+    double expected = 0.0;
+    for (int f = 0; f < q.field.num_faces(); ++f) {
+      const std::complex<double> da(0.01 * (f % 7), -0.02), db(0.03, 0.001 * f);
+      q.field.set(f, q.field.alpha(f) + da, q.field.beta(f) + db);
+      if (f == 3) continue;  // full constraint: no regularization
+      const bool alpha_free = f != 50 || mode == PartialConstraint::kDirection;
+      expected += 0.25 * ((alpha_free ? std::norm(da) : 0.0) + std::norm(db));
+    }
+    TermEnergies moved;
+    ASSERT_TRUE(problem.EvaluateEnergies(&moved));
+    EXPECT_NEAR(Energy(moved, Term::kRegularization), expected, 1e-12 * expected);
   }
-  TermEnergies moved;
-  ASSERT_TRUE(problem.EvaluateEnergies(&moved));
-  EXPECT_NEAR(Energy(moved, Term::kRegularization), expected, 1e-12 * expected);
+}
+
+// The direction-only partial constraint (the default): zero for alpha along the constraint at
+// any length, w_cn (alpha x d)^2 otherwise; the vector form also pulls the length.
+TEST(ProblemBuilderTest, PartialConstraintHoldsTheDirectionOrTheVector) {
+  NoisyTorusProblem p;
+  std::vector<FaceConstraint> constraints(1);
+  constraints[0].face = 7;
+  constraints[0].alpha = p.field.alpha(7) * 2.5;  // along alpha, longer
+  for (PartialConstraint mode : {PartialConstraint::kVector, PartialConstraint::kDirection}) {
+    SCOPED_TRACE(Name(mode));
+    SolverOptions options;
+    options.partial_constraints = mode;
+    const TermEnergies e = Energies(&p, constraints, options);
+    const double vector_energy = options.w_constraint * std::norm(p.field.alpha(7) * 1.5);
+    EXPECT_NEAR(Energy(e, Term::kConstraint),
+                mode == PartialConstraint::kVector ? vector_energy : 0.0, 1e-12 * vector_energy);
+  }
 }
 
 TEST(ProblemBuilderDeathTest, ProgrammerErrorsStopLoudly) {

@@ -112,6 +112,10 @@ DEFINE_double(barrier_s, 0.5,
               "s, where the barrier starts to act (Eq. 22); with --quad_size or --target_quads "
               "and not given: 0.7 (squarer quads, paper Fig. 11).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
+DEFINE_string(partial_constraints, "direction",
+              "What a partial constraint holds: vector (alpha pulled to the constraint vector, "
+              "length included: Eq. 23 and the authors' code) or direction (alpha's direction "
+              "only; its length regularized like a free face's).");
 DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
 DEFINE_double(
     w_regularization_unconstrained, 1e-5,
@@ -187,7 +191,8 @@ bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
   if (!ipvf::Parse(FLAGS_minimizer, &o.minimizer, error) ||
       !ipvf::Parse(FLAGS_linear_solver, &o.linear_solver, error) ||
       !ipvf::Parse(FLAGS_sparse_linear_algebra_library, &o.sparse_linear_algebra_library, error) ||
-      !ipvf::Parse(FLAGS_ordering, &o.ordering, error))
+      !ipvf::Parse(FLAGS_ordering, &o.ordering, error) ||
+      !ipvf::Parse(FLAGS_partial_constraints, &o.partial_constraints, error))
     return false;
   o.initial_trust_region_radius = FLAGS_initial_trust_region_radius;
   o.num_threads = FLAGS_num_threads;

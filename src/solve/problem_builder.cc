@@ -3,6 +3,7 @@
 #include <glog/logging.h>
 
 #include <algorithm>
+#include <complex>
 
 #include "cost_functions/barrier_term.h"
 #include "cost_functions/closeness_term.h"
@@ -112,6 +113,20 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
       AddBlock(Term::kConstraint,
                hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(target, 0, cn_scale))
                     : ClosenessFunctor<4>::Create(target, 0, cn_scale),
+               nullptr, z);
+    } else if (kind[f] == 1 && options.partial_constraints == PartialConstraint::kDirection) {
+      // Direction only (closeness_term.h): alpha across the constraint's direction with w_cn,
+      // the whole face (alpha's length included) to the anchor with w_r.
+      const std::complex<double> d(target[0], target[1]);
+      const std::complex<double> u = std::abs(d) > 0.0 ? d / std::abs(d) : d;
+      AddBlock(
+          Term::kConstraint,
+          hand ? static_cast<ceres::CostFunction*>(new DirectionCost(u.real(), u.imag(), cn_scale))
+               : DirectionFunctor::Create(u.real(), u.imag(), cn_scale),
+          nullptr, z);
+      AddBlock(Term::kRegularization,
+               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(anchor, 0, r_scale))
+                    : ClosenessFunctor<4>::Create(anchor, 0, r_scale),
                nullptr, z);
     } else if (kind[f] == 1) {
       AddBlock(Term::kConstraint,

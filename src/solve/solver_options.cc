@@ -57,6 +57,8 @@ constexpr std::pair<SparseLibrary, const char*> kSparseLibraries[] = {
     {SparseLibrary::kCxSparse, "cx_sparse"}};
 constexpr std::pair<Ordering, const char*> kOrderings[] = {{Ordering::kAmd, "amd"},
                                                            {Ordering::kMetis, "metis"}};
+constexpr std::pair<PartialConstraint, const char*> kPartialConstraints[] = {
+    {PartialConstraint::kVector, "vector"}, {PartialConstraint::kDirection, "direction"}};
 
 }  // namespace
 
@@ -64,6 +66,7 @@ const char* Name(Minimizer m) { return NameIn(kMinimizers, m); }
 const char* Name(LinearSolver s) { return NameIn(kLinearSolvers, s); }
 const char* Name(SparseLibrary l) { return NameIn(kSparseLibraries, l); }
 const char* Name(Ordering o) { return NameIn(kOrderings, o); }
+const char* Name(PartialConstraint p) { return NameIn(kPartialConstraints, p); }
 bool Parse(const std::string& name, Minimizer* out, std::string* error) {
   return ParseIn(kMinimizers, "minimizer", name, out, error);
 }
@@ -75,6 +78,9 @@ bool Parse(const std::string& name, SparseLibrary* out, std::string* error) {
 }
 bool Parse(const std::string& name, Ordering* out, std::string* error) {
   return ParseIn(kOrderings, "ordering", name, out, error);
+}
+bool Parse(const std::string& name, PartialConstraint* out, std::string* error) {
+  return ParseIn(kPartialConstraints, "partial_constraints", name, out, error);
 }
 
 ceres::LinearSolverType CeresType(LinearSolver s) {

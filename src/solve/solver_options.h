@@ -23,17 +23,22 @@ enum class LinearSolver {  // Ceres' paths only; gauss_newton needs kSparseNorma
 };
 enum class SparseLibrary { kSuiteSparse, kEigenSparse, kCxSparse };  // "suite_sparse", ...
 enum class Ordering { kAmd, kMetis };                                // "amd", "metis"
+// What a partial constraint holds (Eq. 23): "vector", alpha pulled to the constraint vector
+// (the paper and the authors' code); "direction", only alpha's direction (closeness_term.h).
+enum class PartialConstraint { kVector, kDirection };
 
 // The flag spelling of each choice.
 const char* Name(Minimizer m);
 const char* Name(LinearSolver s);
 const char* Name(SparseLibrary l);
 const char* Name(Ordering o);
+const char* Name(PartialConstraint p);
 // From the flag spelling; false with "<flag> must be a, b or c (got 'x')".
 bool Parse(const std::string& name, Minimizer* out, std::string* error);
 bool Parse(const std::string& name, LinearSolver* out, std::string* error);
 bool Parse(const std::string& name, SparseLibrary* out, std::string* error);
 bool Parse(const std::string& name, Ordering* out, std::string* error);
+bool Parse(const std::string& name, PartialConstraint* out, std::string* error);
 // Ceres' enum of a choice (the Ceres path).
 ceres::LinearSolverType CeresType(LinearSolver s);
 ceres::SparseLinearAlgebraLibraryType CeresType(SparseLibrary l);
@@ -56,6 +61,10 @@ struct SolverOptions {
   // against 541 s, 75 against 329 iterations), with as many or fewer singularities on 19 of 20;
   // the largest Poisson error grows on some (koala 0.13 against 0.02). configs/paper.flags keeps 1.
   double w_regularization_unconstrained = 1e-5;
+  // kDirection (default; DEPARTURE FROM THE PAPER): a partial constraint holds alpha's
+  // direction only (w_cn) and alpha's length is regularized like a free face's (w_r);
+  // kVector: Eq. 23 as printed (configs/paper.flags). Measured in benchmarks/README.md.
+  PartialConstraint partial_constraints = PartialConstraint::kDirection;
 
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;   // accepted steps per Solve
