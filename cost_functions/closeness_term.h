@@ -60,9 +60,10 @@ class ClosenessCost final : public ceres::SizedCostFunction<kCount, kFaceBlockSi
   double scale_;
 };
 
-// A direction-only partial constraint (DEPARTURE FROM THE PAPER, opt-in with
-// --partial_constraints=direction): Eq. 23 pulls alpha to the constraint vector, its length
-// as well as its direction (the authors' code does the same). One residual instead,
+// A direction-only partial constraint (DEPARTURE FROM THE PAPER, the default,
+// --partial_constraints=direction; `vector` is Eq. 23): Eq. 23 pulls alpha to the constraint
+// vector, its length as well as its direction (the authors' code does the same). One residual
+// instead,
 //   r = scale * (alpha x d) = scale * (alpha_re d_im - alpha_im d_re),  d = alpha_cn / |alpha_cn|,
 // zero for every alpha parallel to the constraint (either sign: a cross field's line), so
 // alpha's length is left to the regularization and to curl-freeness. Why: a curl-free field
