@@ -10,7 +10,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "mesh/closest_point.h"
 #include "pipeline/field_pipeline.h"
 #include "quad_test_util.h"
 #include "test_meshes.h"
@@ -80,19 +79,8 @@ TEST(QuadPipelineTest, DetailFinerThanTheQuadsGivesAPureQuadMesh) {
   EXPECT_GT(relax.sweeps, 0);
   EXPECT_LT(relax.angle_deviation_after, 0.8 * relax.angle_deviation_before);
   EXPECT_GT(relax.min_scaled_jacobian_after, 0.0);
-  for (const Eigen::Vector3d& p : state.quads.vertices) {
-    double nearest = INFINITY;
-    for (const auto& fh : state.mesh.faces()) {
-      Triangle3 t;
-      int k = 0;
-      for (const auto& vh : fh.vertices()) {
-        const auto& x = state.mesh.point(vh);
-        t[k++] = Eigen::Vector3d(x[0], x[1], x[2]);
-      }
-      nearest = std::min(nearest, (ClosestPoint(p, t) - p).norm());
-    }
-    EXPECT_LT(nearest, 1e-9);
-  }
+  for (const Eigen::Vector3d& p : state.quads.vertices)
+    EXPECT_LT((test::NearestPointOnMesh(state.mesh, p) - p).norm(), 1e-9);
   // The field and the map are the mesh's: the same UVs, measured on the mesh.
   EXPECT_EQ(state.measures.flipped_faces, 0);
   EXPECT_LT(state.measures.poisson_mean, 5e-3);

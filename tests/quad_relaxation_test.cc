@@ -7,6 +7,7 @@
 #include <random>
 
 #include "mesh/closest_point.h"
+#include "tests/quad_test_util.h"
 #include "tests/test_meshes.h"
 
 namespace ipvf {
@@ -22,18 +23,8 @@ Triangle3 TriangleOf(const TriMesh& mesh, int f) {
   return t;
 }
 
-// The distance from p to the mesh and the nearest triangle (brute force: the test's own
-// oracle, not the relaxation's local walk).
-double DistanceToMesh(const TriMesh& mesh, const Eigen::Vector3d& p, int* face = nullptr) {
-  double best = std::numeric_limits<double>::infinity();
-  for (int f = 0; f < static_cast<int>(mesh.n_faces()); ++f) {
-    const double d = (ClosestPoint(p, TriangleOf(mesh, f)) - p).norm();
-    if (d < best) {
-      best = d;
-      if (face) *face = f;
-    }
-  }
-  return best;
+double DistanceToMesh(const TriMesh& mesh, const Eigen::Vector3d& p) {
+  return (test::NearestPointOnMesh(mesh, p) - p).norm();
 }
 
 // An n x n grid of quads whose vertices are position(i, j), with mesh_face from the mesh and
@@ -46,7 +37,7 @@ QuadMesh GridQuads(const TriMesh& mesh, int n,
     for (int i = 0; i <= n; ++i) {
       q.vertices.push_back(position(i, j));
       int face = -1;
-      DistanceToMesh(mesh, q.vertices.back(), &face);
+      test::NearestPointOnMesh(mesh, q.vertices.back(), &face);
       q.mesh_face.push_back(face);
       q.mesh_vertex.push_back(-1);
       q.on_boundary.push_back(i == 0 || j == 0 || i == n || j == n);
@@ -156,6 +147,9 @@ TEST(QuadRelaxationTest, KeepsVerticesOnFeatureEdges) {
     }
   }
   ASSERT_EQ(quads.vertices[corner], Eigen::Vector3d(0.5, 0.5, 0.0));
+  for (const auto& eh :
+       OpenMesh::make_smart(mesh.face_handle(quads.mesh_face[corner]), mesh).edges())
+    ASSERT_FALSE(feature[eh.idx()]) << "the case needs a triangle without a feature edge";
   const QuadMesh before = quads;
   const QuadRelaxReport report = RelaxQuads(mesh, feature, QuadRelaxOptions(), &quads);
   EXPECT_EQ(report.fixed_vertices, 4 * n + (n - 1));
@@ -185,15 +179,8 @@ TEST(QuadRelaxationTest, StaysOnACurvedSurface) {
     const bool inner = i > 0 && j > 0 && i < n && j < n;
     const double s = -1.0 + 0.2 * (i + (inner ? jitter(rng) : 0.0));
     const double z = -0.8 + 0.16 * (j + (inner ? jitter(rng) : 0.0));
-    const Eigen::Vector3d p(R * std::cos(s), R * std::sin(s), z);
     // The point of the triangle mesh nearest to the cylinder point.
-    double best = std::numeric_limits<double>::infinity();
-    Eigen::Vector3d q = p;
-    for (int f = 0; f < static_cast<int>(mesh.n_faces()); ++f) {
-      const Eigen::Vector3d c = ClosestPoint(p, TriangleOf(mesh, f));
-      if ((c - p).norm() < best) best = (c - p).norm(), q = c;
-    }
-    return q;
+    return test::NearestPointOnMesh(mesh, Eigen::Vector3d(R * std::cos(s), R * std::sin(s), z));
   });
   const QuadRelaxReport report = RelaxQuads(mesh, {}, QuadRelaxOptions(), &quads);
   EXPECT_LT(report.angle_deviation_after, 0.5 * report.angle_deviation_before);

@@ -3,9 +3,12 @@
 #define IPVF_TESTS_QUAD_TEST_UTIL_H_
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <utility>
 
+#include "mesh/closest_point.h"
+#include "mesh/tri_mesh.h"
 #include "quad/quad_extraction.h"
 
 namespace ipvf::test {
@@ -17,6 +20,29 @@ inline int EulerCharacteristic(const QuadMesh& q) {
     for (size_t k = 0; k < f.size(); ++k) ++edges[std::minmax(f[k], f[(k + 1) % f.size()])];
   return static_cast<int>(q.vertices.size()) - static_cast<int>(edges.size()) +
          static_cast<int>(q.faces.size());
+}
+
+// The point of `mesh` nearest to p, by brute force over the triangles (a test oracle, not the
+// relaxation's local walk), and its triangle.
+inline Eigen::Vector3d NearestPointOnMesh(const TriMesh& mesh, const Eigen::Vector3d& p,
+                                          int* face = nullptr) {
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d nearest = p;
+  for (const auto& fh : mesh.faces()) {
+    Triangle3 t;
+    int k = 0;
+    for (const auto& vh : fh.vertices()) {
+      const auto& x = mesh.point(vh);
+      t[k++] = Eigen::Vector3d(x[0], x[1], x[2]);
+    }
+    const Eigen::Vector3d q = ClosestPoint(p, t);
+    if ((q - p).norm() < best) {
+      best = (q - p).norm();
+      nearest = q;
+      if (face) *face = fh.idx();
+    }
+  }
+  return nearest;
 }
 
 }  // namespace ipvf::test

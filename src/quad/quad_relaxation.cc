@@ -122,10 +122,10 @@ class Relaxer {
       double decrease = 0.0;  // of the total cost: a move changes only the corners around v
       for (size_t v = 0; v < x_.size(); ++v) {
         if (!free_[v]) continue;
-        const double before = AngleCostAround(static_cast<int>(v));
-        if (Move(static_cast<int>(v))) {
+        const double lowered = Move(static_cast<int>(v));
+        if (lowered > 0.0) {
           ++accepted;
-          decrease += before - AngleCostAround(static_cast<int>(v));
+          decrease += lowered;
         } else {
           ++report.rejected_moves;
         }
@@ -190,10 +190,16 @@ class Relaxer {
       const auto& f = quads_.faces[c.face];
       const Vec3 newell = NewellNormal(f);
       for (int k = 0; k < static_cast<int>(f.size()); ++k)
-        worst = std::min({worst, ScaledJacobian(x_, f, k, newell),
-                          ScaledJacobian(x_, f, k, surface_.Normal(quads_.mesh_face[f[k]]))});
+        worst = std::min(worst, CornerJacobian(f, k, newell));
     }
     return worst;
+  }
+
+  // A corner's scaled Jacobian, the smaller against the face's Newell normal and against the
+  // surface normal under the corner.
+  double CornerJacobian(const std::vector<int>& f, int k, const Vec3& newell) const {
+    return std::min(ScaledJacobian(x_, f, k, newell),
+                    ScaledJacobian(x_, f, k, surface_.Normal(quads_.mesh_face[f[k]])));
   }
 
   Vec3 NewellNormal(const std::vector<int>& f) const {
@@ -222,30 +228,32 @@ class Relaxer {
   }
 
   // Moves v to old + step (projected to the surface) if that lowers the angle cost around v
-  // and keeps the scaled Jacobians (see the header); else puts it back.
-  bool TryStep(int v, const Vec3& old, int old_face, const Vec3& step, double worst_before,
-               double cost_before) {
+  // and keeps the scaled Jacobians (see the header), and returns by how much the cost fell;
+  // else puts it back and returns 0.
+  double TryStep(int v, const Vec3& old, int old_face, const Vec3& step, double worst_before,
+                 double cost_before) {
     int face = old_face;
     x_[v] = surface_.Project(old + step, &face);
     quads_.mesh_face[v] = face;
     const double worst = WorstAround(v);
-    if (std::isfinite(worst) && worst >= std::min(worst_before, options_.min_scaled_jacobian) &&
-        AngleCostAround(v) < cost_before * (1.0 - 1e-9))
-      return true;
+    if (std::isfinite(worst) && worst >= std::min(worst_before, options_.min_scaled_jacobian)) {
+      const double cost = AngleCostAround(v);
+      if (cost < cost_before * (1.0 - 1e-9)) return cost_before - cost;
+    }
     x_[v] = old;
     quads_.mesh_face[v] = old_face;
-    return false;
+    return 0.0;
   }
 
   // One Newton step on the angle cost around v, in the tangent plane at v, with the gradient
   // and Hessian from differences (steepest descent where the Hessian is not positive
-  // definite), backtracked.
-  bool Move(int v) {
+  // definite), backtracked. Returns by how much the angle cost around v fell (0: not moved).
+  double Move(int v) {
     const Vec3 old = x_[v];
     const int old_face = quads_.mesh_face[v];
     const double worst_before = WorstAround(v), cost_before = AngleCostAround(v);
     const Vec3 n = surface_.Normal(old_face);
-    if (n.isZero()) return false;
+    if (n.isZero()) return 0.0;
     const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
     double scale = 0.0;
     for (const Corner& c : corners_[v]) {
@@ -264,7 +272,7 @@ class Relaxer {
     const double cy = cost_at(0.0, h), cmy = cost_at(0.0, -h), cxy = cost_at(h, h);
     x_[v] = old;
     const Eigen::Vector2d gradient((cx - cmx) / (2.0 * h), (cy - cmy) / (2.0 * h));
-    if (!(gradient.norm() > 0.0)) return false;
+    if (!(gradient.norm() > 0.0)) return 0.0;
     Eigen::Matrix2d hessian;
     hessian(0, 0) = (cx - 2.0 * c0 + cmx) / (h * h);
     hessian(1, 1) = (cy - 2.0 * c0 + cmy) / (h * h);
@@ -274,10 +282,12 @@ class Relaxer {
     Eigen::Vector2d step = -gradient.normalized() * 0.1 * scale;
     if (hessian.determinant() > 0.0 && hessian(0, 0) > 0.0) step = -hessian.inverse() * gradient;
     if (step.norm() > scale / 3.0) step *= scale / 3.0 / step.norm();
-    for (double t = 1.0; t >= 1e-2; t *= 0.5)
-      if (TryStep(v, old, old_face, t * (step.x() * t1 + step.y() * t2), worst_before, cost_before))
-        return true;
-    return false;
+    for (double t = 1.0; t >= 1e-2; t *= 0.5) {
+      const double lowered =
+          TryStep(v, old, old_face, t * (step.x() * t1 + step.y() * t2), worst_before, cost_before);
+      if (lowered > 0.0) return lowered;
+    }
+    return 0.0;
   }
 
   void Measure(double* angle_mean, double* jacobian_min) const {
@@ -288,8 +298,7 @@ class Relaxer {
       const Vec3 newell = NewellNormal(f);
       for (int k = 0; k < 4; ++k) {
         sum += AngleDeviation(x_, f, k);
-        worst = std::min({worst, ScaledJacobian(x_, f, k, newell),
-                          ScaledJacobian(x_, f, k, surface_.Normal(quads_.mesh_face[f[k]]))});
+        worst = std::min(worst, CornerJacobian(f, k, newell));
         ++corners;
       }
     }

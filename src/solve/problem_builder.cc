@@ -91,7 +91,8 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
              : BarrierFunctor::Create(options.barrier_s, barrier_scale),
         nullptr, field->face(f));
 
-  // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only), free entries to z_prev.
+  // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only; by default only alpha's
+  // direction, a departure, closeness_term.h), free entries to z_prev.
   any_constraint_ = !constraints.empty();
   w_r_ = any_constraint_ ? options.w_regularization : options.w_regularization_unconstrained;
   const double cn_scale = ResidualScale(options.w_constraint);
@@ -109,26 +110,14 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
     double* z = field->face(f);
     const double* anchor = anchor_.data() + static_cast<size_t>(f) * kFaceBlockSize;
     const double* target = target_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+    const bool direction_only =
+        kind[f] == 1 && options.partial_constraints == PartialConstraint::kDirection;
     if (kind[f] == 2) {
       AddBlock(Term::kConstraint,
                hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(target, 0, cn_scale))
                     : ClosenessFunctor<4>::Create(target, 0, cn_scale),
                nullptr, z);
-    } else if (kind[f] == 1 && options.partial_constraints == PartialConstraint::kDirection) {
-      // Direction only (closeness_term.h): alpha across the constraint's direction with w_cn,
-      // the whole face (alpha's length included) to the anchor with w_r.
-      const std::complex<double> d(target[0], target[1]);
-      const std::complex<double> u = std::abs(d) > 0.0 ? d / std::abs(d) : d;
-      AddBlock(
-          Term::kConstraint,
-          hand ? static_cast<ceres::CostFunction*>(new DirectionCost(u.real(), u.imag(), cn_scale))
-               : DirectionFunctor::Create(u.real(), u.imag(), cn_scale),
-          nullptr, z);
-      AddBlock(Term::kRegularization,
-               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(anchor, 0, r_scale))
-                    : ClosenessFunctor<4>::Create(anchor, 0, r_scale),
-               nullptr, z);
-    } else if (kind[f] == 1) {
+    } else if (kind[f] == 1 && !direction_only) {
       AddBlock(Term::kConstraint,
                hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(target, 0, cn_scale))
                     : ClosenessFunctor<2>::Create(target, 0, cn_scale),
@@ -139,6 +128,17 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
                    : ClosenessFunctor<2>::Create(anchor + 2, 2, r_scale),
                nullptr, z);
     } else {
+      if (direction_only) {
+        // Direction only (closeness_term.h): alpha across the constraint's direction with w_cn;
+        // the whole face (alpha's length included) goes to the anchor below, as a free face.
+        const std::complex<double> d(target[0], target[1]);
+        const std::complex<double> u = std::abs(d) > 0.0 ? d / std::abs(d) : d;
+        AddBlock(Term::kConstraint,
+                 hand ? static_cast<ceres::CostFunction*>(
+                            new DirectionCost(u.real(), u.imag(), cn_scale))
+                      : DirectionFunctor::Create(u.real(), u.imag(), cn_scale),
+                 nullptr, z);
+      }
       AddBlock(Term::kRegularization,
                hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(anchor, 0, r_scale))
                     : ClosenessFunctor<4>::Create(anchor, 0, r_scale),
