@@ -66,22 +66,22 @@ int main(int argc, char** argv) {
   inputs.mesh_path = FLAGS_mesh;
   inputs.constraints_path = FLAGS_constraints;
   inputs.init_field_path = FLAGS_field;
-  ipvf::FieldState state;
+  ipvf::FieldRun run;
   std::string error;
-  if (FLAGS_field.empty() || !ipvf::PrepareField(inputs, &state, &error)) {
+  if (FLAGS_field.empty() || !ipvf::PrepareField(inputs, &run, &error)) {
     std::fprintf(stderr, "curl_map: %s\n",
                  FLAGS_field.empty() ? "--field is required" : error.c_str());
     return 1;
   }
-  const ipvf::MeshGeometry& geometry = state.geometry;
-  const ipvf::FrameField& field = state.initial_field;
-  const std::vector<double> curl = ipvf::OrderPreservingCurl(state.mesh, geometry, field);
+  const ipvf::MeshGeometry& geometry = run.input.geometry;
+  const ipvf::FrameField& field = run.initial.field;
+  const std::vector<double> curl = ipvf::OrderPreservingCurl(run.input.mesh, geometry, field);
   const ipvf::Singularities singularities = ipvf::ComputeSingularities(
-      state.mesh, geometry, field, ipvf::ComputeMatchings(state.mesh, geometry, field));
-  const std::vector<bool>& constrained = state.constrained;  // one entry per face
+      run.input.mesh, geometry, field, ipvf::ComputeMatchings(run.input.mesh, geometry, field));
+  const std::vector<bool>& constrained = run.constraints.constrained;  // one entry per face
   std::vector<bool> singular_face(geometry.num_faces(), false);
   for (int v : singularities.vertex)
-    for (const auto& fh : state.mesh.vf_range(state.mesh.vertex_handle(v)))
+    for (const auto& fh : run.input.mesh.vf_range(run.input.mesh.vertex_handle(v)))
       singular_face[fh.idx()] = true;
   const std::vector<int> to_constraint = FaceDistance(geometry, constrained);
   const std::vector<int> to_singularity = FaceDistance(geometry, singular_face);
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   std::printf(
       "%s: %zu interior edges, %d with curl > %g; %zu singular vertices, %zu constrained faces\n",
       FLAGS_mesh.c_str(), curl.size(), above, FLAGS_threshold, singularities.vertex.size(),
-      state.constraints.size());
+      run.constraints.constraints.size());
   std::printf("  by constrained faces on the edge: 0: %d, 1: %d, 2: %d\n", by_constrained_faces[0],
               by_constrained_faces[1], by_constrained_faces[2]);
   std::printf("  by distance (faces) to a constrained face:");

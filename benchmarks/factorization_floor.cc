@@ -45,15 +45,16 @@ int main(int argc, char** argv) {
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldInputs inputs;
   inputs.mesh_path = FLAGS_mesh;
-  ipvf::FieldState state;
+  ipvf::FieldRun run;
   std::string error;
-  if (!ipvf::PrepareField(inputs, &state, &error)) {
+  if (!ipvf::PrepareField(inputs, &run, &error)) {
     std::fprintf(stderr, "factorization_floor: %s\n", error.c_str());
     return 1;
   }
-  state.field = state.initial_field;
+  ipvf::FrameField field = run.initial.field;
   ipvf::SolverOptions options;
-  ipvf::IntegrableFieldProblem problem(state.geometry, state.constraints, options, &state.field);
+  ipvf::IntegrableFieldProblem problem(run.input.geometry, run.initial.solve_constraints, options,
+                                       &field);
   ceres::CRSMatrix J;
   problem.problem().Evaluate(ceres::Problem::EvaluateOptions(), nullptr, nullptr, nullptr, &J);
 
@@ -128,7 +129,7 @@ int main(int argc, char** argv) {
   // supernodes) and ssize row indices.
   const double factor_mb = (L->xsize * sizeof(double) + L->ssize * sizeof(int)) / 1e6;
   std::printf("| %s | %zu | %d | %zu | %s | %.3f | %.3f | %.3f | %.3f | %.3g | %.1f | %s |\n",
-              FLAGS_mesh.c_str(), state.mesh.n_faces(), J.num_cols, J.values.size(),
+              FLAGS_mesh.c_str(), run.input.mesh.n_faces(), J.num_cols, J.values.size(),
               FLAGS_ordering.c_str(), form_normal, analyze, Median(factor_times),
               Median(solve_times), nnz_l, factor_mb,
               FLAGS_relax.empty() ? "default" : FLAGS_relax.c_str());

@@ -95,19 +95,21 @@ TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
   FieldInputs inputs;
   inputs.mesh_path = std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.obj";
   inputs.constraints_path = std::string(IPVF_SOURCE_DIR) + "/data/inspired_mesh.constraints";
-  FieldState state;
+  FieldRun run;
   std::string error;
-  ASSERT_TRUE(PrepareField(inputs, &state, &error)) << error;
-  SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
-  ASSERT_TRUE(state.solve.ok) << state.solve.error;
+  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
+  run.solve = SolveField(SolverOptions(), StoppingTest(),
+                         DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
+  ASSERT_TRUE(run.solve.report.ok) << run.solve.report.error;
   IntegerGridOptions grid;
   grid.quad_size = 3.0;
-  const IntegerGridMap igm = ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+  const IntegerGridMap igm =
+      ComputeIntegerGridMap(run.input.mesh, run.input.geometry, run.solve.field, grid);
   ASSERT_TRUE(igm.ok) << igm.error;
   ASSERT_FALSE(igm.seamless.singularities.vertex.empty());
   EXPECT_GT(igm.integer_vertices, 0);
   const Parameterization& p = igm.rounded.param;
-  std::vector<bool> singular(state.mesh.n_vertices(), false);
+  std::vector<bool> singular(run.input.mesh.n_vertices(), false);
   for (int v : igm.rounded.singularities.vertex) singular[v] = true;
   int checked = 0;
   for (size_t c = 0; c < p.uv.size(); ++c)
@@ -130,14 +132,16 @@ TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
   SetBlasThreads(1);
   FieldInputs inputs;
   inputs.mesh_path = path;
-  FieldState state;
+  FieldRun run;
   std::string error;
-  ASSERT_TRUE(PrepareField(inputs, &state, &error)) << error;
-  SolveField(SolverOptions(), StoppingTest(), &state, nullptr);
-  ASSERT_TRUE(state.stopping_test_met);
+  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
+  run.solve = SolveField(SolverOptions(), StoppingTest(),
+                         DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
+  ASSERT_TRUE(run.solve.stopping_test_met);
   IntegerGridOptions grid;
   grid.quad_size = 1.25;
-  const IntegerGridMap igm = ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+  const IntegerGridMap igm =
+      ComputeIntegerGridMap(run.input.mesh, run.input.geometry, run.solve.field, grid);
   ASSERT_TRUE(igm.ok) << igm.error;
   EXPECT_EQ(igm.seamless_measures.flipped_faces, 0);
   EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
@@ -146,7 +150,7 @@ TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
   // Without the check, every quantity goes to its nearest integer, and flips remain.
   grid.avoid_flips = false;
   const IntegerGridMap nearest =
-      ComputeIntegerGridMap(state.mesh, state.geometry, state.field, grid);
+      ComputeIntegerGridMap(run.input.mesh, run.input.geometry, run.solve.field, grid);
   ASSERT_TRUE(nearest.ok) << nearest.error;
   EXPECT_FALSE(nearest.avoid_flips);
   EXPECT_EQ(nearest.alternative_roundings, 0);

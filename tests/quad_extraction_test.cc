@@ -215,27 +215,29 @@ TEST(QuadExtractionTest, TorusOffTheMeshVertices) {
 // nothing left non-integer, a pure quad mesh with Euler characteristic `euler`, and the
 // irregular vertices exactly at the singularities, of valence 4 - index.
 void ExpectPureQuadMeshFromPipeline(const std::string& path, const IntegerGridOptions& grid,
-                                    int euler, FieldState* state) {
+                                    int euler, FieldRun* run) {
   FieldInputs inputs;
   inputs.mesh_path = path;
   std::string error;
-  ASSERT_TRUE(PrepareField(inputs, state, &error)) << error;
-  SolveField(SolverOptions(), StoppingTest(), state, nullptr);
-  ASSERT_TRUE(state->stopping_test_met);
-  ASSERT_TRUE(ComputeIntegerGrid(grid, state, &error)) << error;
-  ASSERT_EQ(state->integer_grid.not_integer, 0);
-  ASSERT_EQ(state->integer_grid.rounded_measures.flipped_faces, 0);
-  const QuadExtractionReport& r = state->quad_report;
+  ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
+  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
+  run->solve = SolveField(SolverOptions(), StoppingTest(), domain, run->initial, nullptr);
+  ASSERT_TRUE(run->solve.stopping_test_met);
+  run->quad = ComputeQuads(grid, run->input, run->constraints.features, domain, run->solve.field);
+  ASSERT_TRUE(run->quad.ok) << run->quad.error;
+  ASSERT_EQ(run->quad.grid.not_integer, 0);
+  ASSERT_EQ(run->quad.grid.rounded_measures.flipped_faces, 0);
+  const QuadExtractionReport& r = run->quad.report;
   EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quads, " << r.open_lines
                                   << " open lines, " << r.unmatched_lines << " unmatched";
-  EXPECT_EQ(EulerCharacteristic(state->quads), euler);
+  EXPECT_EQ(EulerCharacteristic(run->quad.quads), euler);
   EXPECT_EQ(r.boundary_vertices, 0);
-  const Singularities& s = state->integer_grid.rounded.singularities;
+  const Singularities& s = run->quad.grid.rounded.singularities;
   EXPECT_EQ(r.irregular_vertices, static_cast<int>(s.vertex.size()));
   for (size_t k = 0; k < s.vertex.size(); ++k) {
     int valence = -1;
-    for (size_t i = 0; i < state->quads.mesh_vertex.size(); ++i)
-      if (state->quads.mesh_vertex[i] == s.vertex[k]) valence = state->quads.valence[i];
+    for (size_t i = 0; i < run->quad.quads.mesh_vertex.size(); ++i)
+      if (run->quad.quads.mesh_vertex[i] == s.vertex[k]) valence = run->quad.quads.valence[i];
     EXPECT_EQ(valence, 4 - s.index[k]) << "singular vertex " << s.vertex[k];
     EXPECT_TRUE(valence == 3 || valence == 5) << valence;
   }
@@ -277,17 +279,17 @@ TEST(QuadExtractionTest, Genus0IrregularVerticesAreExactlyTheSingularities) {
   IPVF_REQUIRE_SHARED_MESH(path, "bumpy.off");
   IntegerGridOptions grid;
   grid.quad_size = 4.0;
-  FieldState state;
-  ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, 2, &state));
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(ExpectPureQuadMeshFromPipeline(path, grid, 2, &run));
 }
 
 // The singularities of a polycube slab's field: at the cube corners (integer coordinates),
 // `convex` of index +1 and `concave` of index -1 (quarter turns).
-void ExpectSingularitiesAtCubeCorners(const FieldState& state, int convex, int concave) {
-  const Singularities& s = state.integer_grid.rounded.singularities;
+void ExpectSingularitiesAtCubeCorners(const FieldRun& run, int convex, int concave) {
+  const Singularities& s = run.quad.grid.rounded.singularities;
   int plus = 0, minus = 0;
   for (size_t k = 0; k < s.vertex.size(); ++k) {
-    const auto& x = state.mesh.point(state.mesh.vertex_handle(s.vertex[k]));
+    const auto& x = run.input.mesh.point(run.input.mesh.vertex_handle(s.vertex[k]));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(x[c], std::round(x[c]), 1e-12) << s.vertex[k];
     plus += s.index[k] == 1;
     minus += s.index[k] == -1;
@@ -310,12 +312,12 @@ TEST(QuadExtractionTest, Genus0PolycubeThroughThePipeline) {
   const TriMesh l = test::MakeLSlabMesh(4);
   IntegerGridOptions grid;
   grid.target_quads = 100;
-  FieldState state;
+  FieldRun run;
   ASSERT_NO_FATAL_FAILURE(
-      ExpectPureQuadMeshFromPipeline(WriteTestMesh(l, "ipvf_l_slab"), grid, 2, &state));
-  ExpectSingularitiesAtCubeCorners(state, 10, 2);
-  std::printf("L slab: %d quads, %d vertices, %d irregular\n", state.quad_report.quads,
-              state.quad_report.vertices, state.quad_report.irregular_vertices);
+      ExpectPureQuadMeshFromPipeline(WriteTestMesh(l, "ipvf_l_slab"), grid, 2, &run));
+  ExpectSingularitiesAtCubeCorners(run, 10, 2);
+  std::printf("L slab: %d quads, %d vertices, %d irregular\n", run.quad.report.quads,
+              run.quad.report.vertices, run.quad.report.irregular_vertices);
 }
 
 TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
@@ -329,12 +331,12 @@ TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
             -2);
   IntegerGridOptions grid;
   grid.target_quads = 200;
-  FieldState state;
+  FieldRun run;
   ASSERT_NO_FATAL_FAILURE(
-      ExpectPureQuadMeshFromPipeline(WriteTestMesh(slab, "ipvf_two_holed_slab"), grid, -2, &state));
-  ExpectSingularitiesAtCubeCorners(state, 8, 16);
-  const QuadExtractionReport& r = state.quad_report;
-  const Singularities& s = state.integer_grid.rounded.singularities;
+      ExpectPureQuadMeshFromPipeline(WriteTestMesh(slab, "ipvf_two_holed_slab"), grid, -2, &run));
+  ExpectSingularitiesAtCubeCorners(run, 8, 16);
+  const QuadExtractionReport& r = run.quad.report;
+  const Singularities& s = run.quad.grid.rounded.singularities;
   std::printf("two-holed slab: %d quads, %d vertices, %d irregular, %zu singularities\n", r.quads,
               r.vertices, r.irregular_vertices, s.vertex.size());
 }

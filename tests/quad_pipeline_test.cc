@@ -27,19 +27,21 @@ std::string WriteMesh(const TriMesh& mesh, const std::string& name) {
 
 // The pipeline as `ipvf --target_quads` runs it.
 void RunQuadPipeline(const std::string& path, long target_quads, double design_smoothing,
-                     FieldState* state) {
+                     FieldRun* run) {
   FieldInputs inputs;
   inputs.mesh_path = path;
   inputs.target_quads = target_quads;
   inputs.design_smoothing = design_smoothing;
   std::string error;
-  ASSERT_TRUE(PrepareField(inputs, state, &error)) << error;
-  SolveField(SolverOptions(), StoppingTest(), state, nullptr);
-  ASSERT_TRUE(state->stopping_test_met);
+  ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
+  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
+  run->solve = SolveField(SolverOptions(), StoppingTest(), domain, run->initial, nullptr);
+  ASSERT_TRUE(run->solve.stopping_test_met);
   IntegerGridOptions grid;
   grid.target_quads = target_quads;
-  ASSERT_TRUE(ComputeIntegerGrid(grid, state, &error)) << error;
-  FinishOnMesh(state);
+  run->quad = ComputeQuads(grid, run->input, run->constraints.features, domain, run->solve.field);
+  ASSERT_TRUE(run->quad.ok) << run->quad.error;
+  run->on_mesh = ResultsOnMesh(*run);
 }
 
 using test::EulerCharacteristic;
@@ -51,15 +53,15 @@ TEST(QuadPipelineTest, DetailFinerThanTheQuadsGivesAPureQuadMesh) {
   // than a quad edge.
   const TriMesh bumpy = test::MakeBumpySphereMesh(4, 0.08, 20.0);
   const std::string path = WriteMesh(bumpy, "ipvf_bumpy_sphere");
-  FieldState state;
-  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.25, &state));
-  const DesignMesh& d = state.design;
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.25, &run));
+  const DesignMesh& d = run.initial.design;
   ASSERT_TRUE(d.active);
-  const Singularities& s = state.integration.singularities;
+  const Singularities& s = run.on_mesh.integration.singularities;
   std::printf(
       "bumpy sphere: %d singularities of the initial field on the mesh, %d on the copy, "
       "%zu after the solve; %d quads\n",
-      d.singularities_on_mesh, d.singularities_on_copy, s.vertex.size(), state.quad_report.quads);
+      d.singularities_on_mesh, d.singularities_on_copy, s.vertex.size(), run.quad.report.quads);
   EXPECT_GT(d.singularities_on_mesh, static_cast<int>(s.vertex.size()));
   EXPECT_EQ(s.index_sum, 8);  // Poincare-Hopf on the sphere, in quarter turns
   for (size_t i = 0; i < s.vertex.size(); ++i)
@@ -68,22 +70,22 @@ TEST(QuadPipelineTest, DetailFinerThanTheQuadsGivesAPureQuadMesh) {
       const auto q = bumpy.point(bumpy.vertex_handle(s.vertex[j]));
       EXPECT_GE((p - q).norm(), d.length) << s.vertex[i] << " " << s.vertex[j];
     }
-  const QuadExtractionReport& r = state.quad_report;
+  const QuadExtractionReport& r = run.quad.report;
   EXPECT_TRUE(r.IsPureQuadMesh()) << r.non_quad_faces << " non-quad faces, "
-                                  << state.integer_grid.rounded_measures.flipped_faces << " flips";
-  EXPECT_EQ(EulerCharacteristic(state.quads), 2);
+                                  << run.on_mesh.grid.rounded_measures.flipped_faces << " flips";
+  EXPECT_EQ(EulerCharacteristic(run.quad.quads), 2);
   EXPECT_NEAR(r.quads, 100, 30);
   // The relaxation squared the corners, folded nothing, and left every vertex on the surface
   // (the mesh as read back from the OBJ file).
-  const QuadRelaxReport& relax = state.quad_relax;
+  const QuadRelaxReport& relax = run.quad.relax;
   EXPECT_GT(relax.sweeps, 0);
   EXPECT_LT(relax.angle_deviation_after, 0.8 * relax.angle_deviation_before);
   EXPECT_GT(relax.min_scaled_jacobian_after, 0.0);
-  for (const Eigen::Vector3d& p : state.quads.vertices)
-    EXPECT_LT((test::NearestPointOnMesh(state.mesh, p) - p).norm(), 1e-9);
+  for (const Eigen::Vector3d& p : run.quad.quads.vertices)
+    EXPECT_LT((test::NearestPointOnMesh(run.input.mesh, p) - p).norm(), 1e-9);
   // The field and the map are the mesh's: the same UVs, measured on the mesh.
-  EXPECT_EQ(state.measures.flipped_faces, 0);
-  EXPECT_LT(state.measures.poisson_mean, 5e-3);
+  EXPECT_EQ(run.on_mesh.measures.flipped_faces, 0);
+  EXPECT_LT(run.on_mesh.measures.poisson_mean, 5e-3);
 }
 
 // Counts of the faces written to quads.obj, by corner count.
@@ -125,13 +127,13 @@ TEST(QuadPipelineTest, EveryCountedFaceIsWrittenOrCountedAsNotWritten) {
   // The L of three cubes: a pure quad mesh; and its map before rounding (not an integer-grid
   // map), whose walks do not all close.
   const std::string path = WriteMesh(test::MakeLSlabMesh(4), "ipvf_l_slab_faces");
-  FieldState state;
-  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.0, &state));
-  ExpectFacesAccountedFor(state.quad_report, state.quads, true);
-  EXPECT_TRUE(state.quad_report.IsPureQuadMesh());
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 100, 0.0, &run));
+  ExpectFacesAccountedFor(run.quad.report, run.quad.quads, true);
+  EXPECT_TRUE(run.quad.report.IsPureQuadMesh());
   QuadMesh defective;
   const QuadExtractionReport r =
-      ExtractQuads(state.mesh, state.integer_grid.seamless.param, &defective);
+      ExtractQuads(run.input.mesh, run.on_mesh.grid.seamless.param, &defective);
   EXPECT_FALSE(r.IsPureQuadMesh());
   EXPECT_GT(r.unclosed_faces + r.degenerate_faces + r.polygons, 0);
   ExpectFacesAccountedFor(r, defective, true);
@@ -141,11 +143,11 @@ TEST(QuadPipelineTest, SharedMeshFacesAreAccountedFor) {
   // 129110__sf (genus 24, eight singularities around each screw hole) at 1000 quads: holes
   // smaller than a quad cannot become quads; its defects must all be counted.
   IPVF_REQUIRE_SHARED_MESH(path, "129110__sf.obj");
-  FieldState state;
-  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 1000, 0.25, &state));
-  EXPECT_EQ(state.integer_grid.not_integer, 0);
-  EXPECT_EQ(state.integer_grid.unresolved_relations, 0);
-  ExpectFacesAccountedFor(state.quad_report, state.quads, true);
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 1000, 0.25, &run));
+  EXPECT_EQ(run.on_mesh.grid.not_integer, 0);
+  EXPECT_EQ(run.on_mesh.grid.unresolved_relations, 0);
+  ExpectFacesAccountedFor(run.quad.report, run.quad.quads, true);
 }
 
 std::string SampleArgs() {

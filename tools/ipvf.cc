@@ -320,21 +320,22 @@ bool InputsFromFlags(ipvf::FieldInputs* inputs, std::string* error) {
 }
 
 // The lines printed before the solve: the mesh and initial field, and the quad-scale design.
-void PrintStart(const ipvf::FieldState& state) {
+void PrintStart(const ipvf::FieldRun& run) {
   if (FLAGS_quiet) return;
+  const ipvf::InitialFieldResult& initial = run.initial;
   std::printf(
       "ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
-      FLAGS_mesh.c_str(), state.mesh.n_faces(), state.constraints.size(),
-      state.initial_source.c_str(), state.initial_info.seconds, state.initial_diagnostics.curl.max);
-  if (state.design.active)
+      FLAGS_mesh.c_str(), run.input.mesh.n_faces(), run.constraints.constraints.size(),
+      initial.source.c_str(), initial.info.seconds, initial.diagnostics.curl.max);
+  const ipvf::DesignMesh& design = initial.design;
+  if (design.active)
     std::printf(
         "ipvf: field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
         "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
         "cancelled)\n",
-        state.design.length, state.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
-        state.design.factor, state.design.ladder.size(), state.design.singularities_on_mesh,
-        state.design.singularities_on_copy, state.design.pairs.cancelled,
-        state.design.pairs.close_pairs);
+        design.length, initial.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
+        design.factor, design.ladder.size(), design.singularities_on_mesh,
+        design.singularities_on_copy, design.pairs.cancelled, design.pairs.close_pairs);
 }
 
 }  // namespace
@@ -377,43 +378,45 @@ int main(int argc, char** argv) {
   if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
 
   ipvf::SetBlasThreads(FLAGS_blas_threads);
-  ipvf::FieldState state;
-  if (!ipvf::PrepareField(inputs, &state, &error)) return Fail(error);
-  for (const std::string& w : state.warnings)
-    std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
+  ipvf::FieldRun run;
+  if (!ipvf::PrepareField(inputs, &run, &error)) return Fail(error);
+  for (const auto* warnings : {&run.input.warnings, &run.initial.warnings})
+    for (const std::string& w : *warnings) std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
 
   std::error_code ec;
   std::filesystem::create_directories(FLAGS_output_dir, ec);
   if (ec)
     return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string dir = FLAGS_output_dir;
-  if (!ipvf::WriteInitialField(state, dir, &error)) return Fail(error);
+  if (!ipvf::WriteInitialField(run.input, run.initial, dir, &error)) return Fail(error);
 
   auto progress = [](const std::string& line) {
     if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
   };
-  PrintStart(state);
+  PrintStart(run);
   ipvf::StoppingTest stopping;
   stopping.enabled = FLAGS_stopping_test;
   stopping.poisson_error = FLAGS_stop_poisson_error;
   stopping.curl_max = FLAGS_stop_curl;
-  ipvf::SolveField(options, stopping, &state, progress);
-
-  std::string grid_error;
-  if (integer_grid && state.integration.ok && !ipvf::ComputeIntegerGrid(grid, &state, &grid_error))
-    std::fprintf(stderr, "ipvf: %s\n", grid_error.c_str());
-  ipvf::FinishOnMesh(&state);
+  const ipvf::SolveDomain domain = ipvf::DomainOf(run.input, run.constraints, run.initial);
+  run.solve = ipvf::SolveField(options, stopping, domain, run.initial, progress);
+  if (integer_grid && run.solve.integration.ok) {
+    run.quad =
+        ipvf::ComputeQuads(grid, run.input, run.constraints.features, domain, run.solve.field);
+    if (!run.quad.ok) std::fprintf(stderr, "ipvf: %s\n", run.quad.error.c_str());
+  }
+  run.on_mesh = ipvf::ResultsOnMesh(run);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ipvf::OutputOptions output;
   output.write_ply = FLAGS_write_ply;
   std::vector<std::string> files;
-  if (!ipvf::WriteRunOutputs(inputs, state, output, EffectiveFlags(), seconds, dir, &files, &error))
+  if (!ipvf::WriteRunOutputs(inputs, run, output, EffectiveFlags(), seconds, dir, &files, &error))
     return Fail(error);
   if (FLAGS_render) {
     const auto render_start = std::chrono::steady_clock::now();
     std::vector<std::string> pictures;
-    if (!ipvf::RenderResults(ipvf::SceneFromState(state), render, dir, &pictures, &error))
+    if (!ipvf::RenderResults(ipvf::SceneFromRun(run), render, dir, &pictures, &error))
       return Fail(error);
     files.insert(files.end(), pictures.begin(), pictures.end());
     if (!FLAGS_quiet)
@@ -421,17 +424,17 @@ int main(int argc, char** argv) {
           "ipvf: pictures in %.2fs\n",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count());
   }
-  for (const ipvf::SummaryLine& line :
-       ipvf::RunSummaryLines(state, seconds, FLAGS_quad_time_limit_s))
+  for (const ipvf::SummaryLine& line : ipvf::RunSummaryLines(run, seconds, FLAGS_quad_time_limit_s))
     std::fprintf(line.to_stderr ? stderr : stdout, "ipvf: %s\n", line.text.c_str());
   std::string names;
   for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
   std::printf("ipvf: results in %s (%s)\n",
               std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
-  if (!state.solve.ok || !state.integration.ok) {
-    if (!state.solve.ok) std::fprintf(stderr, "ipvf: %s\n", state.solve.error.c_str());
+  const ipvf::SolveResult& solve = run.solve;
+  if (!solve.report.ok || !solve.integration.ok) {
+    if (!solve.report.ok) std::fprintf(stderr, "ipvf: %s\n", solve.report.error.c_str());
     return 2;
   }
-  if (!state.stopping_test_met) return 3;
+  if (!solve.stopping_test_met) return 3;
   return 0;
 }

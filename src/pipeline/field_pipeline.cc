@@ -28,7 +28,7 @@ double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry) {
 // `factor` (factor 0: the mesh itself, no copy); halves the smoothing time while the copy has
 // faces too degenerate for a frame (up to 8 times), and falls back to the mesh itself after
 // that (design->halvings says so).
-void BuildDesignMesh(const FieldState& state, double length, double factor, DesignMesh* design) {
+void BuildDesignMesh(const MeshInput& input, double length, double factor, DesignMesh* design) {
   const auto start = std::chrono::steady_clock::now();
   design->length = length;
   design->factor = factor;
@@ -36,16 +36,16 @@ void BuildDesignMesh(const FieldState& state, double length, double factor, Desi
   double t = factor * length * length;
   for (int attempt = 0; attempt < 8 && t > 0.0; ++attempt, t *= 0.5) {
     std::string error;
-    if (!ImplicitSmoothing(state.mesh, t, &design->mesh, &error) ||
+    if (!ImplicitSmoothing(input.mesh, t, &design->mesh, &error) ||
         !ComputeMeshGeometry(design->mesh, &design->geometry, &error)) {
       ++design->halvings;
       continue;
     }
     design->min_area_ratio = INFINITY;
-    for (int f = 0; f < state.geometry.num_faces(); ++f) {
+    for (int f = 0; f < input.geometry.num_faces(); ++f) {
       design->min_area_ratio = std::min(
-          design->min_area_ratio, design->geometry.face_area[f] / state.geometry.face_area[f]);
-      design->folded_faces += state.geometry.face_n[f].dot(design->geometry.face_n[f]) < 0.0;
+          design->min_area_ratio, design->geometry.face_area[f] / input.geometry.face_area[f]);
+      design->folded_faces += input.geometry.face_n[f].dot(design->geometry.face_n[f]) < 0.0;
     }
     design->t = t;
     break;
@@ -121,17 +121,18 @@ int AppendOnFreeFaces(const std::vector<RawConstraint>& more, int num_faces,
 }
 
 // Constraints from the other sources, in order (an earlier one wins on a face): strokes,
-// features, curvature; counted in state->constraint_sources (features in
-// state->feature_constraints).
-bool AddGeneratedConstraints(const FieldInputs& inputs, FieldState* state,
-                             std::vector<RawConstraint>* raw, std::string* error) {
-  ConstraintSources& sources = state->constraint_sources;
-  const int num_faces = state->geometry.num_faces();
+// features, curvature; appended to result->raw and counted in result->sources (features in
+// result->feature_counts).
+bool AddGeneratedConstraints(const FieldInputs& inputs, const MeshInput& input,
+                             ConstraintSet* result, std::string* error) {
+  ConstraintSources& sources = result->sources;
+  std::vector<RawConstraint>* raw = &result->raw;
+  const int num_faces = input.geometry.num_faces();
   if (!inputs.strokes_path.empty()) {
     std::vector<Stroke> strokes;
     std::vector<RawConstraint> along;
-    if (!ReadStrokes(inputs.strokes_path, state->mesh, &strokes, error) ||
-        !StrokeConstraints(state->mesh, state->geometry, strokes, &along, error))
+    if (!ReadStrokes(inputs.strokes_path, input.mesh, &strokes, error) ||
+        !StrokeConstraints(input.mesh, input.geometry, strokes, &along, error))
       return false;
     sources.strokes_overlapping = AppendOnFreeFaces(along, num_faces, raw, &sources.strokes);
   }
@@ -139,13 +140,13 @@ bool AddGeneratedConstraints(const FieldInputs& inputs, FieldState* state,
     FeatureOptions options = inputs.features;
     // With quads, curves are followed at the quad scale: half a quad edge (QuadEdgeLength).
     if (inputs.quad_size > 0.0 || inputs.target_quads > 0)
-      options.window = 0.5 * QuadEdgeLength(inputs, state->geometry);
-    state->features = DetectFeatures(state->mesh, state->geometry, options);
-    state->feature_constraints = AddFeatureConstraints(state->mesh, state->features, raw);
+      options.window = 0.5 * QuadEdgeLength(inputs, input.geometry);
+    result->features = DetectFeatures(input.mesh, input.geometry, options);
+    result->feature_counts = AddFeatureConstraints(input.mesh, result->features, raw);
   }
   if (inputs.curvature_fraction > 0.0) {
     std::vector<RawConstraint> principal;
-    if (!CurvatureConstraints(state->mesh, state->geometry, inputs.curvature_fraction,
+    if (!CurvatureConstraints(input.mesh, input.geometry, inputs.curvature_fraction,
                               inputs.curvature_min_anisotropy, &principal, error,
                               &sources.curvature_eligible))
       return false;
@@ -175,68 +176,68 @@ bool ReadFieldFile(const FieldInputs& inputs, const MeshGeometry& geometry, Fram
 }
 
 // The initial field on a design (the copy, or the mesh itself when design is null or has no
-// copy): the file's field carried there, or ComputeInitialField under `constraints`.
-bool InitialFieldOn(const FieldInputs& inputs, const FieldState& state,
-                    const FrameField& file_field, const DesignMesh* design, FrameField* field,
-                    InitialFieldInfo* info, std::vector<FaceConstraint>* constraints,
-                    std::string* error) {
+// copy): the file's field carried there, or ComputeInitialField under `constraints`, which are
+// then scaled to the field.
+bool InitialFieldOn(const FieldInputs& inputs, const MeshInput& input, const FrameField& file_field,
+                    const DesignMesh* design, FrameField* field, InitialFieldInfo* info,
+                    std::vector<FaceConstraint>* constraints, std::string* error) {
   const bool copy = design != nullptr && design->t > 0.0;
   *info = InitialFieldInfo();
   if (!inputs.init_field_path.empty()) {
-    *field = copy ? FaceTransfer(state.mesh, state.geometry, design->mesh, design->geometry)
+    *field = copy ? FaceTransfer(input.mesh, input.geometry, design->mesh, design->geometry)
                         .Gradients(file_field)
                   : file_field;
     info->nudged_faces = RepairOrientation(field);
-    NormalizePerComponent(state.component_of_face, state.num_components, field);
+    NormalizePerComponent(input.component_of_face, input.num_components, field);
     return true;
   }
-  if (!ComputeInitialField(copy ? design->geometry : state.geometry, state.component_of_face,
-                           state.num_components, *constraints, field, info, error))
+  if (!ComputeInitialField(copy ? design->geometry : input.geometry, input.component_of_face,
+                           input.num_components, *constraints, field, info, error))
     return false;
   // The solve's constraints at the field's scale, so that z^(0) meets them exactly.
-  ScaleConstraints(info->component_scale, state.component_of_face, constraints);
+  ScaleConstraints(info->component_scale, input.component_of_face, constraints);
   return true;
 }
 
 // The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
 // whose initial field has no two singularities closer than half a quad edge, else the one with
 // the fewest such), each with its copy, the constraints carried to it, its initial field and
-// the close +/- pairs cancelled. Sets state->design, initial_field and initial_info.
-bool DesignAtQuadScale(const FieldInputs& inputs, const std::vector<RawConstraint>& raw,
-                       const std::string& source, const FrameField& file_field, FieldState* state,
-                       std::string* error) {
-  const double length = QuadEdgeLength(inputs, state->geometry);
+// the close +/- pairs cancelled. Sets result->design, solve_constraints, field and info.
+bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
+                       const ConstraintSet& constraints, const FrameField& file_field,
+                       InitialFieldResult* result, std::string* error) {
+  const double length = QuadEdgeLength(inputs, input.geometry);
   std::vector<double> factors = {inputs.design_smoothing};
   if (inputs.design_smoothing < 0.0) factors = {0.0, 0.25, 0.5, 1.0};
   int best_close = -1;
   int on_mesh = -1;  // singularities of the initial field on the mesh itself, once known
   for (double factor : factors) {
     DesignMesh design;
-    BuildDesignMesh(*state, length, factor, &design);
+    BuildDesignMesh(input, length, factor, &design);
     design.cancel_pairs = inputs.cancel_pairs;
     const bool copy = design.t > 0.0;
+    std::vector<FaceConstraint> on_design;
     if (copy) {
-      const FaceTransfer to_copy(state->mesh, state->geometry, design.mesh, design.geometry);
-      std::vector<RawConstraint> carried = raw;
+      const FaceTransfer to_copy(input.mesh, input.geometry, design.mesh, design.geometry);
+      std::vector<RawConstraint> carried = constraints.raw;
       for (RawConstraint& c : carried) {
         c.a = to_copy.Tangent(c.face, c.a);
         if (c.full) c.b = to_copy.Tangent(c.face, c.b);
       }
-      if (!PrepareConstraints(carried, design.geometry, source, &design.constraints, error))
+      if (!PrepareConstraints(carried, design.geometry, constraints.source, &on_design, error))
         return false;
     } else {
-      design.constraints = state->constraints;
+      on_design = constraints.constraints;
     }
     FrameField field;
     InitialFieldInfo info;
-    if (!InitialFieldOn(inputs, *state, file_field, &design, &field, &info, &design.constraints,
-                        error))
+    if (!InitialFieldOn(inputs, input, file_field, &design, &field, &info, &on_design, error))
       return false;
-    const TriMesh& m = copy ? design.mesh : state->mesh;
-    const MeshGeometry& g = copy ? design.geometry : state->geometry;
+    const TriMesh& m = copy ? design.mesh : input.mesh;
+    const MeshGeometry& g = copy ? design.geometry : input.geometry;
     if (inputs.cancel_pairs) {
       // Opposite singularities closer than a quad edge cannot both be quad vertices.
-      design.pairs = CancelSingularityPairs(m, g, state->constrained, length, &field);
+      design.pairs = CancelSingularityPairs(m, g, constraints.constrained, length, &field);
       design.singularities_on_copy = design.pairs.singularities_after;
     } else {
       design.singularities_on_copy = CountSingularities(m, g, field);
@@ -246,94 +247,121 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const std::vector<RawConstrain
     if (!copy)
       on_mesh =
           inputs.cancel_pairs ? design.pairs.singularities_before : design.singularities_on_copy;
-    const int close = CloseSingularities(m, g, field, state->mesh, 0.5 * length);
-    design.ladder = state->design.ladder;
+    const int close = CloseSingularities(m, g, field, input.mesh, 0.5 * length);
+    design.ladder = result->design.ladder;
     design.ladder.push_back({factor, design.t, design.singularities_on_copy, close});
     const bool better = best_close < 0 || close < best_close;
     if (better) {
       best_close = close;
-      state->design = std::move(design);
-      state->initial_field = std::move(field);
-      state->initial_info = info;
+      result->design = std::move(design);
+      result->solve_constraints = std::move(on_design);
+      result->field = std::move(field);
+      result->info = info;
     } else {
-      state->design.ladder = design.ladder;
+      result->design.ladder = design.ladder;
     }
     if (best_close == 0) break;
   }
-  if (state->design.halvings >= 8)
-    state->warnings.push_back(
+  if (result->design.halvings >= 8)
+    result->warnings.push_back(
         "the mesh smoothed for the quad scale has degenerate faces; the field is designed on "
         "the mesh itself");
   // Singularities of the initial field on the mesh itself, before any of the design.
   if (on_mesh >= 0) {
-    state->design.singularities_on_mesh = on_mesh;
+    result->design.singularities_on_mesh = on_mesh;
   } else {
     FrameField field;
     InitialFieldInfo info;
-    std::vector<FaceConstraint> constraints = state->constraints;
+    std::vector<FaceConstraint> on_mesh_constraints = constraints.constraints;
     std::string ignored;
-    if (InitialFieldOn(inputs, *state, file_field, nullptr, &field, &info, &constraints, &ignored))
-      state->design.singularities_on_mesh = CountSingularities(state->mesh, state->geometry, field);
+    if (InitialFieldOn(inputs, input, file_field, nullptr, &field, &info, &on_mesh_constraints,
+                       &ignored))
+      result->design.singularities_on_mesh = CountSingularities(input.mesh, input.geometry, field);
   }
   return true;
 }
 
 }  // namespace
 
-bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error) {
-  if (!ReadTriMesh(inputs.mesh_path, &state->mesh, error, &state->warnings, inputs.repair))
+bool ReadMeshInput(const FieldInputs& inputs, MeshInput* input, std::string* error) {
+  if (!ReadTriMesh(inputs.mesh_path, &input->mesh, error, &input->warnings, inputs.repair))
     return false;
   std::string geometry_error;
-  if (!ComputeMeshGeometry(state->mesh, &state->geometry, &geometry_error)) {
+  if (!ComputeMeshGeometry(input->mesh, &input->geometry, &geometry_error)) {
     *error = inputs.mesh_path + ": " + geometry_error;
     return false;
   }
-  state->num_components = FaceComponents(state->mesh, &state->component_of_face);
+  input->num_components = FaceComponents(input->mesh, &input->component_of_face);
+  return true;
+}
 
-  std::vector<RawConstraint> raw;
-  std::string source;
-  if (!ReadUserConstraints(inputs, state->geometry, &raw, &source, error)) return false;
-  state->constraint_sources.user = static_cast<int>(raw.size());
+bool GatherConstraints(const FieldInputs& inputs, const MeshInput& input, ConstraintSet* result,
+                       std::string* error) {
+  if (!ReadUserConstraints(inputs, input.geometry, &result->raw, &result->source, error))
+    return false;
+  result->sources.user = static_cast<int>(result->raw.size());
   const bool generated = !inputs.strokes_path.empty() || inputs.features.sharp_angle_deg > 0.0 ||
                          inputs.features.boundary || inputs.curvature_fraction > 0.0;
   if (generated) {
     // The user's are checked first, so that a bad file is named as such.
     std::vector<FaceConstraint> user;
-    if (!PrepareConstraints(raw, state->geometry, source, &user, error)) return false;
-    if (source.empty()) source = "generated constraints";
-    if (!AddGeneratedConstraints(inputs, state, &raw, error)) return false;
-  }
-  if (!PrepareConstraints(raw, state->geometry, source, &state->constraints, error)) return false;
-  if (generated) state->generated_constraints = raw;
-  state->constrained.assign(state->geometry.num_faces(), false);
-  for (const FaceConstraint& c : state->constraints) state->constrained[c.face] = true;
-
-  FrameField file_field;
-  if (!ReadFieldFile(inputs, state->geometry, &file_field, error)) return false;
-  const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
-  if (!quads || (inputs.design_smoothing == 0.0 && !inputs.cancel_pairs)) {
-    // The field stage on the mesh itself, as without quads.
-    if (!InitialFieldOn(inputs, *state, file_field, nullptr, &state->initial_field,
-                        &state->initial_info, &state->constraints, error))
+    if (!PrepareConstraints(result->raw, input.geometry, result->source, &user, error))
       return false;
-  } else if (!DesignAtQuadScale(inputs, raw, source, file_field, state, error)) {
-    return false;
+    if (result->source.empty()) result->source = "generated constraints";
+    if (!AddGeneratedConstraints(inputs, input, result, error)) return false;
   }
-  if (inputs.init_noise > 0.0)
-    state->initial_info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,
-                                                       state->constrained, &state->initial_field);
-  state->initial_source = !inputs.init_field_path.empty()      ? "file"
-                          : state->solve_constraints().empty() ? "cross field"
-                                                               : "constraints";
-  state->initial_diagnostics = Diagnose(*state, state->initial_field);
+  if (!PrepareConstraints(result->raw, input.geometry, result->source, &result->constraints, error))
+    return false;
+  if (generated) result->generated = result->raw;
+  result->constrained.assign(input.geometry.num_faces(), false);
+  for (const FaceConstraint& c : result->constraints) result->constrained[c.face] = true;
   return true;
 }
 
-FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
+bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
+                        const ConstraintSet& constraints, InitialFieldResult* result,
+                        std::string* error) {
+  FrameField file_field;
+  if (!ReadFieldFile(inputs, input.geometry, &file_field, error)) return false;
+  const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
+  if (!quads || (inputs.design_smoothing == 0.0 && !inputs.cancel_pairs)) {
+    // The field stage on the mesh itself, as without quads.
+    result->solve_constraints = constraints.constraints;
+    if (!InitialFieldOn(inputs, input, file_field, nullptr, &result->field, &result->info,
+                        &result->solve_constraints, error))
+      return false;
+  } else if (!DesignAtQuadScale(inputs, input, constraints, file_field, result, error)) {
+    return false;
+  }
+  if (inputs.init_noise > 0.0)
+    result->info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,
+                                                constraints.constrained, &result->field);
+  result->source = !inputs.init_field_path.empty()     ? "file"
+                   : result->solve_constraints.empty() ? "cross field"
+                                                       : "constraints";
+  result->diagnostics = Diagnose(DomainOf(input, constraints, *result), result->field);
+  return true;
+}
+
+bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error) {
+  return ReadMeshInput(inputs, &run->input, error) &&
+         GatherConstraints(inputs, run->input, &run->constraints, error) &&
+         DesignInitialField(inputs, run->input, run->constraints, &run->initial, error);
+}
+
+SolveDomain DomainOf(const MeshInput& input, const ConstraintSet& constraints,
+                     const InitialFieldResult& initial) {
+  const bool copy = initial.has_copy();
+  return {copy ? initial.design.mesh : input.mesh, copy ? initial.design.geometry : input.geometry,
+          initial.solve_constraints, constraints.constrained};
+}
+
+namespace {
+
+FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
+                            const std::vector<bool>& constrained, const FrameField& field) {
   FieldDiagnostics d;
-  const MeshGeometry& geometry = state.solve_geometry();
-  d.curl = SummarizeCurl(geometry, OrderPreservingCurl(state.solve_mesh(), geometry, field),
-                         state.constrained);
+  d.curl = SummarizeCurl(geometry, OrderPreservingCurl(mesh, geometry, field), constrained);
   d.terms = ComputeTermMeasures(geometry, field);
   d.min_orientation = INFINITY;
   for (int f = 0; f < field.num_faces(); ++f) {
@@ -343,10 +371,16 @@ FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field) {
   return d;
 }
 
-IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField& field,
+}  // namespace
+
+FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field) {
+  return DiagnoseOn(domain.mesh, domain.geometry, domain.constrained, field);
+}
+
+IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,
                                        IntegrationResult* result, ParamMeasures* measures) {
   IntegrationSummary summary;
-  *result = IntegrateField(state.solve_mesh(), state.solve_geometry(), field);
+  *result = IntegrateField(domain.mesh, domain.geometry, field);
   summary.ok = result->ok;
   summary.seconds = result->seconds;
   summary.topology_seconds = result->topology_seconds;
@@ -357,7 +391,7 @@ IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField
   summary.index_sum = result->singularities.index_sum;
   if (result->ok) {
     const auto t0 = std::chrono::steady_clock::now();
-    *measures = MeasureParameterization(state.solve_mesh(), state.solve_geometry(), result->param);
+    *measures = MeasureParameterization(domain.mesh, domain.geometry, result->param);
     summary.measures = *measures;
     summary.measure_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -378,19 +412,19 @@ bool MeetsStoppingTest(const IntegrationSummary& integration, const CurlStats& c
 
 }  // namespace
 
-void SolveField(const SolverOptions& options, const StoppingTest& stopping, FieldState* state,
-                const std::function<void(const std::string&)>& progress) {
-  state->field = state->initial_field;
-  state->stage_diagnostics.clear();
-  state->stopping_test_met = false;
-  state->stop_curl = stopping.curl_max;
+SolveResult SolveField(const SolverOptions& options, const StoppingTest& stopping,
+                       const SolveDomain& domain, const InitialFieldResult& initial,
+                       const std::function<void(const std::string&)>& progress) {
+  SolveResult result;
+  result.field = initial.field;
+  result.stop_curl = stopping.curl_max;
   StagedSolver solver(options);
   auto observer = [&](const StageReport& s, const FrameField& field) {
-    state->stage_diagnostics.push_back(Diagnose(*state, field));
-    FieldDiagnostics& d = state->stage_diagnostics.back();
+    result.stage_diagnostics.push_back(Diagnose(domain, field));
+    FieldDiagnostics& d = result.stage_diagnostics.back();
     bool met = false;
     if (stopping.enabled) {
-      d.integration = IntegrateAndMeasure(*state, field, &state->integration, &state->measures);
+      d.integration = IntegrateAndMeasure(domain, field, &result.integration, &result.measures);
       met = MeetsStoppingTest(d.integration, d.curl, stopping);
     }
     if (progress) {
@@ -406,126 +440,113 @@ void SolveField(const SolverOptions& options, const StoppingTest& stopping, Fiel
                       d.integration.singularities);
       progress(line);
     }
-    state->stopping_test_met = met;
+    result.stopping_test_met = met;
     return !met;
   };
   // Quad-scale design: the solve's smoothness term brings back close +/- pairs cancelled in
   // the initial field; they are cancelled again between stages.
   StageEditor editor;
-  if (state->design.active && state->design.cancel_pairs)
-    editor = [state](int, FrameField* field) {
-      const PairCancellation c =
-          CancelSingularityPairs(state->solve_mesh(), state->solve_geometry(), state->constrained,
-                                 state->design.length, field);
-      state->design.stage_cancellations += c.cancelled;
+  if (initial.design.active && initial.design.cancel_pairs)
+    editor = [&](int, FrameField* field) {
+      result.pair_cancellations +=
+          CancelSingularityPairs(domain.mesh, domain.geometry, domain.constrained,
+                                 initial.design.length, field)
+              .cancelled;
     };
-  state->solve = solver.Solve(state->solve_geometry(), state->solve_constraints(), &state->field,
-                              observer, editor);
+  result.report =
+      solver.Solve(domain.geometry, domain.constraints, &result.field, observer, editor);
+  // The returned field is the initial one when no stage ran.
+  if (result.report.stages.empty()) result.field = initial.field;
   // The field returned must be the one integrated: integrate again only if the last stage was
   // not (stopping test off, or no stage ran).
-  if (!stopping.enabled || state->stage_diagnostics.size() != state->solve.stages.size() ||
-      state->solve.stages.empty()) {
-    const FrameField& result = state->solve.stages.empty() ? state->initial_field : state->field;
+  if (!stopping.enabled || result.stage_diagnostics.size() != result.report.stages.size() ||
+      result.report.stages.empty()) {
     const IntegrationSummary integration =
-        IntegrateAndMeasure(*state, result, &state->integration, &state->measures);
-    state->stopping_test_met =
-        MeetsStoppingTest(integration, Diagnose(*state, result).curl, stopping);
+        IntegrateAndMeasure(domain, result.field, &result.integration, &result.measures);
+    result.stopping_test_met =
+        MeetsStoppingTest(integration, Diagnose(domain, result.field).curl, stopping);
   }
+  return result;
 }
 
-}  // namespace ipvf
-
-namespace ipvf {
-
-bool ComputeIntegerGrid(const IntegerGridOptions& grid_options, FieldState* state,
-                        std::string* error) {
-  const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
+QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput& input,
+                        const Features& features, const SolveDomain& domain,
+                        const FrameField& field) {
+  QuadResult result;
   // Rounded where the field was solved; the quad size is in the mesh's lengths, and the quads
   // are traced on the mesh (same faces, same UVs).
   IntegerGridOptions options = grid_options;
-  options.mean_edge_length = state->geometry.mean_edge_length;
-  for (const FeatureChain& chain : state->features.chains)
-    options.aligned_chains.push_back(chain.edges);
+  options.mean_edge_length = input.geometry.mean_edge_length;
+  for (const FeatureChain& chain : features.chains) options.aligned_chains.push_back(chain.edges);
   options.surface_area = 0.0;
-  for (double a : state->geometry.face_area) options.surface_area += a;
-  const TriMesh& mesh = state->solve_mesh();
-  const MeshGeometry& geometry = state->solve_geometry();
-  state->integer_grid = ComputeIntegerGridMap(mesh, geometry, field, options);
-  state->has_integer_grid = state->integer_grid.ok;
-  if (!state->integer_grid.ok) {
-    *error = state->integer_grid.error;
-    return false;
+  for (double a : input.geometry.face_area) options.surface_area += a;
+  result.grid = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, options);
+  result.ok = result.grid.ok;
+  if (!result.ok) {
+    result.error = result.grid.error;
+    return result;
   }
-  state->quad_report = ExtractQuads(state->mesh, state->integer_grid.rounded.param, &state->quads);
+  result.report = ExtractQuads(input.mesh, result.grid.rounded.param, &result.quads);
   // The flip check is greedy too: on some meshes it ends with more defects than rounding to
   // the nearest integer (3holes at quad size 4: 60 non-quad faces with it at commit 7cbfde8,
   // 13 without it at af3b03b). When the quad mesh has defects away from the boundary, round
   // again without it and keep the quad mesh with fewer defects; the seconds count both.
-  if (options.avoid_flips && state->quad_report.Defects(/*interior_only=*/true) > 0) {
+  if (options.avoid_flips && result.report.Defects(/*interior_only=*/true) > 0) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
-    IntegerGridMap other = ComputeIntegerGridMap(mesh, geometry, field, nearest);
+    IntegerGridMap other = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, nearest);
     if (other.ok) {
       QuadMesh quads;
-      const QuadExtractionReport report = ExtractQuads(state->mesh, other.rounded.param, &quads);
-      const double seconds = state->integer_grid.seconds + other.seconds;
-      const int solves = state->integer_grid.solves + other.solves;
-      if (report.Defects() < state->quad_report.Defects()) {
-        state->integer_grid = std::move(other);
-        state->quads = std::move(quads);
-        state->quad_report = report;
+      const QuadExtractionReport report = ExtractQuads(input.mesh, other.rounded.param, &quads);
+      const double seconds = result.grid.seconds + other.seconds;
+      const int solves = result.grid.solves + other.solves;
+      if (report.Defects() < result.report.Defects()) {
+        result.grid = std::move(other);
+        result.quads = std::move(quads);
+        result.report = report;
       }
-      state->integer_grid.seconds = seconds;
-      state->integer_grid.solves = solves;
-      state->integer_grid.roundings = 2;
+      result.grid.seconds = seconds;
+      result.grid.solves = solves;
+      result.grid.roundings = 2;
     }
   }
-  state->quad_relax =
-      RelaxQuads(state->mesh, state->features.feature_edge, options.relax, &state->quads);
-  return true;
+  result.relax = RelaxQuads(input.mesh, features.feature_edge, options.relax, &result.quads);
+  return result;
 }
 
-}  // namespace ipvf
-
-namespace ipvf {
-
-FrameField InitialFieldOnMesh(const FieldState& state) {
-  if (!state.has_copy() || state.design.transferred) return state.initial_field;
-  return FaceTransfer(state.design.mesh, state.design.geometry, state.mesh, state.geometry)
-      .Gradients(state.initial_field);
+FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& initial) {
+  if (!initial.has_copy()) return initial.field;
+  return FaceTransfer(initial.design.mesh, initial.design.geometry, input.mesh, input.geometry)
+      .Gradients(initial.field);
 }
 
-void FinishOnMesh(FieldState* state) {
-  if (state->has_copy() && !state->design.transferred) {
-    const FaceTransfer back(state->design.mesh, state->design.geometry, state->mesh,
-                            state->geometry);
-    state->initial_field = back.Gradients(state->initial_field);
-    if (!state->solve.stages.empty()) state->field = back.Gradients(state->field);
-    if (state->integration.ok) {
-      state->integration.param.combed = back.Gradients(state->integration.param.combed);
-      state->measures =
-          MeasureParameterization(state->mesh, state->geometry, state->integration.param);
+MeshResults ResultsOnMesh(const FieldRun& run) {
+  const MeshInput& input = run.input;
+  MeshResults r;
+  r.initial_field = InitialFieldOnMesh(input, run.initial);
+  r.field = run.solve.field;
+  r.integration = run.solve.integration;
+  r.measures = run.solve.measures;
+  if (run.quad.ok) r.grid = run.quad.grid;
+  if (run.initial.has_copy()) {
+    const FaceTransfer back(run.initial.design.mesh, run.initial.design.geometry, input.mesh,
+                            input.geometry);
+    r.field = back.Gradients(r.field);
+    if (r.integration.ok) {
+      r.integration.param.combed = back.Gradients(r.integration.param.combed);
+      r.measures = MeasureParameterization(input.mesh, input.geometry, r.integration.param);
     }
-    if (state->has_integer_grid) {
-      IntegerGridMap& g = state->integer_grid;
-      g.seamless.param.combed = back.Gradients(g.seamless.param.combed);
-      g.rounded.param.combed = back.Gradients(g.rounded.param.combed);
-      g.seamless_measures = MeasureParameterization(state->mesh, state->geometry, g.seamless.param);
-      g.rounded_measures = MeasureParameterization(state->mesh, state->geometry, g.rounded.param);
+    if (run.quad.ok) {
+      r.grid.seamless.param.combed = back.Gradients(r.grid.seamless.param.combed);
+      r.grid.rounded.param.combed = back.Gradients(r.grid.rounded.param.combed);
+      r.grid.seamless_measures =
+          MeasureParameterization(input.mesh, input.geometry, r.grid.seamless.param);
+      r.grid.rounded_measures =
+          MeasureParameterization(input.mesh, input.geometry, r.grid.rounded.param);
     }
-    state->design.transferred = true;
   }
-  const FrameField& field = state->solve.stages.empty() ? state->initial_field : state->field;
-  FieldDiagnostics& d = state->result_on_mesh;
-  d = FieldDiagnostics();
-  d.curl = SummarizeCurl(state->geometry, OrderPreservingCurl(state->mesh, state->geometry, field),
-                         state->constrained);
-  d.terms = ComputeTermMeasures(state->geometry, field);
-  d.min_orientation = INFINITY;
-  for (int f = 0; f < field.num_faces(); ++f) {
-    d.min_orientation = std::min(d.min_orientation, field.orientation(f));
-    d.reversed_faces += field.orientation(f) <= 0.0;
-  }
+  r.diagnostics = DiagnoseOn(input.mesh, input.geometry, run.constraints.constrained, r.field);
+  return r;
 }
 
 }  // namespace ipvf

@@ -1,5 +1,15 @@
-// The field stage of the pipeline as one call sequence the tools share:
-// mesh -> constraints -> initial field -> staged solve, with per-stage diagnostics.
+// The pipeline as stages the tools share, each a function from its inputs to its own result:
+//   ReadMeshInput        inputs -> MeshInput            (mesh, geometry, components)
+//   GatherConstraints    MeshInput -> ConstraintSet     (the user's file, strokes, features,
+//   curvature) DesignInitialField   MeshInput, ConstraintSet -> InitialFieldResult (quad-scale
+//   design copy,
+//                        the constraints at the field's scale, the initial field)
+//   SolveField           SolveDomain, InitialFieldResult -> SolveResult (staged solve, stopping
+//   test) ComputeQuads         SolveDomain, SolveResult -> QuadResult (integer-grid map, quads,
+//   relaxation) ResultsOnMesh        all of the above -> MeshResults (a design copy's results in
+//   the mesh's frames)
+// FieldRun holds them all for the report, the output files and the pictures; no stage writes
+// another's result.
 #ifndef IPVF_PIPELINE_FIELD_PIPELINE_H_
 #define IPVF_PIPELINE_FIELD_PIPELINE_H_
 
@@ -125,98 +135,149 @@ struct DesignMesh {
   std::vector<Rung> ladder;
   TriMesh mesh;
   MeshGeometry geometry;
-  std::vector<FaceConstraint> constraints;  // the user's, carried to the smoothed copy
-  int folded_faces = 0;                     // faces whose normal turned by more than 90 degrees
-  double min_area_ratio = 0.0;              // smallest face area on the copy / on the mesh
-  int halvings = 0;  // times t was halved because the copy had degenerate faces
+  int folded_faces = 0;         // faces whose normal turned by more than 90 degrees
+  double min_area_ratio = 0.0;  // smallest face area on the copy / on the mesh
+  int halvings = 0;             // times t was halved because the copy had degenerate faces
   // Singularities of the initial field on the mesh (before) and on the copy (after).
   int singularities_on_mesh = 0, singularities_on_copy = 0;
   // +/- pairs closer than a quad edge in the copy's initial field, and how many were cancelled
   // (src/integrate/singularity_pairs.h); singularities_on_copy is after that.
   PairCancellation pairs;
-  int stage_cancellations = 0;  // pairs cancelled again between solver stages
   double seconds = 0.0;
-  bool transferred = false;  // FinishOnMesh has carried the results back
 };
 
-struct FieldState {
+// Stage 1: the mesh as read and validated (repaired with --repair), its geometry and its
+// connected components.
+struct MeshInput {
   TriMesh mesh;
   std::vector<std::string> warnings;  // input repairs (one line each), also in report.json
   MeshGeometry geometry;
   std::vector<int> component_of_face;
   int num_components = 0;
-  std::vector<FaceConstraint> constraints;  // the user's and the features'
+};
+
+// Stage 2: the constraints of every source on the mesh, as given (not yet at the field's
+// scale).
+struct ConstraintSet {
+  std::vector<RawConstraint> raw;  // every source in order, as read or generated
+  std::string source;              // the file errors name
+  std::vector<FaceConstraint> constraints;
   // With strokes, features or curvature constraints: all constraints as the solve uses them
   // (every source, the text format's convention), written to constraints.txt; else empty.
-  std::vector<RawConstraint> generated_constraints;
+  std::vector<RawConstraint> generated;
   std::vector<bool> constrained;  // per face
-  ConstraintSources constraint_sources;
+  ConstraintSources sources;
   Features features;  // the feature curves followed
-  FeatureConstraintCounts feature_constraints;
-  FrameField initial_field, field;
-  InitialFieldInfo initial_info;
-  std::string initial_source;  // "constraints", "cross field", "file"
-  FieldDiagnostics initial_diagnostics;
+  FeatureConstraintCounts feature_counts;
+};
+
+// Stage 3: where the field stage runs (the design copy when there is one, else the mesh), the
+// constraints there at the initial field's scale (so that z^(0) meets them exactly), and the
+// initial field.
+struct InitialFieldResult {
+  DesignMesh design;
+  std::vector<FaceConstraint> solve_constraints;
+  FrameField field;  // on the solve mesh
+  InitialFieldInfo info;
+  std::string source;  // "constraints", "cross field", "file"
+  FieldDiagnostics diagnostics;
+  std::vector<std::string> warnings;  // about the design (also in report.json)
+
+  bool has_copy() const { return design.active && design.t > 0.0; }
+};
+
+// The mesh the field stage runs on and what it needs of the stages before: a view, valid while
+// the MeshInput, ConstraintSet and InitialFieldResult it was made from live.
+struct SolveDomain {
+  const TriMesh& mesh;
+  const MeshGeometry& geometry;
+  const std::vector<FaceConstraint>& constraints;  // at the field's scale
+  const std::vector<bool>& constrained;            // per face
+};
+SolveDomain DomainOf(const MeshInput& input, const ConstraintSet& constraints,
+                     const InitialFieldResult& initial);
+
+// Stage 4: the staged solve from the initial field.
+struct SolveResult {
+  FrameField field;  // the returned field: the last stage's, or the initial field
   std::vector<FieldDiagnostics> stage_diagnostics;
-  SolveReport solve;
-  // The integration of the returned field (the last stage's, or the initial field's).
+  SolveReport report;
+  // The integration of the returned field, and its measures.
   IntegrationResult integration;
   ParamMeasures measures;
   bool stopping_test_met = false;
-  double stop_curl = 0.0;  // StoppingTest::curl_max of the run (0: the paper's test alone)
-  // The integer-grid map of the returned field (ComputeIntegerGrid; quad issue), when asked.
-  bool has_integer_grid = false;
-  IntegerGridMap integer_grid;
-  // The quad mesh extracted from it (ComputeIntegerGrid does both).
-  QuadMesh quads;
-  QuadExtractionReport quad_report;
-  QuadRelaxReport quad_relax;  // the relaxation of `quads` after extraction
-  DesignMesh design;
-  // The diagnostics of the returned field measured on the mesh (after FinishOnMesh; with a
-  // design mesh the stage diagnostics are measured on the copy).
-  FieldDiagnostics result_on_mesh;
-
-  // Where the field stage runs: the design copy when there is one, else the mesh.
-  bool has_copy() const { return design.active && design.t > 0.0; }
-  const TriMesh& solve_mesh() const { return has_copy() ? design.mesh : mesh; }
-  const MeshGeometry& solve_geometry() const { return has_copy() ? design.geometry : geometry; }
-  const std::vector<FaceConstraint>& solve_constraints() const {
-    return has_copy() ? design.constraints : constraints;
-  }
+  double stop_curl = 0.0;      // StoppingTest::curl_max of the run (0: the paper's test alone)
+  int pair_cancellations = 0;  // quad-scale design: pairs cancelled again between stages
 };
 
-// Reads and validates every input and computes the initial field. On failure: false and one
-// line naming the file and the problem.
-bool PrepareField(const FieldInputs& inputs, FieldState* state, std::string* error);
+// Stage 5: the integer-grid map of the returned field and the quad mesh extracted from it (on
+// the mesh: same faces, same UVs), relaxed.
+struct QuadResult {
+  bool ok = false;  // the map exists (grid.ok); else error says why
+  std::string error;
+  IntegerGridMap grid;
+  QuadMesh quads;
+  QuadExtractionReport report;
+  QuadRelaxReport relax;
+};
+
+// Stage 6: the fields, the integration and the integer-grid map in the mesh's frames and
+// measured on the mesh (the UVs are the same; the fields go by the gradient transfer); a copy
+// of the stage results when the field stage ran on the mesh itself.
+struct MeshResults {
+  FrameField initial_field, field;
+  IntegrationResult integration;
+  ParamMeasures measures;
+  IntegerGridMap grid;           // when QuadResult::ok
+  FieldDiagnostics diagnostics;  // of `field`, on the mesh
+};
+
+// Every stage's result: what the report, the output files and the pictures read.
+struct FieldRun {
+  MeshInput input;
+  ConstraintSet constraints;
+  InitialFieldResult initial;
+  SolveResult solve;
+  QuadResult quad;  // with --quad_size / --target_quads
+  MeshResults on_mesh;
+};
+
+// Stages 1-3. On failure: false and one line naming the file and the problem.
+bool ReadMeshInput(const FieldInputs& inputs, MeshInput* input, std::string* error);
+bool GatherConstraints(const FieldInputs& inputs, const MeshInput& input, ConstraintSet* result,
+                       std::string* error);
+bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
+                        const ConstraintSet& constraints, InitialFieldResult* result,
+                        std::string* error);
+// Stages 1-3 into run->input, run->constraints and run->initial.
+bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error);
 
 // Diagnostics of a field of the solve (on the design copy when there is one).
-FieldDiagnostics Diagnose(const FieldState& state, const FrameField& field);
-
-// With a design copy: carries the initial and returned fields, the integration and the
-// integer-grid map back to the mesh (the UVs are the same; the fields go by the gradient
-// transfer) and measures them there. Call after SolveField and ComputeIntegerGrid. Fills
-// result_on_mesh in every case.
-void FinishOnMesh(FieldState* state);
-
-// The initial field in the mesh's frames (before FinishOnMesh, carried from the design copy).
-FrameField InitialFieldOnMesh(const FieldState& state);
-
-// The integer-grid map of the returned field (the last stage's, or the initial field's) into
-// state->integer_grid, and the quad mesh extracted from it into state->quads; false with a
-// message when the map fails. With options.avoid_flips, a quad mesh with defects away from
-// the boundary makes it round a second time to the nearest integers and keep the quad mesh
-// with fewer defects (IntegerGridMap::roundings, avoid_flips say which).
-bool ComputeIntegerGrid(const IntegerGridOptions& options, FieldState* state, std::string* error);
-
-// Runs the staged solver from state->initial_field, integrating after every stage for the
-// stopping test; `progress` gets one line per stage. Leaves the integration of the returned
-// field in state->integration.
-void SolveField(const SolverOptions& options, const StoppingTest& stopping, FieldState* state,
-                const std::function<void(const std::string&)>& progress);
+FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);
 
 // Integrates `field` and measures the result.
-IntegrationSummary IntegrateAndMeasure(const FieldState& state, const FrameField& field,
+IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,
                                        IntegrationResult* result, ParamMeasures* measures);
+
+// Stage 4: the staged solver from initial.field, integrating after every stage for the
+// stopping test; `progress` gets one line per stage.
+SolveResult SolveField(const SolverOptions& options, const StoppingTest& stopping,
+                       const SolveDomain& domain, const InitialFieldResult& initial,
+                       const std::function<void(const std::string&)>& progress);
+
+// Stage 5: the integer-grid map of `field` (where it was solved) and the quad mesh extracted
+// from it on input.mesh. With options.avoid_flips, a quad mesh with defects away from the
+// boundary makes it round a second time to the nearest integers and keep the quad mesh with
+// fewer defects (IntegerGridMap::roundings, avoid_flips say which).
+QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,
+                        const Features& features, const SolveDomain& domain,
+                        const FrameField& field);
+
+// The initial field in the mesh's frames.
+FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& initial);
+
+// Stage 6 (run->quad may be empty).
+MeshResults ResultsOnMesh(const FieldRun& run);
 
 }  // namespace ipvf
 

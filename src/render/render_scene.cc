@@ -40,14 +40,14 @@ RenderScene SceneFromMesh(const TriMesh& mesh) {
   return scene;
 }
 
-RenderScene SceneFromState(const FieldState& state) {
-  const TriMesh& mesh = state.mesh;
+RenderScene SceneFromRun(const FieldRun& run) {
+  const TriMesh& mesh = run.input.mesh;
   RenderScene scene = SceneFromMesh(mesh);
-  const FrameField& field = state.solve.stages.empty() ? state.initial_field : state.field;
+  const FrameField& field = run.on_mesh.field;
   for (int f = 0; f < field.num_faces(); ++f)
-    scene.frame.push_back(
-        {state.geometry.ToWorld(f, field.alpha(f)), state.geometry.ToWorld(f, field.beta(f))});
-  const IntegrationResult& integration = state.integration;
+    scene.frame.push_back({run.input.geometry.ToWorld(f, field.alpha(f)),
+                           run.input.geometry.ToWorld(f, field.beta(f))});
+  const IntegrationResult& integration = run.on_mesh.integration;
   if (integration.ok) {
     const Singularities& s = integration.singularities;
     for (size_t i = 0; i < s.vertex.size(); ++i)
@@ -64,9 +64,9 @@ RenderScene SceneFromState(const FieldState& state) {
     for (const auto& eh : mesh.edges())
       if (integration.cut.seam[eh.idx()]) scene.seams.emplace_back(eh.v0().idx(), eh.v1().idx());
   }
-  if (state.has_integer_grid) {
-    scene.quad_vertices = state.quads.vertices;
-    scene.quad_faces = state.quads.faces;
+  if (run.quad.ok) {
+    scene.quad_vertices = run.quad.quads.vertices;
+    scene.quad_faces = run.quad.quads.faces;
   }
   return scene;
 }

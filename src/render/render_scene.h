@@ -1,6 +1,6 @@
 // What the pictures show (issue 6), independent of how it was computed: the triangle mesh, and
 // optionally the frame field, the singularities, the parameterization and the seams. Built
-// from a run in memory (SceneFromState, ipvf --render) or from a result folder written by ipvf
+// from a run in memory (SceneFromRun, ipvf --render) or from a result folder written by ipvf
 // (ReadSceneFromResultDir, tools/ipvf_render), so both give the same pictures.
 #ifndef IPVF_RENDER_RENDER_SCENE_H_
 #define IPVF_RENDER_RENDER_SCENE_H_
@@ -15,7 +15,7 @@
 
 namespace ipvf {
 
-struct FieldState;
+struct FieldRun;
 
 struct RenderScene {
   std::vector<Eigen::Vector3d> vertices;
@@ -39,7 +39,7 @@ std::vector<bool> FlippedFaces(const RenderScene& scene);
 
 // The vertices and faces of `mesh` only.
 RenderScene SceneFromMesh(const TriMesh& mesh);
-RenderScene SceneFromState(const FieldState& state);
+RenderScene SceneFromRun(const FieldRun& run);
 
 // Reads DIR/param.obj (or `mesh_path` when given: any mesh ipvf reads), and, when present,
 // DIR/field.rawfield, DIR/singularities.sings, DIR/seams.txt and DIR/quads.obj. False with a

@@ -55,25 +55,26 @@ json Inputs(const FieldInputs& inputs) {
           {"init_field", inputs.init_field_path}};
 }
 
-json Constraints(const FieldState& state) {
+json Constraints(const FieldRun& run) {
   int full = 0;
-  for (const FaceConstraint& c : state.constraints) full += c.full;
-  const ConstraintSources& src = state.constraint_sources;
-  return {{"faces", state.constraints.size()},
-          {"full", full},
-          {"partial", static_cast<int>(state.constraints.size()) - full},
-          {"sources",
-           {{"user", src.user},
-            {"strokes", src.strokes},
-            {"strokes_on_faces_taken_earlier", src.strokes_overlapping},
-            {"features", state.feature_constraints.partial + state.feature_constraints.full},
-            {"curvature", src.curvature},
-            {"curvature_eligible", src.curvature_eligible},
-            {"curvature_on_faces_taken_earlier", src.curvature_overlapping}}}};
+  for (const FaceConstraint& c : run.constraints.constraints) full += c.full;
+  const ConstraintSources& src = run.constraints.sources;
+  return {
+      {"faces", run.constraints.constraints.size()},
+      {"full", full},
+      {"partial", static_cast<int>(run.constraints.constraints.size()) - full},
+      {"sources",
+       {{"user", src.user},
+        {"strokes", src.strokes},
+        {"strokes_on_faces_taken_earlier", src.strokes_overlapping},
+        {"features", run.constraints.feature_counts.partial + run.constraints.feature_counts.full},
+        {"curvature", src.curvature},
+        {"curvature_eligible", src.curvature_eligible},
+        {"curvature_on_faces_taken_earlier", src.curvature_overlapping}}}};
 }
 
-json FeaturesJson(const FieldState& state) {
-  const Features& f = state.features;
+json FeaturesJson(const FieldRun& run) {
+  const Features& f = run.constraints.features;
   return {{"sharp_edges", f.sharp_edges},
           {"boundary_edges", f.boundary_edges},
           {"chains", f.chains.size()},
@@ -81,25 +82,25 @@ json FeaturesJson(const FieldState& state) {
           {"ignored_chains", f.ignored_chains},
           {"ignored_edges", f.ignored_edges},
           {"length", f.length},
-          {"partial_constraints", state.feature_constraints.partial},
-          {"full_constraints", state.feature_constraints.full},
-          {"faces_with_an_earlier_constraint", state.feature_constraints.user_kept}};
+          {"partial_constraints", run.constraints.feature_counts.partial},
+          {"full_constraints", run.constraints.feature_counts.full},
+          {"faces_with_an_earlier_constraint", run.constraints.feature_counts.user_kept}};
 }
 
-json InitialField(const FieldState& state) {
-  return {{"source", state.initial_source},
-          {"seconds", state.initial_info.seconds},
-          {"cross_field_components", state.initial_info.cross_field_components},
-          {"power_iterations", state.initial_info.power_iterations},
-          {"nudged_faces", state.initial_info.nudged_faces},
-          {"perturbed_faces", state.initial_info.perturbed_faces},
-          {"diagnostics", Diagnostics(state.initial_diagnostics)}};
+json InitialField(const FieldRun& run) {
+  return {{"source", run.initial.source},
+          {"seconds", run.initial.info.seconds},
+          {"cross_field_components", run.initial.info.cross_field_components},
+          {"power_iterations", run.initial.info.power_iterations},
+          {"nudged_faces", run.initial.info.nudged_faces},
+          {"perturbed_faces", run.initial.info.perturbed_faces},
+          {"diagnostics", Diagnostics(run.initial.diagnostics)}};
 }
 
-json Stages(const FieldState& state) {
+json Stages(const FieldRun& run) {
   json stages = json::array();
-  for (size_t i = 0; i < state.solve.stages.size(); ++i) {
-    const StageReport& s = state.solve.stages[i];
+  for (size_t i = 0; i < run.solve.report.stages.size(); ++i) {
+    const StageReport& s = run.solve.report.stages[i];
     json js = {{"stage", s.stage},
                {"w_smooth", s.w_smooth},
                {"accepted_steps", s.accepted_steps},
@@ -121,9 +122,9 @@ json Stages(const FieldState& state) {
       js["backtracks"] = s.backtracks;
       js["grown_steps"] = s.grown_steps;
     }
-    if (i < state.stage_diagnostics.size()) {
-      js["diagnostics"] = Diagnostics(state.stage_diagnostics[i]);
-      const IntegrationSummary& in = state.stage_diagnostics[i].integration;
+    if (i < run.solve.stage_diagnostics.size()) {
+      js["diagnostics"] = Diagnostics(run.solve.stage_diagnostics[i]);
+      const IntegrationSummary& in = run.solve.stage_diagnostics[i].integration;
       if (in.ok) js["integration"] = Integration(in);
     }
     stages.push_back(js);
@@ -132,13 +133,14 @@ json Stages(const FieldState& state) {
 }
 
 // The solve as a whole: the stages' times and counts summed, the final diagnostics.
-json Result(const FieldState& state, double total_seconds) {
-  const FieldDiagnostics final_d =
-      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
+json Result(const FieldRun& run, double total_seconds) {
+  const FieldDiagnostics final_d = run.solve.stage_diagnostics.empty()
+                                       ? run.initial.diagnostics
+                                       : run.solve.stage_diagnostics.back();
   double jac = 0, lin = 0, res = 0, pre = 0;
   int factorizations = 0, cg_iterations = 0;
   bool counted = false;
-  for (const StageReport& s : state.solve.stages) {
+  for (const StageReport& s : run.solve.report.stages) {
     if (s.factorizations >= 0) {
       counted = true;
       factorizations += s.factorizations;
@@ -149,21 +151,21 @@ json Result(const FieldState& state, double total_seconds) {
     lin += s.linear_solver_seconds;
     res += s.residual_seconds;
   }
-  const int steps = state.solve.total_accepted_steps;
-  json r = {{"ok", state.solve.ok},
-            {"error", state.solve.error},
-            {"termination", state.solve.termination},
+  const int steps = run.solve.report.total_accepted_steps;
+  json r = {{"ok", run.solve.report.ok},
+            {"error", run.solve.report.error},
+            {"termination", run.solve.report.termination},
             {"iterations", steps},
-            {"stages", state.solve.stages.size()},
-            {"solve_seconds", state.solve.seconds},
+            {"stages", run.solve.report.stages.size()},
+            {"solve_seconds", run.solve.report.seconds},
             {"jacobian_seconds", jac},
             {"residual_seconds", res},
             {"linear_solver_seconds", lin},
             {"preprocessor_seconds", pre},
-            {"seconds_per_iteration", steps > 0 ? state.solve.seconds / steps : 0.0},
+            {"seconds_per_iteration", steps > 0 ? run.solve.report.seconds / steps : 0.0},
             {"total_seconds", total_seconds},
             {"curl_max_reduction",
-             final_d.curl.max > 0 ? state.initial_diagnostics.curl.max / final_d.curl.max : 0.0},
+             final_d.curl.max > 0 ? run.initial.diagnostics.curl.max / final_d.curl.max : 0.0},
             {"diagnostics", Diagnostics(final_d)}};
   if (counted) {
     r["factorizations"] = factorizations;
@@ -172,9 +174,9 @@ json Result(const FieldState& state, double total_seconds) {
   return r;
 }
 
-json FinalIntegration(const FieldState& state) {
-  const IntegrationResult& ir = state.integration;
-  const ParamMeasures& m = state.measures;
+json FinalIntegration(const FieldRun& run) {
+  const IntegrationResult& ir = run.on_mesh.integration;
+  const ParamMeasures& m = run.on_mesh.measures;
   return {{"ok", ir.ok},
           {"error", ir.error},
           {"flipped_faces", m.flipped_faces},
@@ -246,17 +248,17 @@ json RelaxationJson(const QuadRelaxReport& r) {
           {"seconds", r.seconds}};
 }
 
-json QuadsJson(const FieldState& state) {
-  const IntegerGridMap& g = state.integer_grid;
-  const QuadExtractionReport& q = state.quad_report;
+json QuadsJson(const FieldRun& run) {
+  const IntegerGridMap& g = run.on_mesh.grid;
+  const QuadExtractionReport& q = run.quad.report;
   int singular_valence_mismatch = 0;  // quad vertices on singularities with valence != 4 - index
   for (size_t k = 0; k < g.rounded.singularities.vertex.size(); ++k) {
     const int v = g.rounded.singularities.vertex[k], index = g.rounded.singularities.index[k];
     bool found = false;
-    for (size_t i = 0; i < state.quads.mesh_vertex.size(); ++i)
-      if (state.quads.mesh_vertex[i] == v) {
+    for (size_t i = 0; i < run.quad.quads.mesh_vertex.size(); ++i)
+      if (run.quad.quads.mesh_vertex[i] == v) {
         found = true;
-        singular_valence_mismatch += state.quads.valence[i] != 4 - index;
+        singular_valence_mismatch += run.quad.quads.valence[i] != 4 - index;
       }
     singular_valence_mismatch += !found;
   }
@@ -278,13 +280,13 @@ json QuadsJson(const FieldState& state) {
           {"singularities", g.rounded.singularities.vertex.size()},
           {"singular_valence_mismatch", singular_valence_mismatch},
           {"seconds", q.seconds},
-          {"relaxation", RelaxationJson(state.quad_relax)}};
+          {"relaxation", RelaxationJson(run.quad.relax)}};
 }
 
 // The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the
 // stages' diagnostics are measured there, result_on_mesh on the mesh.
-json QuadScaleDesign(const FieldState& state) {
-  const DesignMesh& d = state.design;
+json QuadScaleDesign(const FieldRun& run) {
+  const DesignMesh& d = run.initial.design;
   json ladder = json::array();
   for (const DesignMesh::Rung& r : d.ladder)
     ladder.push_back({{"smoothing_factor", r.factor},
@@ -303,31 +305,31 @@ json QuadScaleDesign(const FieldState& state) {
           {"singularities_initial_on_copy", d.singularities_on_copy},
           {"close_opposite_pairs", d.pairs.close_pairs},
           {"cancelled_pairs", d.pairs.cancelled},
-          {"cancelled_between_stages", d.stage_cancellations},
-          {"singularities_result", state.integration.singularities.vertex.size()},
+          {"cancelled_between_stages", run.solve.pair_cancellations},
+          {"singularities_result", run.on_mesh.integration.singularities.vertex.size()},
           {"seconds", d.seconds},
           {"tried", ladder}};
 }
 
 // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
 // is one piece of the surface; the solve treats all at once (their terms do not interact).
-json Components(const FieldState& state) {
-  const IntegrationResult& ir = state.integration;
-  const ParamMeasures& m = state.measures;
-  const int nc = state.num_components;
+json Components(const FieldRun& run) {
+  const IntegrationResult& ir = run.on_mesh.integration;
+  const ParamMeasures& m = run.on_mesh.measures;
+  const int nc = run.input.num_components;
   std::vector<int> faces(nc, 0), flips(nc, 0), singular(nc, 0), index_sum(nc, 0);
   std::vector<double> mean(nc, 0.0), max(nc, 0.0);
-  for (size_t f = 0; f < state.component_of_face.size(); ++f) {
-    const int c = state.component_of_face[f];
+  for (size_t f = 0; f < run.input.component_of_face.size(); ++f) {
+    const int c = run.input.component_of_face[f];
     ++faces[c];
     flips[c] += m.face_flipped[f] ? 1 : 0;
     mean[c] += m.face_poisson_error[f];
     max[c] = std::max(max[c], m.face_poisson_error[f]);
   }
   for (size_t k = 0; k < ir.singularities.vertex.size(); ++k) {
-    const auto vh = state.mesh.vertex_handle(ir.singularities.vertex[k]);
-    for (const auto& fh : state.mesh.vf_range(vh)) {
-      const int c = state.component_of_face[fh.idx()];
+    const auto vh = run.input.mesh.vertex_handle(ir.singularities.vertex[k]);
+    for (const auto& fh : run.input.mesh.vf_range(vh)) {
+      const int c = run.input.component_of_face[fh.idx()];
       ++singular[c];
       index_sum[c] += ir.singularities.index[k];
       break;
@@ -344,47 +346,50 @@ json Components(const FieldState& state) {
   return components;
 }
 
-json StoppingTestJson(const FieldState& state) {
-  json t = {{"met", state.stopping_test_met},
-            {"ended_by", !state.stopping_test_met ? state.solve.termination
-                         : state.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
-                                                  : "stopping test (no flips, Poisson error)"}};
-  if (state.stop_curl > 0.0) t["curl_max"] = state.stop_curl;
+json StoppingTestJson(const FieldRun& run) {
+  json t = {
+      {"met", run.solve.stopping_test_met},
+      {"ended_by", !run.solve.stopping_test_met ? run.solve.report.termination
+                   : run.solve.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
+                                                : "stopping test (no flips, Poisson error)"}};
+  if (run.solve.stop_curl > 0.0) t["curl_max"] = run.solve.stop_curl;
   return t;
 }
 
 }  // namespace
 
-std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
+std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
                             const std::map<std::string, std::string>& flags, double total_seconds) {
   json j;
   j["ipvf_version"] = "0.1.0";
   j["inputs"] = Inputs(inputs);
-  j["mesh"] = {{"vertices", state.mesh.n_vertices()},
-               {"faces", state.mesh.n_faces()},
-               {"interior_edges", state.geometry.interior_edges.size()},
-               {"components", state.num_components}};
-  j["warnings"] = state.warnings;
-  j["constraints"] = Constraints(state);
-  if (state.features.sharp_edges + state.features.boundary_edges > 0)
-    j["features"] = FeaturesJson(state);
+  j["mesh"] = {{"vertices", run.input.mesh.n_vertices()},
+               {"faces", run.input.mesh.n_faces()},
+               {"interior_edges", run.input.geometry.interior_edges.size()},
+               {"components", run.input.num_components}};
+  std::vector<std::string> warnings = run.input.warnings;
+  warnings.insert(warnings.end(), run.initial.warnings.begin(), run.initial.warnings.end());
+  j["warnings"] = warnings;
+  j["constraints"] = Constraints(run);
+  if (run.constraints.features.sharp_edges + run.constraints.features.boundary_edges > 0)
+    j["features"] = FeaturesJson(run);
   j["flags"] = flags;
-  j["initial_field"] = InitialField(state);
-  j["stages"] = Stages(state);
-  j["result"] = Result(state, total_seconds);
-  j["integration"] = FinalIntegration(state);
-  if (state.has_integer_grid) {
-    j["integer_grid"] = IntegerGrid(state.integer_grid);
-    j["quads"] = QuadsJson(state);
+  j["initial_field"] = InitialField(run);
+  j["stages"] = Stages(run);
+  j["result"] = Result(run, total_seconds);
+  j["integration"] = FinalIntegration(run);
+  if (run.quad.ok) {
+    j["integer_grid"] = IntegerGrid(run.on_mesh.grid);
+    j["quads"] = QuadsJson(run);
   }
-  if (state.design.active) {
-    j["quad_scale_design"] = QuadScaleDesign(state);
-    j["result_on_mesh"] = Diagnostics(state.result_on_mesh);
+  if (run.initial.design.active) {
+    j["quad_scale_design"] = QuadScaleDesign(run);
+    j["result_on_mesh"] = Diagnostics(run.on_mesh.diagnostics);
   }
-  if (state.integration.ok &&
-      state.measures.face_poisson_error.size() == state.component_of_face.size())
-    j["components"] = Components(state);
-  j["stopping_test"] = StoppingTestJson(state);
+  if (run.on_mesh.integration.ok &&
+      run.on_mesh.measures.face_poisson_error.size() == run.input.component_of_face.size())
+    j["components"] = Components(run);
+  j["stopping_test"] = StoppingTestJson(run);
   return j.dump(2) + "\n";
 }
 

@@ -10,7 +10,7 @@
 
 namespace ipvf {
 
-std::string BuildReportJson(const FieldInputs& inputs, const FieldState& state,
+std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
                             const std::map<std::string, std::string>& flags, double total_seconds);
 
 }  // namespace ipvf

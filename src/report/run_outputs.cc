@@ -25,58 +25,60 @@ std::string Format(const char* format, ...) {
 
 }  // namespace
 
-bool WriteInitialField(const FieldState& state, const std::string& dir, std::string* error) {
+bool WriteInitialField(const MeshInput& input, const InitialFieldResult& initial,
+                       const std::string& dir, std::string* error) {
   return WriteFileAtomically(dir + "/initial_field.rawfield",
-                             FormatRawField(InitialFieldOnMesh(state), state.geometry), error);
+                             FormatRawField(InitialFieldOnMesh(input, initial), input.geometry),
+                             error);
 }
 
-bool WriteRunOutputs(const FieldInputs& inputs, const FieldState& state,
-                     const OutputOptions& options, const std::map<std::string, std::string>& flags,
-                     double seconds, const std::string& dir, std::vector<std::string>* names,
-                     std::string* error) {
+bool WriteRunOutputs(const FieldInputs& inputs, const FieldRun& run, const OutputOptions& options,
+                     const std::map<std::string, std::string>& flags, double seconds,
+                     const std::string& dir, std::vector<std::string>* names, std::string* error) {
   names->clear();
   auto write = [&](const char* name, const std::string& content) {
     if (!WriteFileAtomically(dir + "/" + name, content, error)) return false;
     names->push_back(name);
     return true;
   };
-  const FrameField& result = state.solve.stages.empty() ? state.initial_field : state.field;
-  if (!write("field.rawfield", FormatRawField(result, state.geometry))) return false;
-  const IntegrationResult& integration = state.integration;
-  if (integration.ok &&
-      !(write("param.obj", FormatParamObj(state.mesh, integration.param)) &&
-        (!options.write_ply || write("param.ply", FormatParamPly(state.mesh, integration.param))) &&
-        write("singularities.sings", FormatSings(integration.singularities)) &&
-        write("seams.txt", FormatSeams(state.mesh, integration.cut))))
+  const FrameField& result = run.on_mesh.field;
+  if (!write("field.rawfield", FormatRawField(result, run.input.geometry))) return false;
+  const IntegrationResult& integration = run.on_mesh.integration;
+  if (integration.ok && !(write("param.obj", FormatParamObj(run.input.mesh, integration.param)) &&
+                          (!options.write_ply ||
+                           write("param.ply", FormatParamPly(run.input.mesh, integration.param))) &&
+                          write("singularities.sings", FormatSings(integration.singularities)) &&
+                          write("seams.txt", FormatSeams(run.input.mesh, integration.cut))))
     return false;
-  if (state.has_integer_grid &&
-      !(write("igm.obj", FormatParamObj(state.mesh, state.integer_grid.rounded.param)) &&
-        write("quads.obj", FormatQuadObj(state.quads)) &&
-        (!options.write_ply || write("quads.ply", FormatQuadPly(state.quads)))))
+  if (run.quad.ok &&
+      !(write("igm.obj", FormatParamObj(run.input.mesh, run.on_mesh.grid.rounded.param)) &&
+        write("quads.obj", FormatQuadObj(run.quad.quads)) &&
+        (!options.write_ply || write("quads.ply", FormatQuadPly(run.quad.quads)))))
     return false;
-  if (!state.generated_constraints.empty() &&
-      !write("constraints.txt", FormatConstraintsText(state.generated_constraints)))
+  if (!run.constraints.generated.empty() &&
+      !write("constraints.txt", FormatConstraintsText(run.constraints.generated)))
     return false;
   std::string run_flags;
   for (const auto& [name, value] : flags) run_flags += "--" + name + "=" + value + "\n";
   return write("run.flags", run_flags) &&
-         write("report.json", BuildReportJson(inputs, state, flags, seconds));
+         write("report.json", BuildReportJson(inputs, run, flags, seconds));
 }
 
-std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds,
+std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
                                          double quad_time_limit_s) {
   std::vector<SummaryLine> lines;
   auto out = [&](const std::string& text) { lines.push_back({false, text}); };
-  const FieldDiagnostics& d =
-      state.stage_diagnostics.empty() ? state.initial_diagnostics : state.stage_diagnostics.back();
-  const ParamMeasures& m = state.measures;
-  const IntegrationResult& integration = state.integration;
+  const FieldDiagnostics& d = run.solve.stage_diagnostics.empty()
+                                  ? run.initial.diagnostics
+                                  : run.solve.stage_diagnostics.back();
+  const ParamMeasures& m = run.on_mesh.measures;
+  const IntegrationResult& integration = run.on_mesh.integration;
   out(Format("%s after %d iterations in %.2fs (%s)",
-             !state.solve.ok           ? "FAILED"
-             : state.stopping_test_met ? "done"
-                                       : "NOT CONVERGED",
-             state.solve.total_accepted_steps, seconds, state.solve.termination.c_str()));
-  out(Format("max curl %.2e -> %.2e, reversed frames %d", state.initial_diagnostics.curl.max,
+             !run.solve.report.ok          ? "FAILED"
+             : run.solve.stopping_test_met ? "done"
+                                           : "NOT CONVERGED",
+             run.solve.report.total_accepted_steps, seconds, run.solve.report.termination.c_str()));
+  out(Format("max curl %.2e -> %.2e, reversed frames %d", run.initial.diagnostics.curl.max,
              d.curl.max, d.reversed_faces));
   if (integration.ok)
     out(
@@ -86,8 +88,8 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
                integration.singularities.vertex.size(), integration.cut.length));
   else
     lines.push_back({true, integration.error});
-  if (!state.has_integer_grid) return lines;
-  const IntegerGridMap& g = state.integer_grid;
+  if (!run.quad.ok) return lines;
+  const IntegerGridMap& g = run.on_mesh.grid;
   out(
       Format("integer-grid map: %.3g quads per unit length, %d translations and %d singular copies "
              "rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
@@ -104,7 +106,7 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
         Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
                "integers at once, and the quads come from that map",
                quad_time_limit_s));
-  const QuadExtractionReport& q = state.quad_report;
+  const QuadExtractionReport& q = run.quad.report;
   out(
       Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
              "non-quad faces (%d at the boundary; written: %d polygons; not written: %d "
@@ -114,7 +116,7 @@ std::vector<SummaryLine> RunSummaryLines(const FieldState& state, double seconds
              q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces,
              q.open_lines, q.unmatched_lines, q.non_manifold_edges,
              q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds));
-  const QuadRelaxReport& r = state.quad_relax;
+  const QuadRelaxReport& r = run.quad.relax;
   if (r.sweeps > 0)
     out(
         Format("relaxation: %d sweeps over %d free vertices (%d fixed): mean corner-angle "
