@@ -108,6 +108,7 @@ endfunction()
 # The shared vocabulary (face block size, per-edge constants and transport): headers only.
 ipvf_layer_root(common)
 ipvf_layer(util SOURCES src/util/atomic_file.cc src/util/blas_threads.cc src/util/ply_format.cc
+  src/util/text_reader.cc
   LINK ipvf_blas Eigen3::Eigen)
 # Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
 ipvf_layer(cost_functions USES common

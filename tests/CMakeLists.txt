@@ -24,6 +24,7 @@ add_executable(ipvf_tests
   mesh_validation_test.cc
   fuzz_replay_test.cc
   atomic_file_test.cc
+  text_reader_test.cc
   ply_format_test.cc
   fuzz/fuzz_targets.cc
   matchings_test.cc

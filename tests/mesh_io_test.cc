@@ -128,34 +128,34 @@ TEST(MeshIoTest, MalformedFilesGiveOneLine) {
   const std::string ascii = Ascii();
   const std::string binary = Binary(false);
   const std::vector<Case> cases = {
-      {"OFF\n", "not a PLY file (the first line is not 'ply')"},
-      {"ply\nformat ascii 2.0\n", "PLY header line 2: expected 'format <type> 1.0'"},
-      {"ply\nformat utf8 1.0\n", "PLY header line 2: unknown format 'utf8'"},
+      {"OFF\n", ": not a PLY file (the first line is not 'ply')"},
+      {"ply\nformat ascii 2.0\n", ":2: PLY header: expected 'format <type> 1.0'"},
+      {"ply\nformat utf8 1.0\n", ":2: PLY header: unknown format 'utf8'"},
       {"ply\nformat ascii 1.0\nelement vertex 3\n",
-       "PLY header line 3: the file ends before 'end_header'"},
+       ":3: PLY header: the file ends before 'end_header'"},
       {"ply\nformat ascii 1.0\nproperty float x\n",
-       "PLY header line 3: a property before any element"},
+       ":3: PLY header: a property before any element"},
       {"ply\nformat ascii 1.0\nelement vertex -2\n",
-       "PLY header line 3: expected 'element <name> <count>'"},
+       ":3: PLY header: expected 'element <name> <count>'"},
       {"ply\nformat ascii 1.0\nelement vertex 1\nproperty half x\n",
-       "PLY header line 4: expected 'property <type> <name>' or 'property list <integer type> "
+       ":4: PLY header: expected 'property <type> <name>' or 'property list <integer type> "
        "<type> <name>'"},
-      {"ply\nformat ascii 1.0\nend_header\n", "PLY: no vertex element"},
-      {"ply\nend_header\n", "PLY header line 2: no 'format' line"},
-      {ascii.substr(0, ascii.size() - 20), "PLY: the file ends after 2 of 3 face items"},
+      {"ply\nformat ascii 1.0\nend_header\n", ": PLY: no vertex element"},
+      {"ply\nend_header\n", ":2: PLY header: no 'format' line"},
+      {ascii.substr(0, ascii.size() - 20), ": PLY: the file ends after 2 of 3 face items"},
       {std::string(ascii).replace(ascii.rfind("0.6"), 3, "0.6x"),
-       "PLY face 2 (line 28): unparsable number '0.6x'"},
-      {binary.substr(0, binary.size() - 3), "PLY: the file ends after 2 of 3 face items"},
+       ":28: PLY face 2: unparsable number '0.6x'"},
+      {binary.substr(0, binary.size() - 3), ": PLY: the file ends after 2 of 3 face items"},
       {std::string(ascii).replace(ascii.find("property list uint8 int32 vertex_indices"), 40,
                                   "property list uint8 int32 vertex_indexes"),
-       "PLY: the face element has no integer list 'vertex_indices'"},
+       ": PLY: the face element has no integer list 'vertex_indices'"},
   };
   for (size_t i = 0; i < cases.size(); ++i) {
     const std::string path = Write("bad_" + std::to_string(i) + ".ply", cases[i].content);
     PolygonSoup soup;
     std::string error;
     EXPECT_FALSE(ReadPly(path, &soup, &error)) << i;
-    EXPECT_EQ(error, path + ": " + cases[i].message) << i;
+    EXPECT_EQ(error, path + cases[i].message) << i;  // ": what" or ":line: what"
   }
   // A list length that no file of this size can hold is refused before allocating.
   std::string huge = Header("binary_little_endian");

@@ -39,44 +39,44 @@ TEST_P(MeshErrorTest, IsOneLineNamingFileAndProblem) {
   std::string error;
   std::vector<std::string> warnings;
   EXPECT_FALSE(ReadTriMesh(Bad(c.file), &mesh, &error, &warnings));
-  EXPECT_EQ(error, Bad(c.file) + ": " + c.message);
+  EXPECT_EQ(error, Bad(c.file) + c.message);  // ": what" or ":line: what"
   EXPECT_EQ(error.find('\n'), std::string::npos);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     BadMeshes, MeshErrorTest,
     ::testing::Values(
-        ErrorCase{"missing.obj", "no such file"},
-        ErrorCase{"mesh.xyz", "unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)"},
-        ErrorCase{"empty.obj", "the mesh has no faces"},
-        ErrorCase{"nan_coordinate.obj", "vertex 1 (line 2) has a NaN or Inf coordinate"},
+        ErrorCase{"missing.obj", ": no such file"},
+        ErrorCase{"mesh.xyz",
+                  ": unknown mesh extension '.xyz' (expected .obj, .off, .ply or .stl)"},
+        ErrorCase{"empty.obj", ": the mesh has no faces"},
+        ErrorCase{"nan_coordinate.obj", ": vertex 1 (line 2) has a NaN or Inf coordinate"},
         ErrorCase{"nonmanifold_edge.obj",
-                  "1 non-manifold edges (first: vertices 0-1); ipvf needs a 2-manifold mesh"},
+                  ": 1 non-manifold edges (first: vertices 0-1); ipvf needs a 2-manifold mesh"},
         ErrorCase{"nonmanifold_vertex.obj",
-                  "1 non-manifold vertices (first: vertex 0 (line 1)); ipvf needs a 2-manifold "
+                  ": 1 non-manifold vertices (first: vertex 0 (line 1)); ipvf needs a 2-manifold "
                   "mesh; --repair splits them"},
         ErrorCase{"zero_area.obj",
-                  "1 zero-area faces (first: face 0 (line 5)); --repair removes them"},
+                  ": 1 zero-area faces (first: face 0 (line 5)); --repair removes them"},
         ErrorCase{"huge_coordinates.obj",
-                  "the bounding box diagonal is 1.41e+160; ipvf needs it between 1e-50 and 1e50 "
+                  ": the bounding box diagonal is 1.41e+160; ipvf needs it between 1e-50 and 1e50 "
                   "(rescale the mesh)"},
         ErrorCase{"repeated_vertex.obj",
-                  "1 degenerate faces that repeat a vertex (first: face 1 (line 5)); --repair "
+                  ": 1 degenerate faces that repeat a vertex (first: face 1 (line 5)); --repair "
                   "removes them"},
         ErrorCase{"duplicate_face.obj",
-                  "1 duplicate faces (first: face 0 (line 5) and face 2 (line 7)); --repair "
+                  ": 1 duplicate faces (first: face 0 (line 5) and face 2 (line 7)); --repair "
                   "removes them"},
-        ErrorCase{"index_out_of_range.obj",
-                  "line 4: face index 7 is out of range (3 vertices so far)"},
-        ErrorCase{"unparsable_index.obj", "line 4: unparsable face index 'x'"},
-        ErrorCase{"short_vertex.obj", "line 1: a vertex needs 3 numbers"},
-        ErrorCase{"truncated.off", "line 5: the file ends after 3 of 4 vertices"},
+        ErrorCase{"index_out_of_range.obj", ":4: face index 7 is out of range (3 vertices so far)"},
+        ErrorCase{"unparsable_index.obj", ":4: unparsable face index 'x'"},
+        ErrorCase{"short_vertex.obj", ":1: a vertex needs 3 numbers"},
+        ErrorCase{"truncated.off", ":5: the file ends after 3 of 4 vertices"},
         ErrorCase{"index_out_of_range.ply",
-                  "PLY face 0 (line 13): vertex index 3 is out of range (3 vertices)"},
-        ErrorCase{"truncated.ply", "PLY: the file ends after 1 of 2 face items"},
-        ErrorCase{"no_z.ply", "PLY: the vertex element has no x, y and z properties"},
+                  ":13: PLY face 0: vertex index 3 is out of range (3 vertices)"},
+        ErrorCase{"truncated.ply", ": PLY: the file ends after 1 of 2 face items"},
+        ErrorCase{"no_z.ply", ": PLY: the vertex element has no x, y and z properties"},
         ErrorCase{"moebius.obj",
-                  "the mesh is not orientable (first conflict at the edge between vertices 2-3, "
+                  ": the mesh is not orientable (first conflict at the edge between vertices 2-3, "
                   "face 2 (line 20))"}),
     FileTestName<ErrorCase>);
 

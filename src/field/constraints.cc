@@ -5,16 +5,10 @@
 #include <cstdlib>
 
 #include "field/field_io.h"
-#include "util/line_reader.h"
+#include "util/text_reader.h"
 
 namespace ipvf {
 namespace {
-
-bool ParseDouble(const std::string& token, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0';
-}
 
 // One DMAT row as a raw constraint (level 2: both vectors; 1: the first only). False if `id` is
 // not a non-negative integer face id; the caller names the file and row.
@@ -33,35 +27,33 @@ bool DmatRowConstraint(double id, const Eigen::Vector3d& a, const Eigen::Vector3
 
 bool ParseConstraintsText(const std::string& path, std::vector<RawConstraint>* out,
                           std::string* error) {
-  TokenLineReader reader(path);
+  TextReader reader(path);
   if (!reader.ok()) {
-    *error = path + ": cannot open file";
+    *error = reader.OpenError();
     return false;
   }
   out->clear();
   std::vector<std::string> tokens;
-  while (reader.Next(&tokens)) {
+  while (reader.NextLine(&tokens)) {
     const int line_number = reader.line();
     if (tokens.size() != 4 && tokens.size() != 7) {
-      *error = FileLine(path, line_number) +
-               ": expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
-               std::to_string(tokens.size()) + " columns";
+      *error = reader.Error("expected 'face_id ax ay az' or 'face_id ax ay az bx by bz', got " +
+                            std::to_string(tokens.size()) + " columns");
       return false;
     }
     double values[7];
     for (size_t k = 0; k < tokens.size(); ++k) {
-      if (!ParseDouble(tokens[k], &values[k])) {
-        *error = FileLine(path, line_number) + ": '" + tokens[k] + "' is not a number";
+      if (!ParseNumber(tokens[k], &values[k])) {
+        *error = reader.Error("'" + tokens[k] + "' is not a number");
         return false;
       }
       if (!std::isfinite(values[k])) {
-        *error = FileLine(path, line_number) + ": NaN or Inf value";
+        *error = reader.Error("NaN or Inf value");
         return false;
       }
     }
     if (values[0] != std::floor(values[0]) || values[0] < 0 || values[0] > 2e9) {
-      *error = FileLine(path, line_number) + ": face id '" + tokens[0] +
-               "' is not a non-negative integer";
+      *error = reader.Error("face id '" + tokens[0] + "' is not a non-negative integer");
       return false;
     }
     RawConstraint c;

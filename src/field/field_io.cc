@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/text_reader.h"
+
 namespace ipvf {
 namespace {
 
@@ -24,96 +26,36 @@ bool FitsInFile(const std::string& path, double entries, double bytes_each, cons
   return false;
 }
 
-// Reads whitespace-separated numbers while tracking line numbers for messages.
-class NumberReader {
- public:
-  NumberReader(std::istream& in, const std::string& path, int lines_before = 0)
-      : in_(in), path_(path), line_(lines_before) {}
-  // Reads one finite double; on failure fills *error.
-  bool Next(double* value, std::string* error, const char* what) {
-    std::string token;
-    if (!NextToken(&token)) {
-      *error = path_ + ":" + std::to_string(line_) + ": file ends early (expected " + what + ")";
-      return false;
-    }
-    char* end = nullptr;
-    *value = std::strtod(token.c_str(), &end);
-    if (end == token.c_str() || *end != '\0') {
-      *error = path_ + ":" + std::to_string(line_) + ": '" + token + "' is not a number";
-      return false;
-    }
-    if (!std::isfinite(*value)) {
-      *error = path_ + ":" + std::to_string(line_) + ": " + what + " is NaN or Inf";
-      return false;
-    }
-    return true;
-  }
-  bool NextInt(long* value, std::string* error, const char* what) {
-    double d;
-    if (!Next(&d, error, what)) return false;
-    if (d != std::floor(d) || std::fabs(d) > 2e9) {
-      *error = path_ + ":" + std::to_string(line_) + ": " + what + " must be an integer";
-      return false;
-    }
-    *value = static_cast<long>(d);
-    return true;
-  }
-  int line() const { return line_; }
-  bool AtEnd() {
-    std::string token;
-    return !NextToken(&token);
-  }
-  // True at the end of the file; else fills *error: extra data after `num_faces` faces.
-  bool ExpectEndAfterFaces(long num_faces, std::string* error) {
-    if (AtEnd()) return true;
-    *error = path_ + ":" + std::to_string(line_) + ": extra data after " +
-             std::to_string(num_faces) + " faces";
-    return false;
-  }
+// The number formats (.rawfield, .ffield, DMAT) have no comments: a '#' is a bad number.
+TextReader::Options NumberFile(bool binary = false) {
+  TextReader::Options options;
+  options.hash_comments = false;
+  options.binary = binary;
+  return options;
+}
 
- private:
-  bool NextToken(std::string* token) {
-    while (true) {
-      if (pos_ < current_.size()) {
-        while (pos_ < current_.size() && std::isspace(static_cast<unsigned char>(current_[pos_])))
-          ++pos_;
-        if (pos_ < current_.size()) {
-          size_t start = pos_;
-          while (pos_ < current_.size() &&
-                 !std::isspace(static_cast<unsigned char>(current_[pos_])))
-            ++pos_;
-          *token = current_.substr(start, pos_ - start);
-          return true;
-        }
-      }
-      if (!std::getline(in_, current_)) return false;
-      ++line_;
-      pos_ = 0;
-    }
-  }
-  std::istream& in_;
-  std::string path_;
-  std::string current_;
-  size_t pos_ = 0;
-  int line_ = 0;
-};
+// True at the end of the file; else fills *error: extra data after `num_faces` faces.
+bool ExpectEndAfterFaces(TextReader* reader, long num_faces, std::string* error) {
+  if (reader->AtEnd()) return true;
+  *error = reader->Error("extra data after " + std::to_string(num_faces) + " faces");
+  return false;
+}
 
 }  // namespace
 
 bool ReadRawField(const std::string& path, RawField* field, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open file";
+  TextReader reader(path, NumberFile());
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
-  NumberReader reader(in, path);
   long n = 0, num_faces = 0;
-  if (!reader.NextInt(&n, error, "N (vectors per face)") ||
-      !reader.NextInt(&num_faces, error, "the face count"))
+  if (!reader.NextInteger(&n, "N (vectors per face)", error) ||
+      !reader.NextInteger(&num_faces, "the face count", error))
     return false;
   if (n < 1 || n > 64 || num_faces < 1) {
-    *error = path + ":1: bad header '" + std::to_string(n) + " " + std::to_string(num_faces) +
-             "' (expected 'N #F' with N >= 1 and #F >= 1)";
+    *error = reader.Error(1, "bad header '" + std::to_string(n) + " " + std::to_string(num_faces) +
+                                 "' (expected 'N #F' with N >= 1 and #F >= 1)");
     return false;
   }
   if (!FitsInFile(path, double(num_faces) * double(n) * 3, 1,
@@ -124,58 +66,56 @@ bool ReadRawField(const std::string& path, RawField* field, std::string* error) 
   for (long f = 0; f < num_faces; ++f)
     for (long k = 0; k < n; ++k)
       for (int c = 0; c < 3; ++c)
-        if (!reader.Next(&field->vectors[f][k][c], error, "a vector coordinate")) return false;
-  return reader.ExpectEndAfterFaces(num_faces, error);
+        if (!reader.NextNumber(&field->vectors[f][k][c], "a vector coordinate", error))
+          return false;
+  return ExpectEndAfterFaces(&reader, num_faces, error);
 }
 
 bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot open file";
+  TextReader reader(path, NumberFile());
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
   std::string line;
-  int line_number = 0;
   long num_faces = -1;
   // Header: comments and an optional target_frame line, then the face count, then one line
   // of column names.
-  while (std::getline(in, line)) {
-    ++line_number;
-    const size_t first = line.find_first_not_of(" \t\r");
+  while (reader.NextRawLine(&line)) {
+    const size_t first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#' ||
         line.compare(first, 12, "target_frame") == 0)
       continue;
     char* end = nullptr;
     num_faces = std::strtol(line.c_str() + first, &end, 10);
     if (end == line.c_str() + first || num_faces < 1) {
-      *error = path + ":" + std::to_string(line_number) + ": expected the face count, got '" +
-               line + "'";
+      *error = reader.Error("expected the face count, got '" + line + "'");
       return false;
     }
     break;
   }
   if (num_faces < 1) {
-    *error = path + ": no face count (not a .ffield file)";
+    *error = reader.FileError("no face count (not a .ffield file)");
     return false;
   }
-  if (!std::getline(in, line)) {
-    *error = path + ":" + std::to_string(line_number + 1) + ": file ends after the face count";
+  if (!reader.NextRawLine(&line)) {
+    *error = reader.Error(reader.line() + 1, "file ends after the face count");
     return false;
   }
-  ++line_number;
   if (!FitsInFile(path, double(num_faces) * 8, 1, std::to_string(num_faces) + " faces", error))
     return false;
-  NumberReader reader(in, path, line_number);
   field->n = 2;
   field->vectors.assign(num_faces, std::vector<Eigen::Vector3d>(2));
   for (long f = 0; f < num_faces; ++f) {
     double k[2];
-    if (!reader.Next(&k[0], error, "k1") || !reader.Next(&k[1], error, "k2")) return false;
+    if (!reader.NextNumber(&k[0], "k1", error) || !reader.NextNumber(&k[1], "k2", error))
+      return false;
     for (int v = 0; v < 2; ++v)
       for (int c = 0; c < 3; ++c)
-        if (!reader.Next(&field->vectors[f][v][c], error, "a direction coordinate")) return false;
+        if (!reader.NextNumber(&field->vectors[f][v][c], "a direction coordinate", error))
+          return false;
   }
-  return reader.ExpectEndAfterFaces(num_faces, error);
+  return ExpectEndAfterFaces(&reader, num_faces, error);
 }
 
 std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {
@@ -261,72 +201,81 @@ bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
   return true;
 }
 
+namespace {
+
+// "cols rows" from a DMAT header line (with `exact`, nothing after them).
+bool DmatSize(const std::string& line, bool exact, long* cols, long* rows) {
+  std::istringstream fields(line);
+  std::vector<std::string> t;
+  for (std::string token; fields >> token;) t.push_back(token);
+  return (exact ? t.size() == 2 : t.size() >= 2) && ParseInteger(t[0], cols) &&
+         ParseInteger(t[1], rows);
+}
+
+}  // namespace
+
 bool ReadDmat(const std::string& path, Eigen::MatrixXd* matrix, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot open file";
+  TextReader reader(path, NumberFile(/*binary=*/true));
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
   std::string header;
-  if (!std::getline(in, header)) {
-    *error = path + ":1: empty file (expected a DMAT header 'cols rows')";
+  if (!reader.NextRawLine(&header)) {
+    *error = reader.Error(1, "empty file (expected a DMAT header 'cols rows')");
     return false;
   }
   long cols = -1, rows = -1;
-  {
-    std::istringstream hs(header);
-    std::string rest;
-    if (!(hs >> cols >> rows) || (hs >> rest) || cols < 0 || rows < 0) {
-      *error = path + ":1: bad DMAT header '" + header + "' (expected 'cols rows')";
-      return false;
-    }
+  if (!DmatSize(header, /*exact=*/true, &cols, &rows) || cols < 0 || rows < 0) {
+    *error = reader.Error("bad DMAT header '" + header + "' (expected 'cols rows')");
+    return false;
   }
   if (cols == 0 && rows == 0) {  // binary DMAT: second header line, then raw doubles
     std::string header2;
-    std::getline(in, header2);
-    std::istringstream hs(header2);
-    if (!(hs >> cols >> rows) || cols <= 0 || rows <= 0 || double(cols) * double(rows) > 2e9) {
-      *error = path + ":2: bad binary DMAT header '" + header2 + "'";
+    reader.NextRawLine(&header2);
+    if (!DmatSize(header2, /*exact=*/false, &cols, &rows) || cols <= 0 || rows <= 0 ||
+        double(cols) * double(rows) > 2e9) {
+      *error = reader.Error(2, "bad binary DMAT header '" + header2 + "'");
       return false;
     }
     if (!FitsInFile(path, double(cols) * double(rows), sizeof(double),
                     std::to_string(cols) + "x" + std::to_string(rows) + " doubles", error))
       return false;
     matrix->resize(rows, cols);
+    std::istream& in = reader.stream();
     in.read(reinterpret_cast<char*>(matrix->data()),
             static_cast<std::streamsize>(sizeof(double) * rows * cols));
     if (in.gcount() != static_cast<std::streamsize>(sizeof(double) * rows * cols)) {
-      *error =
-          path + ": binary DMAT ends early (expected " + std::to_string(rows * cols) + " doubles)";
+      *error = reader.FileError("binary DMAT ends early (expected " + std::to_string(rows * cols) +
+                                " doubles)");
       return false;
     }
     if (!matrix->allFinite()) {
-      *error = path + ": binary DMAT holds NaN or Inf";
+      *error = reader.FileError("binary DMAT holds NaN or Inf");
       return false;
     }
     return true;
   }
   if (double(cols) * double(rows) > 2e9 || cols > 2000000000L || rows > 2000000000L) {
-    *error = path + ":1: DMAT header '" + header + "' is too large";
+    *error = reader.Error(1, "DMAT header '" + header + "' is too large");
     return false;
   }
   if (!FitsInFile(path, double(cols) * double(rows), 1,
                   std::to_string(cols) + "x" + std::to_string(rows) + " entries", error))
     return false;
   matrix->resize(rows, cols);
-  NumberReader reader(in, path, /*lines_before=*/1);
   // Column-major in the file and in Eigen. One loop over the entries: a header like
   // '44132132341 0' announces no entries, and nested loops would still spin over the columns
   // (a fuzz-found stall, tests/fuzz/corpus/dmat/crash-timeout-*).
   const long entries = rows * cols;
   for (long k = 0; k < entries; ++k) {
     double v;
-    if (!reader.Next(&v, error, "a matrix entry")) return false;
+    if (!reader.NextNumber(&v, "a matrix entry", error)) return false;
     matrix->data()[k] = v;
   }
   if (!reader.AtEnd()) {
-    *error = path + ": more entries than the header's " + std::to_string(cols) + "x" +
-             std::to_string(rows);
+    *error = reader.FileError("more entries than the header's " + std::to_string(cols) + "x" +
+                              std::to_string(rows));
     return false;
   }
   return true;

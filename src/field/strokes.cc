@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "util/line_reader.h"
+#include "util/text_reader.h"
 
 namespace ipvf {
 namespace {
@@ -26,12 +26,6 @@ std::string Fmt(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.6g", x);
   return buffer;
-}
-
-bool ParseDouble(const std::string& token, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(token.c_str(), &end);
-  return end != token.c_str() && *end == '\0';
 }
 
 // A face's vertices in its own order (MeshGeometry's: OpenMesh stores the halfedge from the
@@ -200,12 +194,12 @@ class StrokeReader {
   }
 
   bool Read() {
-    TokenLineReader reader(path_);
-    if (!reader.ok()) return Fail(path_ + ": cannot open file");
-    if (index_.num_faces() == 0) return Fail(path_ + ": the mesh has no faces");
+    TextReader reader(path_);
+    if (!reader.ok()) return Fail(reader.OpenError());
+    if (index_.num_faces() == 0) return Fail(reader.FileError("the mesh has no faces"));
     out_->clear();
     std::vector<std::string> tokens;
-    while (reader.Next(&tokens)) {
+    while (reader.NextLine(&tokens)) {
       line_ = reader.line();
       if (!ReadLine(tokens)) return false;
     }
@@ -242,7 +236,7 @@ class StrokeReader {
                       std::to_string(tokens.size() - 1) + " values after '" + key + "'");
     double values[3];
     for (int k = 0; k < 3; ++k) {
-      if (!ParseDouble(tokens[k + 1], &values[k]))
+      if (!ParseNumber(tokens[k + 1], &values[k]))
         return FailHere("'" + tokens[k + 1] + "' is not a number");
       if (!std::isfinite(values[k])) return FailHere("NaN or Inf value");
     }

@@ -6,8 +6,8 @@
 #include <cstdlib>
 
 #include "mesh/mesh_io.h"
-#include "util/line_reader.h"
 #include "util/ply_format.h"
+#include "util/text_reader.h"
 
 namespace ipvf {
 
@@ -77,48 +77,45 @@ int Index(const char* text) {
 }  // namespace
 
 bool ReadParamObj(const std::string& path, ParamObj* scene, std::string* error) {
-  LineReader reader(path);
+  TextReader reader(path);
   if (!reader.ok()) {
-    *error = path + ": cannot open";
+    *error = reader.OpenError();
     return false;
   }
   std::vector<Eigen::Vector2d> uv;
   std::vector<std::array<int, 3>> face_uv;
-  std::istringstream fields;
-  while (reader.Next(&fields)) {
-    std::string tag;
-    fields >> tag;
+  std::vector<std::string> t;
+  while (reader.NextLine(&t)) {
+    const std::string& tag = t[0];
     if (tag == "v") {
       Eigen::Vector3d p;
-      if (!(fields >> p.x() >> p.y() >> p.z()) || !p.allFinite()) {
-        *error = reader.Where() + "a vertex needs 3 finite numbers";
+      if (!ParseNumbers(t, 1, 3, p.data(), /*finite=*/true)) {
+        *error = reader.Error("a vertex needs 3 finite numbers");
         return false;
       }
       scene->vertices.push_back(p);
     } else if (tag == "vt") {
-      Eigen::Vector2d t;
-      if (!(fields >> t.x() >> t.y()) || !t.allFinite()) {
-        *error = reader.Where() + "a texture coordinate needs 2 finite numbers";
+      Eigen::Vector2d uv_point;
+      if (!ParseNumbers(t, 1, 2, uv_point.data(), /*finite=*/true)) {
+        *error = reader.Error("a texture coordinate needs 2 finite numbers");
         return false;
       }
-      uv.push_back(t);
+      uv.push_back(uv_point);
     } else if (tag == "f") {
-      std::vector<std::string> corners;
-      for (std::string corner; fields >> corner;) corners.push_back(corner);
-      if (corners.size() != 3) {
-        *error = reader.Where() + "ipvf's param.obj has triangles only";
+      if (t.size() != 4) {
+        *error = reader.Error("ipvf's param.obj has triangles only");
         return false;
       }
       std::array<int, 3> f{}, ft{};
       for (int k = 0; k < 3; ++k) {
-        const std::string& corner = corners[k];
+        const std::string& corner = t[k + 1];
         const size_t slash = corner.find('/');
         f[k] = Index(corner.c_str());
         ft[k] = slash == std::string::npos ? -1 : Index(corner.c_str() + slash + 1);
         if (f[k] < 0 || f[k] >= static_cast<int>(scene->vertices.size()) || ft[k] < 0 ||
             ft[k] >= static_cast<int>(uv.size())) {
-          *error = reader.Where() + "face corner '" + corner +
-                   "' needs a vertex and a texture coordinate defined above";
+          *error = reader.Error("face corner '" + corner +
+                                "' needs a vertex and a texture coordinate defined above");
           return false;
         }
       }
@@ -127,7 +124,7 @@ bool ReadParamObj(const std::string& path, ParamObj* scene, std::string* error) 
     }
   }
   if (scene->faces.empty()) {
-    *error = path + ": no faces";
+    *error = reader.FileError("no faces");
     return false;
   }
   for (const auto& ft : face_uv) scene->corner_uv.push_back({uv[ft[0]], uv[ft[1]], uv[ft[2]]});

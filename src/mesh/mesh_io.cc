@@ -7,147 +7,95 @@
 #include <fstream>
 #include <sstream>
 
+#include "util/text_reader.h"
+
 namespace ipvf {
-namespace {
-
-bool ParseDouble(const std::string& token, double* value) {
-  if (token.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(token.c_str(), &end);
-  return end == token.c_str() + token.size();
-}
-
-bool ParseInt(const std::string& token, long* value) {
-  if (token.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtol(token.c_str(), &end, 10);
-  return end == token.c_str() + token.size() && errno == 0;
-}
-
-std::vector<std::string> Tokens(const std::string& line) {
-  std::istringstream in(line);
-  std::vector<std::string> tokens;
-  std::string t;
-  while (in >> t) tokens.push_back(t);
-  return tokens;
-}
-
-}  // namespace
-
 bool ReadObj(const std::string& path, PolygonSoup* soup, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot be opened";
+  TextReader reader(path);
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::vector<std::string> t = Tokens(line);
-    if (t.empty()) continue;
+  auto fail = [&](const std::string& what) {
+    *error = reader.Error(what);
+    return false;
+  };
+  std::vector<std::string> t;
+  while (reader.NextLine(&t)) {
     if (t[0] == "v") {
       std::array<double, 3> p;
-      if (t.size() < 4 || !ParseDouble(t[1], &p[0]) || !ParseDouble(t[2], &p[1]) ||
-          !ParseDouble(t[3], &p[2])) {
-        *error = path + ": line " + std::to_string(number) + ": a vertex needs 3 numbers";
-        return false;
-      }
+      if (!ParseNumbers(t, 1, 3, p.data())) return fail("a vertex needs 3 numbers");
       soup->points.push_back(p);
-      soup->point_line.push_back(number);
+      soup->point_line.push_back(reader.line());
     } else if (t[0] == "f") {
       std::vector<int> polygon;
       for (size_t k = 1; k < t.size(); ++k) {
         long index = 0;
-        if (!ParseInt(t[k].substr(0, t[k].find('/')), &index) || index == 0) {
-          *error =
-              path + ": line " + std::to_string(number) + ": unparsable face index '" + t[k] + "'";
-          return false;
-        }
+        if (!ParseInteger(t[k].substr(0, t[k].find('/')), &index) || index == 0)
+          return fail("unparsable face index '" + t[k] + "'");
         // OBJ counts from 1; negative indices count back from the last vertex read.
         const long n = static_cast<long>(soup->points.size());
         const long zero_based = index > 0 ? index - 1 : n + index;
-        if (zero_based < 0 || zero_based >= n) {
-          *error = path + ": line " + std::to_string(number) + ": face index " + t[k] +
-                   " is out of range (" + std::to_string(n) + " vertices so far)";
-          return false;
-        }
+        if (zero_based < 0 || zero_based >= n)
+          return fail("face index " + t[k] + " is out of range (" + std::to_string(n) +
+                      " vertices so far)");
         polygon.push_back(static_cast<int>(zero_based));
       }
-      if (polygon.size() < 3) {
-        *error = path + ": line " + std::to_string(number) + ": a face needs at least 3 vertices";
-        return false;
-      }
+      if (polygon.size() < 3) return fail("a face needs at least 3 vertices");
       soup->polygons.push_back(std::move(polygon));
-      soup->polygon_line.push_back(number);
+      soup->polygon_line.push_back(reader.line());
     }
   }
   return true;
 }
 
 bool ReadOff(const std::string& path, PolygonSoup* soup, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path + ": cannot be opened";
+  TextReader reader(path);  // comments (#) and blank lines skipped
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
-  // Line-based, comments (#) and blank lines skipped.
-  int number = 0;
-  std::string line;
-  auto next = [&](std::vector<std::string>* t) {
-    while (std::getline(in, line)) {
-      ++number;
-      const size_t hash = line.find('#');
-      if (hash != std::string::npos) line.erase(hash);
-      *t = Tokens(line);
-      if (!t->empty()) return true;
-    }
-    return false;
-  };
   auto fail = [&](const std::string& what) {
-    *error = path + ": line " + std::to_string(number) + ": " + what;
+    *error = reader.Error(what);
     return false;
   };
   std::vector<std::string> t;
-  if (!next(&t) || t[0].size() < 3 || t[0].compare(t[0].size() - 3, 3, "OFF") != 0)
+  if (!reader.NextLine(&t) || t[0].size() < 3 || t[0].compare(t[0].size() - 3, 3, "OFF") != 0)
     return fail("expected an OFF header");
   if (t.size() > 1 && t[1] == "BINARY") return fail("binary OFF is not supported");
   std::vector<std::string> counts(t.begin() + 1, t.end());
-  if (counts.empty() && !next(&counts)) return fail("missing vertex and face counts");
+  if (counts.empty() && !reader.NextLine(&counts)) return fail("missing vertex and face counts");
   long nv = 0, nf = 0;
-  if (counts.size() < 2 || !ParseInt(counts[0], &nv) || !ParseInt(counts[1], &nf) || nv < 0 ||
-      nf < 0)
+  if (counts.size() < 2 || !ParseInteger(counts[0], &nv) || !ParseInteger(counts[1], &nf) ||
+      nv < 0 || nf < 0)
     return fail("expected vertex and face counts");
   for (long v = 0; v < nv; ++v) {
-    if (!next(&t))
+    if (!reader.NextLine(&t))
       return fail("the file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
                   " vertices");
     std::array<double, 3> p;
-    if (t.size() < 3 || !ParseDouble(t[0], &p[0]) || !ParseDouble(t[1], &p[1]) ||
-        !ParseDouble(t[2], &p[2]))
-      return fail("a vertex needs 3 numbers");
+    if (!ParseNumbers(t, 0, 3, p.data())) return fail("a vertex needs 3 numbers");
     soup->points.push_back(p);
-    soup->point_line.push_back(number);
+    soup->point_line.push_back(reader.line());
   }
   for (long f = 0; f < nf; ++f) {
-    if (!next(&t))
+    if (!reader.NextLine(&t))
       return fail("the file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
                   " faces");
     long n = 0;
-    if (!ParseInt(t[0], &n) || n < 3 || static_cast<long>(t.size()) < n + 1)
+    if (!ParseInteger(t[0], &n) || n < 3 || static_cast<long>(t.size()) < n + 1)
       return fail("a face needs a vertex count >= 3 and that many indices");
     std::vector<int> polygon;
     for (long k = 1; k <= n; ++k) {
       long index = 0;
-      if (!ParseInt(t[k], &index)) return fail("unparsable face index '" + t[k] + "'");
+      if (!ParseInteger(t[k], &index)) return fail("unparsable face index '" + t[k] + "'");
       if (index < 0 || index >= nv)
         return fail("face index " + t[k] + " is out of range (" + std::to_string(nv) +
                     " vertices)");
       polygon.push_back(static_cast<int>(index));
     }
     soup->polygons.push_back(std::move(polygon));
-    soup->polygon_line.push_back(number);
+    soup->polygon_line.push_back(reader.line());
   }
   return true;
 }
@@ -303,12 +251,12 @@ class PlyBody {
     }
     if (IsIntegerType(type)) {
       long v = 0;
-      if (!ParseInt(token, &v)) {
+      if (!ParseInteger(token, &v)) {
         *what = "unparsable integer '" + token + "'";
         return false;
       }
       *value = static_cast<double>(v);
-    } else if (!ParseDouble(token, value)) {
+    } else if (!ParseNumber(token, value)) {
       *what = "unparsable number '" + token + "'";
       return false;
     }
@@ -327,30 +275,22 @@ struct PlyHeader {
   int lines = 0;
 };
 
-bool ReadPlyHeader(const std::string& path, std::istream& in, PlyHeader* header,
-                   std::string* error) {
-  int& number = header->lines;
-  std::string line;
-  auto header_line = [&]() {
-    if (!std::getline(in, line)) return false;
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    return true;
-  };
+bool ReadPlyHeader(TextReader* reader, PlyHeader* header, std::string* error) {
   auto fail_header = [&](const std::string& what) {
-    *error = path + ": PLY header line " + std::to_string(number) + ": " + what;
+    *error = reader->Error("PLY header: " + what);
     return false;
   };
-  if (!header_line() || line != "ply") {
-    *error = path + ": not a PLY file (the first line is not 'ply')";
+  std::string first;
+  if (!reader->NextRawLine(&first) || first != "ply") {
+    *error = reader->FileError("not a PLY file (the first line is not 'ply')");
     return false;
   }
   bool has_format = false;
   std::vector<PlyElement>& elements = header->elements;
   for (;;) {
-    if (!header_line()) return fail_header("the file ends before 'end_header'");
-    const std::vector<std::string> t = Tokens(line);
-    if (t.empty() || t[0] == "comment" || t[0] == "obj_info") continue;
+    std::vector<std::string> t;
+    if (!reader->NextLine(&t)) return fail_header("the file ends before 'end_header'");
+    if (t[0] == "comment" || t[0] == "obj_info") continue;
     if (t[0] == "end_header") break;
     if (t[0] == "format") {
       if (t.size() != 3 || t[2] != "1.0") return fail_header("expected 'format <type> 1.0'");
@@ -366,7 +306,7 @@ bool ReadPlyHeader(const std::string& path, std::istream& in, PlyHeader* header,
       has_format = true;
     } else if (t[0] == "element") {
       long count = 0;
-      if (t.size() != 3 || !ParseInt(t[2], &count) || count < 0)
+      if (t.size() != 3 || !ParseInteger(t[2], &count) || count < 0)
         return fail_header("expected 'element <name> <count>'");
       elements.push_back({t[1], count, {}});
     } else if (t[0] == "property") {
@@ -392,6 +332,7 @@ bool ReadPlyHeader(const std::string& path, std::istream& in, PlyHeader* header,
     }
   }
   if (!has_format) return fail_header("no 'format' line");
+  header->lines = reader->line();
   return true;
 }
 
@@ -447,9 +388,9 @@ bool ReadPlyBody(const std::string& path, const PlyHeader& header, const PlyLayo
           *error = path + ": PLY: the file ends after " + std::to_string(i) + " of " +
                    std::to_string(e.count) + " " + e.name + " items";
         } else {
-          *error = path + ": PLY " + e.name + " " + std::to_string(i) +
-                   (item_line > 0 ? " (line " + std::to_string(item_line) + ")" : "") + ": " +
-                   problem;
+          // ASCII: "path:line: ..." as every text reader says it; binary: no line.
+          *error = (item_line > 0 ? FileLine(path, item_line) : path) + ": PLY " + e.name + " " +
+                   std::to_string(i) + ": " + problem;
         }
         return false;
       };
@@ -497,16 +438,21 @@ bool ReadPlyBody(const std::string& path, const PlyHeader& header, const PlyLayo
 }  // namespace
 
 bool ReadPly(const std::string& path, PolygonSoup* soup, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *error = path + ": cannot be opened";
+  // The header as text (no comments: PLY has its own 'comment' lines), the body from the same
+  // stream, ASCII or binary.
+  TextReader::Options options;
+  options.hash_comments = false;
+  options.binary = true;
+  TextReader reader(path, options);
+  if (!reader.ok()) {
+    *error = reader.OpenError();
     return false;
   }
   PlyHeader header;
   PlyLayout layout;
-  return ReadPlyHeader(path, in, &header, error) &&
+  return ReadPlyHeader(&reader, &header, error) &&
          FindPlyLayout(path, header.elements, &layout, error) &&
-         ReadPlyBody(path, header, layout, in, soup, error);
+         ReadPlyBody(path, header, layout, reader.stream(), soup, error);
 }
 
 }  // namespace ipvf

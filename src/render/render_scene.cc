@@ -11,7 +11,7 @@
 #include "integrate/param_io.h"
 #include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
-#include "util/line_reader.h"
+#include "util/text_reader.h"
 
 namespace ipvf {
 
@@ -73,40 +73,45 @@ RenderScene SceneFromRun(const FieldRun& run) {
 
 namespace {
 
+// Two integers from a line's first two tokens.
+bool TwoIntegers(const std::vector<std::string>& t, long* a, long* b) {
+  return t.size() >= 2 && ParseInteger(t[0], a) && ParseInteger(t[1], b);
+}
+
 bool ReadSings(const std::string& path, int num_vertices, RenderScene* scene, std::string* error) {
-  LineReader reader(path);
-  std::istringstream fields;
-  int n = 0, count = 0;
-  if (!reader.ok() || !reader.Next(&fields) || !(fields >> n >> count) || count < 0) {
-    *error = path + ": expected a first line 'N #S'";
+  TextReader reader(path);
+  std::vector<std::string> t;
+  long n = 0, count = 0;
+  if (!reader.ok() || !reader.NextLine(&t) || !TwoIntegers(t, &n, &count) || count < 0) {
+    *error = reader.FileError("expected a first line 'N #S'");
     return false;
   }
-  for (int i = 0; i < count; ++i) {
-    int v = 0, index = 0;
-    if (!reader.Next(&fields) || !(fields >> v >> index)) {
-      *error = reader.Where() + "expected 'vertex index' (singularity " + std::to_string(i + 1) +
-               " of " + std::to_string(count) + ")";
+  for (long i = 0; i < count; ++i) {
+    long v = 0, index = 0;
+    if (!reader.NextLine(&t) || !TwoIntegers(t, &v, &index)) {
+      *error = reader.Error("expected 'vertex index' (singularity " + std::to_string(i + 1) +
+                            " of " + std::to_string(count) + ")");
       return false;
     }
     if (v < 0 || v >= num_vertices) {
-      *error = reader.Where() + "vertex " + std::to_string(v) + " is out of range";
+      *error = reader.Error("vertex " + std::to_string(v) + " is out of range");
       return false;
     }
-    scene->singularities.emplace_back(v, index);
+    scene->singularities.emplace_back(static_cast<int>(v), static_cast<int>(index));
   }
   return true;
 }
 
 bool ReadSeams(const std::string& path, int num_vertices, RenderScene* scene, std::string* error) {
-  LineReader reader(path);
-  std::istringstream fields;
-  while (reader.Next(&fields)) {
-    int a = 0, b = 0;
-    if (!(fields >> a >> b) || a < 0 || b < 0 || a >= num_vertices || b >= num_vertices) {
-      *error = reader.Where() + "expected two vertex ids 'v0 v1' in range";
+  TextReader reader(path);
+  std::vector<std::string> t;
+  while (reader.NextLine(&t)) {
+    long a = 0, b = 0;
+    if (!TwoIntegers(t, &a, &b) || a < 0 || b < 0 || a >= num_vertices || b >= num_vertices) {
+      *error = reader.Error("expected two vertex ids 'v0 v1' in range");
       return false;
     }
-    scene->seams.emplace_back(a, b);
+    scene->seams.emplace_back(static_cast<int>(a), static_cast<int>(b));
   }
   return true;
 }
