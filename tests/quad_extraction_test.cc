@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <set>
 
 #include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
@@ -255,7 +256,8 @@ TEST(QuadExtractionTest, DefectsAreCountedAndOnlySimplePolygonsWritten) {
   EXPECT_FALSE(r.IsPureQuadMesh());
   EXPECT_GT(r.non_quad_faces + r.unmatched_lines + r.open_lines, 0);
   EXPECT_LE(r.degenerate_faces, r.non_quad_faces);
-  EXPECT_LE(static_cast<int>(quads.faces.size()), r.quads + r.non_quad_faces - r.degenerate_faces);
+  EXPECT_LE(static_cast<int>(quads.faces.size()),
+            r.quads + r.non_quad_faces - r.degenerate_faces + r.hole_quads);
   for (const auto& f : quads.faces) {
     ASSERT_GE(f.size(), 3u);
     std::vector<int> sorted = f;
@@ -339,6 +341,93 @@ TEST(QuadExtractionTest, Genus2PolycubeThroughThePipeline) {
   const Singularities& s = run.quad.grid.rounded.singularities;
   std::printf("two-holed slab: %d quads, %d vertices, %d irregular, %zu singularities\n", r.quads,
               r.vertices, r.irregular_vertices, s.vertex.size());
+}
+
+// An n x n grid of unit quads (vertex (i, j) = i + (n + 1) j), counter-clockwise, with the quads
+// (i, j) in `missing` left out; the outer boundary is the input's boundary.
+QuadMesh GridWithHoles(int n, const std::set<std::pair<int, int>>& missing) {
+  QuadMesh q;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      q.vertices.emplace_back(i, j, 0.0);
+      q.on_boundary.push_back(i == 0 || j == 0 || i == n || j == n);
+      q.mesh_vertex.push_back(-1);
+      q.mesh_face.push_back(0);
+    }
+  auto id = [n](int i, int j) { return i + (n + 1) * j; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      if (!missing.count({i, j}))
+        q.faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  q.valence.assign(q.vertices.size(), 0);
+  std::set<std::pair<int, int>> edges;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      if (i < n) edges.insert({id(i, j), id(i + 1, j)});
+      if (j < n) edges.insert({id(i, j), id(i, j + 1)});
+    }
+  for (const auto& [a, b] : edges) ++q.valence[a], ++q.valence[b];
+  return q;
+}
+
+// Every directed edge of the faces once, and its reverse once unless on the outer boundary.
+void ExpectClosedExceptTheOuterBoundary(const QuadMesh& q, int n) {
+  std::map<std::pair<int, int>, int> half;
+  for (const auto& f : q.faces)
+    for (size_t i = 0; i < f.size(); ++i) ++half[{f[i], f[(i + 1) % f.size()]}];
+  int open = 0;
+  for (const auto& [e, count] : half) {
+    EXPECT_EQ(count, 1);
+    open += !half.count({e.second, e.first});
+  }
+  EXPECT_EQ(open, 4 * n);
+}
+
+TEST(QuadHoleFillingTest, TheMissingQuadIsWrittenBack) {
+  QuadMesh q = GridWithHoles(4, {{1, 1}});
+  const HoleFilling h = FillQuadHoles(&q);
+  EXPECT_EQ(h.filled, 1);
+  EXPECT_EQ(h.quads, 1);
+  EXPECT_EQ(h.left, 0);
+  ASSERT_EQ(q.faces.size(), 16u);
+  ExpectClosedExceptTheOuterBoundary(q, 4);
+  // The same four corners as the quad left out, counter-clockwise like the others.
+  std::vector<int> f = q.faces.back();
+  std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+  EXPECT_EQ(f, (std::vector<int>{6, 7, 12, 11}));
+}
+
+TEST(QuadHoleFillingTest, TwoAndThreeMissingQuadsInARowGetAFan) {
+  for (int k : {2, 3}) {
+    std::set<std::pair<int, int>> missing;
+    for (int i = 0; i < k; ++i) missing.insert({1 + i, 2});
+    QuadMesh q = GridWithHoles(5, missing);
+    const std::vector<int> valence = q.valence;
+    const HoleFilling h = FillQuadHoles(&q);
+    EXPECT_EQ(h.filled, 1) << k;
+    EXPECT_EQ(h.quads, k) << k;
+    ExpectClosedExceptTheOuterBoundary(q, 5);
+    // Each of the k - 1 diagonals adds an edge at both of its ends.
+    int added = 0;
+    for (size_t v = 0; v < valence.size(); ++v) added += q.valence[v] - valence[v];
+    EXPECT_EQ(added, 2 * (k - 1)) << k;
+  }
+}
+
+TEST(QuadHoleFillingTest, LargerHolesAndTheInputBoundaryStayOpen) {
+  // A 2 x 2 block of missing quads (a loop of 8 corners around a vertex no face has) is filled;
+  // an L of four (a loop of 10) is counted, not filled; a quad missing at the outer boundary
+  // is part of the input's boundary.
+  QuadMesh block = GridWithHoles(6, {{1, 1}, {2, 1}, {1, 2}, {2, 2}});
+  EXPECT_EQ(FillQuadHoles(&block).quads, 3);
+  QuadMesh l = GridWithHoles(6, {{1, 1}, {2, 1}, {3, 1}, {1, 2}});
+  const HoleFilling h = FillQuadHoles(&l);
+  EXPECT_EQ(h.filled, 0);
+  EXPECT_EQ(h.left, 1);
+  EXPECT_EQ(h.left_edges, 10);
+  QuadMesh edge = GridWithHoles(4, {{0, 1}});
+  const HoleFilling e = FillQuadHoles(&edge);
+  EXPECT_EQ(e.filled + e.left, 0);
 }
 
 }  // namespace

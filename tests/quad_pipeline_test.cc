@@ -96,28 +96,26 @@ std::map<size_t, int> WrittenFaces(const QuadMesh& q) {
 }
 
 // Every face the report counts is written (quads and polygons) or counted as not written
-// (degenerate, unclosed); on a closed input the written mesh has no boundary edge unless lost
-// or unmatched iso-lines explain it.
+// (degenerate, unclosed), and the quads written into the holes those leave are counted too; on
+// a closed input the written mesh's boundary edges are exactly the edges of the holes left.
 void ExpectFacesAccountedFor(const QuadExtractionReport& r, const QuadMesh& q, bool closed) {
   const std::map<size_t, int> sizes = WrittenFaces(q);
   int polygons = 0;
   for (const auto& [n, count] : sizes)
     if (n != 4) polygons += count;
-  EXPECT_EQ(sizes.count(4) ? sizes.at(4) : 0, r.quads);
+  EXPECT_EQ(sizes.count(4) ? sizes.at(4) : 0, r.quads + r.hole_quads);
   EXPECT_EQ(polygons, r.polygons);
   EXPECT_EQ(r.non_quad_faces, r.polygons + r.degenerate_faces + r.unclosed_faces);
-  EXPECT_EQ(static_cast<int>(q.faces.size()), r.quads + r.polygons);
+  EXPECT_EQ(static_cast<int>(q.faces.size()), r.quads + r.polygons + r.hole_quads);
+  EXPECT_LE(r.holes_filled, r.hole_quads);
   if (!closed) return;
   std::map<std::pair<int, int>, int> edges;
   for (const auto& f : q.faces)
     for (size_t i = 0; i < f.size(); ++i) ++edges[std::minmax(f[i], f[(i + 1) % f.size()])];
   int boundary = 0;
   for (const auto& [e, count] : edges) boundary += count == 1;
-  // Holes in the written mesh come only from faces not written, and a walk stays unclosed
-  // only at a lost or unmatched iso-line.
-  if (r.unclosed_faces + r.degenerate_faces == 0) {
-    EXPECT_EQ(boundary, 0);
-  }
+  EXPECT_EQ(boundary, r.holes_left_edges);
+  // A walk stays unclosed only at a lost or unmatched iso-line.
   if (r.unclosed_faces > 0) {
     EXPECT_GT(r.open_lines + r.unmatched_lines, 0);
   }

@@ -401,6 +401,11 @@ int main(int argc, char** argv) {
   const ipvf::SolveDomain domain = ipvf::DomainOf(run.input, run.constraints, run.initial);
   run.solve = ipvf::SolveField(options, stopping, domain, run.initial, progress);
   if (integer_grid && run.solve.integration.ok) {
+    // Retries at nearby scales (ComputeQuads) only within three quarters of the field solve's
+    // time, so that the quad stage (with the relaxation) stays shorter than the solve.
+    grid.retry_seconds = 0.75 * run.solve.report.seconds;
+    if (grid.time_limit_s > 0.0)
+      grid.retry_seconds = std::min(grid.retry_seconds, grid.time_limit_s);
     run.quad =
         ipvf::ComputeQuads(grid, run.input, run.constraints.features, domain, run.solve.field);
     if (!run.quad.ok) std::fprintf(stderr, "ipvf: %s\n", run.quad.error.c_str());

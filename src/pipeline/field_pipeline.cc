@@ -472,6 +472,10 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
                         const FrameField& field) {
+  const auto start = std::chrono::steady_clock::now();
+  auto elapsed = [&]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   QuadResult result;
   // Rounded where the field was solved; the quad size is in the mesh's lengths, and the quads
   // are traced on the mesh (same faces, same UVs).
@@ -480,13 +484,30 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   for (const FeatureChain& chain : features.chains) options.aligned_chains.push_back(chain.edges);
   options.surface_area = 0.0;
   for (double a : input.geometry.face_area) options.surface_area += a;
-  result.grid = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, options);
-  result.ok = result.grid.ok;
-  if (!result.ok) {
-    result.error = result.grid.error;
-    return result;
-  }
-  result.report = ExtractQuads(input.mesh, result.grid.rounded.param, &result.quads);
+  // One rounding and its quad mesh; the kept one is the first with the fewest defects.
+  int solves = 0, roundings = 0;
+  auto attempt = [&](const IntegerGridOptions& o) {
+    IntegerGridMap grid = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, o);
+    solves += grid.solves;
+    ++roundings;
+    if (!grid.ok) return grid.error;
+    QuadMesh quads;
+    const QuadExtractionReport report = ExtractQuads(input.mesh, grid.rounded.param, &quads);
+    // Fewest defects away from the boundary first (a coarser scale has fewer boundary
+    // polygons on an open mesh, which is no reason to take it), then in all.
+    const auto key = [](const QuadExtractionReport& r) {
+      return std::make_pair(r.Defects(/*interior_only=*/true), r.Defects());
+    };
+    if (!result.ok || key(report) < key(result.report)) {
+      result.ok = true;
+      result.grid = std::move(grid);
+      result.quads = std::move(quads);
+      result.report = report;
+    }
+    return std::string();
+  };
+  result.error = attempt(options);
+  if (!result.ok) return result;
   // The flip check is greedy too: on some meshes it ends with more defects than rounding to
   // the nearest integer (3holes at quad size 4: 60 non-quad faces with it at commit 7cbfde8,
   // 13 without it at af3b03b). When the quad mesh has defects away from the boundary, round
@@ -494,22 +515,28 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   if (options.avoid_flips && result.report.Defects(/*interior_only=*/true) > 0) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
-    IntegerGridMap other = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, nearest);
-    if (other.ok) {
-      QuadMesh quads;
-      const QuadExtractionReport report = ExtractQuads(input.mesh, other.rounded.param, &quads);
-      const double seconds = result.grid.seconds + other.seconds;
-      const int solves = result.grid.solves + other.solves;
-      if (report.Defects() < result.report.Defects()) {
-        result.grid = std::move(other);
-        result.quads = std::move(quads);
-        result.report = report;
-      }
-      result.grid.seconds = seconds;
-      result.grid.solves = solves;
-      result.grid.roundings = 2;
-    }
+    attempt(nearest);
   }
+  // Still defects away from the boundary: the rounding at a scale 2% or 4% off the one asked
+  // for (at most 8% more or fewer quads; the count is approximate anyway) rounds every quantity
+  // from another fraction, and often folds less. Tried in the order of the distance from the asked
+  // scale, while one more rounding (as long as the longest so far) fits in options.retry_seconds.
+  double longest = elapsed();
+  for (double factor : {1.02, 0.98, 1.04, 0.96}) {
+    if (result.report.Defects(/*interior_only=*/true) == 0 ||
+        elapsed() + longest > options.retry_seconds)
+      break;
+    const double before = elapsed();
+    IntegerGridOptions other = options;
+    other.scale_factor = factor;
+    attempt(other);
+    longest = std::max(longest, elapsed() - before);
+    ++result.scale_retries;
+  }
+  // Every rounding and extraction but the kept extraction (QuadExtractionReport::seconds).
+  result.grid.seconds = elapsed() - result.report.seconds;
+  result.grid.solves = solves;
+  result.grid.roundings = roundings;
   result.relax = RelaxQuads(input.mesh, features.feature_edge, options.relax, &result.quads);
   return result;
 }

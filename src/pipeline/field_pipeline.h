@@ -219,6 +219,7 @@ struct QuadResult {
   QuadMesh quads;
   QuadExtractionReport report;
   QuadRelaxReport relax;
+  int scale_retries = 0;  // roundings at nearby scales (IntegerGridOptions::retry_seconds)
 };
 
 // Stage 6: the fields, the integration and the integer-grid map in the mesh's frames and
@@ -267,8 +268,10 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 
 // Stage 5: the integer-grid map of `field` (where it was solved) and the quad mesh extracted
 // from it on input.mesh. With options.avoid_flips, a quad mesh with defects away from the
-// boundary makes it round a second time to the nearest integers and keep the quad mesh with
-// fewer defects (IntegerGridMap::roundings, avoid_flips say which).
+// boundary makes it round a second time to the nearest integers, then (within
+// options.retry_seconds) at scales 2% and 4% off the one asked for, and keep the first quad mesh
+// with the fewest defects (away from the boundary, then in all) (IntegerGridMap::roundings,
+// avoid_flips, scale_factor say which).
 QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
                         const FrameField& field);

@@ -372,6 +372,8 @@ bool ChooseScale(const MeshGeometry& geometry, const Parameterization& unit,
     out->error = "integer grid: quad_size must be > 0 or target_quads given";
     return false;
   }
+  out->scale *= options.scale_factor;
+  out->scale_factor = options.scale_factor;
   out->quads_per_length = out->scale * g;
   return true;
 }

@@ -43,6 +43,12 @@ struct IntegerGridOptions {
   // scale that gives about that many quads (UV area / 1).
   double quad_size = 4.0;
   long target_quads = 0;
+  // Multiplies the scale chosen from quad_size or target_quads (1: as asked; the pipeline's
+  // retries at a nearby scale, ComputeQuads).
+  double scale_factor = 1.0;
+  // The pipeline's budget (seconds) for rounding again at nearby scales when the quad mesh has
+  // defects away from the boundary (ComputeQuads); 0: none.
+  double retry_seconds = 0.0;
   double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
   // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its
   // four integer neighbours that adds no flip; false: always the nearest (Bommes et al.).
@@ -89,10 +95,11 @@ struct IntegerGridMap {
   // The flip repair after rounding (rounded_measures are after it).
   FlipRepairReport flip_repair;
   bool avoid_flips = true;  // the options' value this map was rounded with
-  // Roundings run for it (the pipeline's ComputeIntegerGrid tries the nearest rounding when
-  // the flip check leaves defects; `solves` and `seconds` then count both).
+  // Roundings run for it (the pipeline's ComputeQuads tries the nearest rounding, then nearby
+  // scales, when the flip check leaves defects; `solves` and `seconds` then count them all).
   int roundings = 1;
-  int passes = 0;  // extra greedy passes run because quantities were left non-integer
+  double scale_factor = 1.0;  // the options' value this map was rounded with
+  int passes = 0;             // extra greedy passes run because quantities were left non-integer
   // Quantities rounded to another of the four integer points around them than the nearest,
   // because the nearest added flipped faces.
   int alternative_roundings = 0;

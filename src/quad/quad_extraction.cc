@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <tuple>
 
 #include "util/ply_format.h"
@@ -165,6 +166,7 @@ class QuadExtractor {
     CloseBoundaryLoops();
     WalkFaces(quads);
     WriteVertices(quads);
+    FillHoles(quads);
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report_;
@@ -182,6 +184,7 @@ class QuadExtractor {
   void CloseBoundaryLoops();
   void WalkFaces(QuadMesh* quads);
   void WriteVertices(QuadMesh* quads);
+  void FillHoles(QuadMesh* quads);
 
   // The key of an integer point z of face fi at loc: equal for the same point seen from the
   // faces that share it (a mesh vertex, a place on a mesh edge, or a face's interior).
@@ -674,11 +677,111 @@ void QuadExtractor::WriteVertices(QuadMesh* quads) {
   report_.vertices = static_cast<int>(vertices_.size());
 }
 
+void QuadExtractor::FillHoles(QuadMesh* quads) {
+  const HoleFilling h = FillQuadHoles(quads);
+  report_.holes_filled = h.filled;
+  report_.hole_quads = h.quads;
+  report_.holes_left = h.left;
+  report_.holes_left_edges = h.left_edges;
+  // The irregular count after the fans' diagonals.
+  report_.irregular_vertices = 0;
+  for (size_t v = 0; v < quads->valence.size(); ++v)
+    report_.irregular_vertices += !quads->on_boundary[v] && quads->valence[v] != 4;
+}
+
 }  // namespace
 
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
                                   QuadMesh* quads) {
   return QuadExtractor(mesh, igm).Run(quads);
+}
+
+// Loops of half-edges whose reverse no written face has, away from the input's boundary: the
+// holes that walks not written leave (QuadExtractionReport::holes_filled). A loop is followed
+// only where it is unambiguous (one such half-edge leaves each of its vertices).
+HoleFilling FillQuadHoles(QuadMesh* quads) {
+  HoleFilling h;
+  std::map<std::pair<int, int>, int> half;  // directed edge -> times used
+  for (const auto& f : quads->faces)
+    for (size_t i = 0; i < f.size(); ++i) ++half[{f[i], f[(i + 1) % f.size()]}];
+  std::map<int, std::vector<int>> next;  // open half-edges a -> b, by a
+  int open = 0, closed = 0;              // open half-edges; of those, filled or the input's
+  for (const auto& [e, count] : half)
+    if (count == 1 && !half.count({e.second, e.first})) {
+      next[e.first].push_back(e.second);
+      ++open;
+    }
+  std::set<int> done;
+  for (const auto& [start, targets] : next) {
+    if (done.count(start)) continue;
+    std::vector<int> loop;
+    bool simple = true;
+    for (int v = start; loop.size() <= next.size();) {
+      if (done.count(v)) {
+        simple = v == start && !loop.empty();
+        break;
+      }
+      const auto it = next.find(v);
+      if (it == next.end() || it->second.size() != 1) {
+        simple = false;
+        break;
+      }
+      done.insert(v);
+      loop.push_back(v);
+      v = it->second[0];
+    }
+    bool at_boundary = false;
+    for (int v : loop) at_boundary |= quads->on_boundary[v];
+    const int n = static_cast<int>(loop.size());
+    if (at_boundary) {  // the input's own boundary
+      closed += n;
+      continue;
+    }
+    if (!simple || n < 4 || n % 2 != 0 || n > 8) {
+      ++h.left;
+      continue;
+    }
+    closed += n;
+    // The faces around run a -> b along the loop; the filling runs b -> a: the loop reversed.
+    std::reverse(loop.begin(), loop.end());
+    // Of the fans from each corner, the one whose quads are least distorted: the largest
+    // smallest scaled Jacobian, against the normal of the hole as a whole (Newell's), so that a
+    // quad folded over is negative.
+    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+    for (int i = 0; i < n; ++i)
+      normal += quads->vertices[loop[i]].cross(quads->vertices[loop[(i + 1) % n]]);
+    auto fan_quality = [&](int first) {
+      double worst = INFINITY;
+      for (int k = 1; k + 2 < n; k += 2) {
+        const int c[4] = {loop[first], loop[(first + k) % n], loop[(first + k + 1) % n],
+                          loop[(first + k + 2) % n]};
+        for (int i = 0; i < 4; ++i) {
+          const Eigen::Vector3d a = quads->vertices[c[(i + 1) % 4]] - quads->vertices[c[i]];
+          const Eigen::Vector3d b = quads->vertices[c[(i + 3) % 4]] - quads->vertices[c[i]];
+          const double scale = a.norm() * b.norm() * normal.norm();
+          worst = std::min(worst, scale > 0.0 ? a.cross(b).dot(normal) / scale : -1.0);
+        }
+      }
+      return worst;
+    };
+    int first = 0;
+    for (int f = 1; f < (n == 4 ? 1 : n); ++f)
+      if (fan_quality(f) > fan_quality(first)) first = f;
+    std::rotate(loop.begin(), loop.begin() + first, loop.end());
+    for (int k = 1; k + 2 < n; k += 2) {
+      quads->faces.push_back({loop[0], loop[k], loop[k + 1], loop[k + 2]});
+      ++h.quads;
+      if (k > 1) {  // the fan's diagonal loop[0] - loop[k]: one more edge at both ends
+        ++quads->valence[loop[0]];
+        ++quads->valence[loop[k]];
+      }
+    }
+    ++h.filled;
+  }
+  // Every open half-edge not filled and not on a loop of the input's boundary, also those a
+  // walk stopped short of at a vertex with two of them.
+  h.left_edges = open - closed;
+  return h;
 }
 
 std::string FormatQuadObj(const QuadMesh& quads) {

@@ -59,18 +59,41 @@ struct QuadExtractionReport {
   int boundary_vertices = 0;                // on the mesh boundary (regular: valence 3; corners 2)
   int boundary_crossings = 0;               // of those, where an iso-line leaves the mesh
   int boundary_loops_without_vertices = 0;  // boundary loops no iso-line reaches
+  // Holes: loops of edges with a face on one side only, away from the input's boundary, that
+  // the walks not written leave in the quad mesh (around a fold the rounding left, a walk runs
+  // into a lost line). One with 4 distinct corners is the quad the walk missed and is written
+  // as that quad; one with 6 or 8 as 2 or 3 quads (a fan from its first corner); the others
+  // stay holes (holes_left; holes_left_edges: the edges with a face on one side only, off the
+  // input's boundary, that are left).
+  int holes_filled = 0, hole_quads = 0;
+  int holes_left = 0, holes_left_edges = 0;
   double seconds = 0.0;
-  // Non-quad faces, lost and unmatched lines, non-manifold edges; without the non-quad faces
-  // at the boundary when interior_only.
+  // What went wrong in the extraction itself: non-quad faces, lost and unmatched lines,
+  // non-manifold edges; without the non-quad faces at the boundary when interior_only. The
+  // pipeline rounds again while this is not 0 (ComputeQuads).
   int Defects(bool interior_only = false) const {
     return non_quad_faces - (interior_only ? non_quad_boundary_faces : 0) + open_lines +
            unmatched_lines + non_manifold_edges;
   }
-  bool IsPureQuadMesh() const { return Defects() == 0 && boundary_loops_without_vertices == 0; }
+  // The mesh written: quads only, no hole (after the filling), manifold edges, every boundary
+  // loop of the input reached.
+  bool IsPureQuadMesh() const {
+    return polygons == 0 && holes_left == 0 && non_manifold_edges == 0 &&
+           boundary_loops_without_vertices == 0;
+  }
 };
 
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
                                   QuadMesh* quads);
+
+// The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
+// loops of half-edges no face has the reverse of, followed where unambiguous. Loops of 4, 6 or
+// 8 distinct corners get 1, 2 or 3 quads (a fan from the first corner, whose diagonals add to
+// the corners' valence); the others are counted. ExtractQuads calls it last.
+struct HoleFilling {
+  int filled = 0, quads = 0, left = 0, left_edges = 0;
+};
+HoleFilling FillQuadHoles(QuadMesh* quads);
 
 // OBJ text of the quad mesh (v, then f with 1-based indices).
 std::string FormatQuadObj(const QuadMesh& quads);

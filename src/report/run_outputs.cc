@@ -23,6 +23,15 @@ std::string Format(const char* format, ...) {
   return buffer;
 }
 
+// ", rounded 3 times, the nearest one at 1.04 x the scale kept", or nothing after one rounding.
+std::string KeptRounding(const IntegerGridMap& g) {
+  if (g.roundings <= 1) return "";
+  std::string kept = Format(", rounded %d times, the %s one", g.roundings,
+                            g.avoid_flips ? "flip-checked" : "nearest");
+  if (g.scale_factor != 1.0) kept += Format(" at %.2f x the scale", g.scale_factor);
+  return kept + " kept";
+}
+
 }  // namespace
 
 bool WriteInitialField(const MeshInput& input, const InitialFieldResult& initial,
@@ -95,12 +104,9 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
              "rounded in %d solves (%.2fs, %d left non-integer%s); corner change mean %.3f max "
              "%.3f quads; flipped faces %d -> %d (%d before the repair)",
              g.quads_per_length, g.integer_translations, g.integer_vertices, g.solves, g.seconds,
-             g.not_integer,
-             g.roundings > 1 ? (g.avoid_flips ? ", rounded twice, the flip-checked one kept"
-                                              : ", rounded twice, the nearest one kept")
-                             : "",
-             g.corner_change_mean, g.corner_change_max, g.seamless_measures.flipped_faces,
-             g.rounded_measures.flipped_faces, g.flip_repair.flips_before));
+             g.not_integer, KeptRounding(g).c_str(), g.corner_change_mean, g.corner_change_max,
+             g.seamless_measures.flipped_faces, g.rounded_measures.flipped_faces,
+             g.flip_repair.flips_before));
   if (g.time_limit_hit)
     out(
         Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
@@ -111,10 +117,12 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
       Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
              "non-quad faces (%d at the boundary; written: %d polygons; not written: %d "
              "degenerate, %d unclosed), %d open and %d unmatched iso-lines, %d non-manifold "
-             "edges: %s (%.2fs)",
+             "edges; the holes they leave: %d filled with %d quads, %d left (%d edges): %s "
+             "(%.2fs)",
              q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
              q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces,
-             q.open_lines, q.unmatched_lines, q.non_manifold_edges,
+             q.open_lines, q.unmatched_lines, q.non_manifold_edges, q.holes_filled, q.hole_quads,
+             q.holes_left, q.holes_left_edges,
              q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds));
   const QuadRelaxReport& r = run.quad.relax;
   if (r.sweeps > 0)
