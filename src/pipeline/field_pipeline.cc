@@ -233,6 +233,12 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
     InitialFieldInfo info;
     if (!InitialFieldOn(inputs, input, file_field, &design, &field, &info, &on_design, error))
       return false;
+    // Without a copy the solve takes the constraints as given, not scaled to z^(0) as
+    // everywhere else: so it has since the quad-scale design came in, and the feature figures in
+    // benchmarks/README.md are measured so (scaled, fandisk --align_sharp_edges=30 at quad size 1
+    // follows 93.9% of its sharp length instead of 96.7%). Kept until it is measured on all of
+    // them.
+    if (!copy) on_design = constraints.constraints;
     const TriMesh& m = copy ? design.mesh : input.mesh;
     const MeshGeometry& g = copy ? design.geometry : input.geometry;
     if (inputs.cancel_pairs) {
@@ -520,7 +526,8 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   // Still defects away from the boundary: the rounding at a scale 2% or 4% off the one asked
   // for (at most 8% more or fewer quads; the count is approximate anyway) rounds every quantity
   // from another fraction, and often folds less. Tried in the order of the distance from the asked
-  // scale, while one more rounding (as long as the longest so far) fits in options.retry_seconds.
+  // scale, while one more rounding fits in options.retry_seconds (taken as long as the longest
+  // retry so far, and before the first as long as the roundings above together).
   double longest = elapsed();
   for (double factor : {1.02, 0.98, 1.04, 0.96}) {
     if (result.report.Defects(/*interior_only=*/true) == 0 ||
@@ -531,7 +538,6 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     other.scale_factor = factor;
     attempt(other);
     longest = std::max(longest, elapsed() - before);
-    ++result.scale_retries;
   }
   // Every rounding and extraction but the kept extraction (QuadExtractionReport::seconds).
   result.grid.seconds = elapsed() - result.report.seconds;

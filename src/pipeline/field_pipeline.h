@@ -219,7 +219,6 @@ struct QuadResult {
   QuadMesh quads;
   QuadExtractionReport report;
   QuadRelaxReport relax;
-  int scale_retries = 0;  // roundings at nearby scales (IntegerGridOptions::retry_seconds)
 };
 
 // Stage 6: the fields, the integration and the integer-grid map in the mesh's frames and
