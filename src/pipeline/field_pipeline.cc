@@ -236,7 +236,7 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
     // Without a copy the solve takes the constraints as given, not scaled to z^(0) as
     // everywhere else: so it has since the quad-scale design came in, and the feature figures in
     // benchmarks/README.md are measured so (scaled, fandisk --align_sharp_edges=30 at quad size 1
-    // follows 93.9% of its sharp length instead of 96.7%). Kept until it is measured on all of
+    // follows 93.9% of its sharp length instead of 97.3%). Kept until it is measured on all of
     // them.
     if (!copy) on_design = constraints.constraints;
     const TriMesh& m = copy ? design.mesh : input.mesh;
