@@ -172,7 +172,8 @@ struct ConstraintSet {
 };
 
 // Stage 3: where the field stage runs (the design copy when there is one, else the mesh), the
-// constraints there at the initial field's scale (so that z^(0) meets them exactly), and the
+// constraints the solve takes there (at the initial field's scale, so that z^(0) meets them
+// exactly; as given in a quad-scale design without a copy, DesignAtQuadScale says why), and the
 // initial field.
 struct InitialFieldResult {
   DesignMesh design;
