@@ -556,7 +556,6 @@ FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& 
 MeshResults ResultsOnMesh(const FieldRun& run) {
   const MeshInput& input = run.input;
   MeshResults r;
-  r.initial_field = InitialFieldOnMesh(input, run.initial);
   r.field = run.solve.field;
   r.integration = run.solve.integration;
   r.measures = run.solve.measures;

@@ -1,13 +1,11 @@
 // The pipeline as stages the tools share, each a function from its inputs to its own result:
-//   ReadMeshInput        inputs -> MeshInput            (mesh, geometry, components)
-//   GatherConstraints    MeshInput -> ConstraintSet     (the user's file, strokes, features,
-//   curvature) DesignInitialField   MeshInput, ConstraintSet -> InitialFieldResult (quad-scale
-//   design copy,
-//                        the constraints at the field's scale, the initial field)
-//   SolveField           SolveDomain, InitialFieldResult -> SolveResult (staged solve, stopping
-//   test) ComputeQuads         SolveDomain, SolveResult -> QuadResult (integer-grid map, quads,
-//   relaxation) ResultsOnMesh        all of the above -> MeshResults (a design copy's results in
-//   the mesh's frames)
+//   ReadMeshInput       inputs -> MeshInput (mesh, geometry, components)
+//   GatherConstraints   MeshInput -> ConstraintSet (the user's file, strokes, features, curvature)
+//   DesignInitialField  MeshInput, ConstraintSet -> InitialFieldResult (quad-scale design copy,
+//                       the constraints the solve takes, the initial field)
+//   SolveField          SolveDomain, InitialFieldResult -> SolveResult (stages, stopping test)
+//   ComputeQuads        SolveDomain, field -> QuadResult (integer-grid map, quads, relaxation)
+//   ResultsOnMesh       all of the above -> MeshResults (a design copy's results on the mesh)
 // FieldRun holds them all for the report, the output files and the pictures; no stage writes
 // another's result.
 #ifndef IPVF_PIPELINE_FIELD_PIPELINE_H_
@@ -222,11 +220,11 @@ struct QuadResult {
   QuadRelaxReport relax;
 };
 
-// Stage 6: the fields, the integration and the integer-grid map in the mesh's frames and
+// Stage 6: the returned field, the integration and the integer-grid map in the mesh's frames and
 // measured on the mesh (the UVs are the same; the fields go by the gradient transfer); a copy
 // of the stage results when the field stage ran on the mesh itself.
 struct MeshResults {
-  FrameField initial_field, field;
+  FrameField field;
   IntegrationResult integration;
   ParamMeasures measures;
   IntegerGridMap grid;           // when QuadResult::ok

@@ -10,6 +10,7 @@
 #include <set>
 #include <tuple>
 
+#include "quad/quad_corners.h"
 #include "util/ply_format.h"
 
 namespace ipvf {
@@ -672,7 +673,6 @@ void QuadExtractor::WriteVertices(QuadMesh* quads) {
     quads->mesh_face.push_back(qv.face);
     quads->on_boundary.push_back(qv.boundary);
     report_.boundary_vertices += qv.boundary;
-    report_.irregular_vertices += !qv.boundary && valence != 4;
   }
   report_.vertices = static_cast<int>(vertices_.size());
 }
@@ -683,8 +683,7 @@ void QuadExtractor::FillHoles(QuadMesh* quads) {
   report_.hole_quads = h.quads;
   report_.holes_left = h.left;
   report_.holes_left_edges = h.left_edges;
-  // The irregular count after the fans' diagonals.
-  report_.irregular_vertices = 0;
+  // Irregular vertices: counted here, after the fans' diagonals.
   for (size_t v = 0; v < quads->valence.size(); ++v)
     report_.irregular_vertices += !quads->on_boundary[v] && quads->valence[v] != 4;
 }
@@ -747,20 +746,14 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
     // Of the fans from each corner, the one whose quads are least distorted: the largest
     // smallest scaled Jacobian, against the normal of the hole as a whole (Newell's), so that a
     // quad folded over is negative.
-    Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-    for (int i = 0; i < n; ++i)
-      normal += quads->vertices[loop[i]].cross(quads->vertices[loop[(i + 1) % n]]);
+    const Eigen::Vector3d normal = NewellNormal(quads->vertices, loop);
     auto fan_quality = [&](int first) {
       double worst = INFINITY;
       for (int k = 1; k + 2 < n; k += 2) {
-        const int c[4] = {loop[first], loop[(first + k) % n], loop[(first + k + 1) % n],
-                          loop[(first + k + 2) % n]};
-        for (int i = 0; i < 4; ++i) {
-          const Eigen::Vector3d a = quads->vertices[c[(i + 1) % 4]] - quads->vertices[c[i]];
-          const Eigen::Vector3d b = quads->vertices[c[(i + 3) % 4]] - quads->vertices[c[i]];
-          const double scale = a.norm() * b.norm() * normal.norm();
-          worst = std::min(worst, scale > 0.0 ? a.cross(b).dot(normal) / scale : -1.0);
-        }
+        const std::vector<int> quad = {loop[first], loop[(first + k) % n],
+                                       loop[(first + k + 1) % n], loop[(first + k + 2) % n]};
+        for (int i = 0; i < 4; ++i)
+          worst = std::min(worst, ScaledJacobian(quads->vertices, quad, i, normal));
       }
       return worst;
     };

@@ -62,7 +62,7 @@ struct QuadExtractionReport {
   // Holes: loops of edges with a face on one side only, away from the input's boundary, that
   // the walks not written leave in the quad mesh (around a fold the rounding left, a walk runs
   // into a lost line). One with 4 distinct corners is the quad the walk missed and is written
-  // as that quad; one with 6 or 8 as 2 or 3 quads (a fan from its first corner); the others
+  // as that quad; one with 6 or 8 as 2 or 3 quads (fanned from one corner); the others
   // stay holes (holes_left; holes_left_edges: the edges with a face on one side only, off the
   // input's boundary, that are left).
   int holes_filled = 0, hole_quads = 0;
@@ -88,8 +88,9 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
 
 // The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
 // loops of half-edges no face has the reverse of, followed where unambiguous. Loops of 4, 6 or
-// 8 distinct corners get 1, 2 or 3 quads (a fan from the first corner, whose diagonals add to
-// the corners' valence); the others are counted. ExtractQuads calls it last.
+// 8 distinct corners get 1, 2 or 3 quads (of the fans from each corner, the one with the largest
+// smallest scaled Jacobian against the hole's Newell normal; its diagonals add to the corners'
+// valence); the others are counted. ExtractQuads calls it last.
 struct HoleFilling {
   int filled = 0, quads = 0, left = 0, left_edges = 0;
 };

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "mesh/closest_point.h"
+#include "quad/quad_corners.h"
 
 namespace ipvf {
 namespace {
@@ -66,19 +67,10 @@ struct Corner {
   int face, index;
 };
 
-// Scaled Jacobian of face `f`'s corner k: ((e1 x e2) . n) / (|e1||e2|), e1 to the next
-// corner, e2 to the previous one, n the surface normal under the corner (0 for a zero edge).
-double ScaledJacobian(const std::vector<Vec3>& x, const std::vector<int>& f, int k, const Vec3& n) {
-  const int m = static_cast<int>(f.size());
-  const Vec3 e1 = x[f[(k + 1) % m]] - x[f[k]], e2 = x[f[(k + m - 1) % m]] - x[f[k]];
-  const double l = e1.norm() * e2.norm();
-  return l > 0.0 ? e1.cross(e2).dot(n) / l : 0.0;
-}
-
 // |corner angle - 90 deg| (90 for a zero edge), as benchmarks/quad_quality measures it.
 double AngleDeviation(const std::vector<Vec3>& x, const std::vector<int>& f, int k) {
-  const int m = static_cast<int>(f.size());
-  const Vec3 e1 = x[f[(k + 1) % m]] - x[f[k]], e2 = x[f[(k + m - 1) % m]] - x[f[k]];
+  Vec3 e1, e2;
+  CornerEdges(x, f, k, &e1, &e2);
   if (e1.norm() == 0.0 || e2.norm() == 0.0) return 90.0;
   return std::abs(std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * 180.0 / M_PI - 90.0);
 }
@@ -87,8 +79,8 @@ double AngleDeviation(const std::vector<Vec3>& x, const std::vector<int>& f, int
 // right angle and growing monotonically with |angle - 90 deg| (1 for a zero edge). No
 // trigonometry: the cost is evaluated six times per move.
 double CornerCost(const std::vector<Vec3>& x, const std::vector<int>& f, int k) {
-  const int m = static_cast<int>(f.size());
-  const Vec3 e1 = x[f[(k + 1) % m]] - x[f[k]], e2 = x[f[(k + m - 1) % m]] - x[f[k]];
+  Vec3 e1, e2;
+  CornerEdges(x, f, k, &e1, &e2);
   const double l = e1.squaredNorm() * e2.squaredNorm();
   const double d = e1.dot(e2);
   return l > 0.0 ? d * d / l : 1.0;
@@ -188,7 +180,7 @@ class Relaxer {
     double worst = std::numeric_limits<double>::infinity();
     for (const Corner& c : corners_[v]) {
       const auto& f = quads_.faces[c.face];
-      const Vec3 newell = NewellNormal(f);
+      const Vec3 newell = NewellNormal(x_, f);
       for (int k = 0; k < static_cast<int>(f.size()); ++k)
         worst = std::min(worst, CornerJacobian(f, k, newell));
     }
@@ -200,12 +192,6 @@ class Relaxer {
   double CornerJacobian(const std::vector<int>& f, int k, const Vec3& newell) const {
     return std::min(ScaledJacobian(x_, f, k, newell),
                     ScaledJacobian(x_, f, k, surface_.Normal(quads_.mesh_face[f[k]])));
-  }
-
-  Vec3 NewellNormal(const std::vector<int>& f) const {
-    Vec3 n = Vec3::Zero();
-    for (size_t k = 0; k < f.size(); ++k) n += x_[f[k]].cross(x_[f[(k + 1) % f.size()]]);
-    return n.norm() > 0.0 ? Vec3(n.normalized()) : n;
   }
 
   double TotalAngleCost() const {
@@ -295,7 +281,7 @@ class Relaxer {
     long corners = 0;
     for (const auto& f : quads_.faces) {
       if (f.size() != 4) continue;
-      const Vec3 newell = NewellNormal(f);
+      const Vec3 newell = NewellNormal(x_, f);
       for (int k = 0; k < 4; ++k) {
         sum += AngleDeviation(x_, f, k);
         worst = std::min(worst, CornerJacobian(f, k, newell));
