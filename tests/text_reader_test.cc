@@ -89,6 +89,8 @@ TEST(TextReaderTest, WholeTokensOnly) {
   EXPECT_FALSE(ParseNumbers({"v", "1", "2"}, 1, 3, p));
   EXPECT_TRUE(ParseNumbers({"nan", "1"}, 0, 2, p));
   EXPECT_FALSE(ParseNumbers({"nan", "1"}, 0, 2, p, /*finite=*/true));
+  EXPECT_EQ(SplitTokens(" a\tb  c \r"), (std::vector<std::string>{"a", "b", "c"}));
+  EXPECT_TRUE(SplitTokens("  ").empty());
 }
 
 TEST(TextReaderTest, AMissingFileSaysSo) {

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "util/text_reader.h"
 
@@ -205,9 +204,7 @@ namespace {
 
 // "cols rows" from a DMAT header line (with `exact`, nothing after them).
 bool DmatSize(const std::string& line, bool exact, long* cols, long* rows) {
-  std::istringstream fields(line);
-  std::vector<std::string> t;
-  for (std::string token; fields >> token;) t.push_back(token);
+  const std::vector<std::string> t = SplitTokens(line);
   return (exact ? t.size() == 2 : t.size() >= 2) && ParseInteger(t[0], cols) &&
          ParseInteger(t[1], rows);
 }

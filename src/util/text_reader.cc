@@ -22,6 +22,13 @@ bool ParseInteger(const std::string& token, long* value) {
   return end == token.c_str() + token.size() && errno == 0;
 }
 
+std::vector<std::string> SplitTokens(const std::string& text) {
+  std::istringstream fields(text);
+  std::vector<std::string> tokens;
+  for (std::string t; fields >> t;) tokens.push_back(t);
+  return tokens;
+}
+
 bool ParseNumbers(const std::vector<std::string>& tokens, size_t first, int n, double* out,
                   bool finite) {
   if (tokens.size() < first + n) return false;
@@ -56,9 +63,7 @@ bool TextReader::NextLine(std::vector<std::string>* tokens) {
       const size_t hash = text.find('#');
       if (hash != std::string::npos) text.resize(hash);
     }
-    std::istringstream fields(text);
-    tokens->clear();
-    for (std::string t; fields >> t;) tokens->push_back(t);
+    *tokens = SplitTokens(text);
     if (!tokens->empty()) return true;
   }
   return false;

@@ -15,6 +15,8 @@ namespace ipvf {
 // not numbers); ParseInteger also fails on overflow. Neither checks finiteness.
 bool ParseNumber(const std::string& token, double* value);
 bool ParseInteger(const std::string& token, long* value);
+// The whitespace-separated tokens of a line (no comment handling).
+std::vector<std::string> SplitTokens(const std::string& text);
 // tokens[first], ..., tokens[first + n - 1] as n numbers into out; false when there are fewer
 // tokens or one is not a number (finite: also when one is NaN or Inf). More tokens may follow.
 bool ParseNumbers(const std::vector<std::string>& tokens, size_t first, int n, double* out,
