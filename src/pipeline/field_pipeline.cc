@@ -525,7 +525,8 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   }
   // Still defects away from the boundary: the rounding at a scale 2% or 4% off the one asked
   // for (at most 8% more or fewer quads; the count is approximate anyway) rounds every quantity
-  // from another fraction, and often folds less. Tried in the order of the distance from the asked
+  // from another fraction, and often folds less (ours: the paper, §6 "Integer rounding",
+  // applies Bommes et al. 2009's rounding once). Tried in the order of the distance from the asked
   // scale, while one more rounding fits in options.retry_seconds (taken as long as the longest
   // retry so far, and before the first as long as the roundings above together).
   double longest = elapsed();

@@ -90,7 +90,9 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
 // loops of half-edges no face has the reverse of, followed where unambiguous. Loops of 4, 6 or
 // 8 distinct corners get 1, 2 or 3 quads (of the fans from each corner, the one with the largest
 // smallest scaled Jacobian against the hole's Newell normal; its diagonals add to the corners'
-// valence); the others are counted. ExtractQuads calls it last.
+// valence); the others are counted. ExtractQuads calls it last. Not in the paper (§6
+// "Integer rounding" rounds with Bommes et al. 2009 and says no more about extraction); ours
+// (docs/quads.md).
 struct HoleFilling {
   int filled = 0, quads = 0, left = 0, left_edges = 0;
 };

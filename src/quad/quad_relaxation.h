@@ -26,9 +26,9 @@
 //
 // Fixed: boundary vertices, vertices on the feature curves the quads follow (they stay on the
 // curve), and vertices whose faces do not close a fan around them (next to a defect).
-// Departure from the paper: §6 extracts the quads of the integer-grid map as they are (QEx).
-// The relaxation is ours (docs/quads.md section 5), with --quad_relax_sweeps=0 as the way back
-// to the map's own positions.
+// Not in the paper: §6 ("Integer rounding") rounds the map with Bommes et al. 2009 and says no
+// more about the quads. The relaxation is ours (docs/quads.md section 5), with
+// --quad_relax_sweeps=0 as the way back to the map's own positions.
 #ifndef IPVF_QUAD_QUAD_RELAXATION_H_
 #define IPVF_QUAD_QUAD_RELAXATION_H_
 
