@@ -40,6 +40,7 @@ find_package(OpenMesh REQUIRED)
 find_package(gflags REQUIRED)
 find_package(glog REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_library(OPENBLAS_LIBRARY NAMES openblas REQUIRED)
 find_library(CHOLMOD_LIBRARY NAMES cholmod REQUIRED)
 find_library(METIS_LIBRARY NAMES metis REQUIRED)
@@ -110,6 +111,10 @@ ipvf_layer_root(common)
 ipvf_layer(util SOURCES src/util/atomic_file.cc src/util/blas_threads.cc src/util/ply_format.cc
   src/util/text_reader.cc
   LINK ipvf_blas Eigen3::Eigen)
+# OpenMP for omp_set_max_active_levels (util/blas_threads.cc): private, so no other layer is
+# compiled with -fopenmp (Eigen would then parallelize its products); static-library consumers
+# still link libgomp.
+target_link_libraries(ipvf_util PRIVATE OpenMP::OpenMP_CXX)
 # Energy terms (paper Eq. 18-23): no OpenMesh, no flags.
 ipvf_layer(cost_functions USES common
   SOURCES cost_functions/smoothness_term.cc cost_functions/polycurl_term.cc

@@ -167,8 +167,9 @@ DEFINE_bool(release_factor_between_stages, false,
             "(lower peak memory; each stage then starts with an exact step, a new "
             "factorization).");
 DEFINE_int32(blas_threads, 1,
-             "OpenBLAS threads for CHOLMOD (0 = OpenBLAS default). 1 measured fastest on 2 cores: "
-             "see benchmarks/README.md.");
+             "Threads of CHOLMOD's dense kernels: OpenBLAS, and with 1 also CHOLMOD's OpenMP "
+             "loops (0 = the libraries' defaults). 1 measured fastest on 2 cores: see "
+             "benchmarks/README.md.");
 
 namespace {
 
