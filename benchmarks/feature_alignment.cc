@@ -8,7 +8,10 @@
 // within --tolerance quad edges (samples weighted by the length they stand for), the mean and the
 // largest misalignment in quad edges, and the mean quad-edge length.
 //   feature_alignment --input=mesh.off --quads=out/quads.obj [--angle=30] [--tolerance=0.05]
-//   [--header]
+//   [--header] [--misaligned=FILE]
+// --misaligned writes one line per sharp edge with a sample off by more than the tolerance:
+// its two vertex ids (0-based, the input's), the share of its samples off, its largest
+// misalignment in quad edges and its length; to find where the misses are.
 #include <gflags/gflags.h>
 
 #include <Eigen/Geometry>
@@ -31,6 +34,8 @@ DEFINE_double(angle, 30.0,
 DEFINE_double(tolerance, 0.05,
               "Distance, in mean quad-edge lengths, that counts as on a quad edge.");
 DEFINE_bool(header, false, "Print the markdown header first.");
+DEFINE_string(misaligned, "",
+              "Write the misaligned sharp edges to this file: 'from to share_off max length'.");
 
 namespace {
 
@@ -151,6 +156,11 @@ int main(int argc, char** argv) {
   double length = 0.0, within = 0.0, sum = 0.0, worst = 0.0;
   mesh.request_face_normals();
   mesh.update_face_normals();
+  FILE* misaligned = nullptr;
+  if (!FLAGS_misaligned.empty() && !(misaligned = std::fopen(FLAGS_misaligned.c_str(), "w"))) {
+    std::fprintf(stderr, "feature_alignment: %s: cannot write file\n", FLAGS_misaligned.c_str());
+    return 1;
+  }
   for (const auto& eh : mesh.edges()) {
     if (eh.is_boundary()) continue;
     const auto n0 = mesh.normal(eh.h0().face()), n1 = mesh.normal(eh.h1().face());
@@ -161,14 +171,22 @@ int main(int argc, char** argv) {
     const double l = (b - a).norm();
     length += l;
     constexpr int kSamples = 16;
+    int off = 0;
+    double edge_worst = 0.0;
     for (int s = 0; s < kSamples; ++s) {
       const Vec p = a + (s + 0.5) / kSamples * (b - a);
       const double d = nearest(p) / quad_edge;
       within += d <= FLAGS_tolerance ? l / kSamples : 0.0;
+      off += d <= FLAGS_tolerance ? 0 : 1;
       sum += d * l / kSamples;
       worst = std::max(worst, d);
+      edge_worst = std::max(edge_worst, d);
     }
+    if (misaligned && off > 0)
+      std::fprintf(misaligned, "%d %d %.4f %.4f %.6g\n", eh.h0().from().idx(), eh.h0().to().idx(),
+                   static_cast<double>(off) / kSamples, edge_worst, l);
   }
+  if (misaligned) std::fclose(misaligned);
   if (FLAGS_header)
     std::printf(
         "| sharp edges | length | within %.3g quad edges | mean misalignment | max | quad edge |\n"

@@ -215,14 +215,28 @@ class Relaxer {
 
   // Moves v to old + step (projected to the surface) if that lowers the angle cost around v
   // and keeps the scaled Jacobians (see the header), and returns by how much the cost fell;
-  // else puts it back and returns 0.
-  double TryStep(int v, const Vec3& old, int old_face, const Vec3& step, double worst_before,
+  // else puts it back and returns 0. *worst_before is the smallest scaled Jacobian around v at
+  // `old`, NaN until needed: worst >= min(worst_before, threshold) holds at once when
+  // worst >= threshold, as it does for most moves, so it is measured only otherwise.
+  double TryStep(int v, const Vec3& old, int old_face, const Vec3& step, double* worst_before,
                  double cost_before) {
     int face = old_face;
-    x_[v] = surface_.Project(old + step, &face);
+    const Vec3 trial = surface_.Project(old + step, &face);
+    x_[v] = trial;
     quads_.mesh_face[v] = face;
     const double worst = WorstAround(v);
-    if (std::isfinite(worst) && worst >= std::min(worst_before, options_.min_scaled_jacobian)) {
+    bool keep = std::isfinite(worst) && worst >= options_.min_scaled_jacobian;
+    if (std::isfinite(worst) && !keep) {
+      if (std::isnan(*worst_before)) {
+        x_[v] = old;
+        quads_.mesh_face[v] = old_face;
+        *worst_before = WorstAround(v);
+        x_[v] = trial;
+        quads_.mesh_face[v] = face;
+      }
+      keep = worst >= *worst_before;
+    }
+    if (keep) {
       const double cost = AngleCostAround(v);
       if (cost < cost_before * (1.0 - 1e-9)) return cost_before - cost;
     }
@@ -237,7 +251,8 @@ class Relaxer {
   double Move(int v) {
     const Vec3 old = x_[v];
     const int old_face = quads_.mesh_face[v];
-    const double worst_before = WorstAround(v), cost_before = AngleCostAround(v);
+    const double cost_before = AngleCostAround(v);
+    double worst_before = std::numeric_limits<double>::quiet_NaN();  // TryStep measures it
     const Vec3 n = surface_.Normal(old_face);
     if (n.isZero()) return 0.0;
     const Vec3 t1 = n.unitOrthogonal(), t2 = n.cross(t1);
@@ -269,8 +284,8 @@ class Relaxer {
     if (hessian.determinant() > 0.0 && hessian(0, 0) > 0.0) step = -hessian.inverse() * gradient;
     if (step.norm() > scale / 3.0) step *= scale / 3.0 / step.norm();
     for (double t = 1.0; t >= 1e-2; t *= 0.5) {
-      const double lowered =
-          TryStep(v, old, old_face, t * (step.x() * t1 + step.y() * t2), worst_before, cost_before);
+      const double lowered = TryStep(v, old, old_face, t * (step.x() * t1 + step.y() * t2),
+                                     &worst_before, cost_before);
       if (lowered > 0.0) return lowered;
     }
     return 0.0;
