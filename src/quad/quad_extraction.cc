@@ -758,8 +758,9 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
       return worst;
     };
     int first = 0;
+    double best = fan_quality(0);
     for (int f = 1; f < (n == 4 ? 1 : n); ++f)
-      if (fan_quality(f) > fan_quality(first)) first = f;
+      if (const double q = fan_quality(f); q > best) first = f, best = q;
     std::rotate(loop.begin(), loop.begin() + first, loop.end());
     for (int k = 1; k + 2 < n; k += 2) {
       quads->faces.push_back({loop[0], loop[k], loop[k + 1], loop[k + 2]});
