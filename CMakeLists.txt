@@ -123,13 +123,14 @@ ipvf_layer(cost_functions USES common
 ipvf_layer(mesh USES common util
   SOURCES src/mesh/tri_mesh.cc src/mesh/mesh_io.cc src/mesh/mesh_validation.cc
           src/mesh/mesh_geometry.cc src/mesh/mesh_smoothing.cc src/mesh/features.cc
-          src/mesh/curvature.cc src/mesh/edge_paths.cc
-  LINK ipvf_util ipvf_cholmod OpenMeshCore Eigen3::Eigen glog::glog)
+          src/mesh/curvature.cc src/mesh/edge_paths.cc src/mesh/triangle_grid.cc
+          src/mesh/mesh_decimation.cc
+  LINK ipvf_util ipvf_cholmod OpenMeshCore OpenMeshTools Eigen3::Eigen glog::glog)
 ipvf_layer(field USES common util mesh
   SOURCES src/field/frame_field.cc src/field/field_io.cc src/field/constraints.cc
           src/field/strokes.cc src/field/initial_field.cc src/field/field_transfer.cc
           src/field/feature_constraints.cc src/field/curl_measure.cc
-          src/field/curvature_constraints.cc
+          src/field/curvature_constraints.cc src/field/field_resample.cc
   LINK ipvf_mesh)
 ipvf_layer(solve USES common util cost_functions mesh field
   SOURCES src/solve/solver_options.cc src/solve/problem_builder.cc src/solve/staged_solver.cc
@@ -146,7 +147,7 @@ ipvf_layer(quad USES common util cost_functions mesh field integrate
           src/quad/quad_extraction.cc src/quad/quad_relaxation.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
-  SOURCES src/pipeline/field_pipeline.cc
+  SOURCES src/pipeline/field_pipeline.cc src/pipeline/proxy_solve.cc
   LINK ipvf_solve ipvf_quad)
 ipvf_layer(report USES common util cost_functions mesh field solve integrate quad pipeline
   SOURCES src/report/report.cc src/report/batch_summary.cc src/report/run_outputs.cc

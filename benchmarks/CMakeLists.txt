@@ -20,7 +20,7 @@ target_link_libraries(feature_alignment PRIVATE ipvf_core gflags)
 ipvf_warnings(feature_alignment)
 
 add_executable(mesh_variants mesh_variants.cc)
-target_link_libraries(mesh_variants PRIVATE ipvf_core gflags OpenMeshTools)
+target_link_libraries(mesh_variants PRIVATE ipvf_core gflags)
 ipvf_warnings(mesh_variants)
 
 add_executable(field_stats field_stats.cc)

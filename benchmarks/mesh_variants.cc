@@ -2,8 +2,8 @@
 // copy and a noisy copy of a mesh, written as OBJ, to run ipvf on and compare with field_stats.
 //   mesh_variants --mesh=IN --decimated=OUT.obj --decimate_fraction=0.5
 //                 --noisy=OUT2.obj --noise=0.2 --seed=1  (one command line)
-// Decimated: OpenMesh's Decimater (quadric error priority, ModQuadricT; collapses that would turn
-// a face normal by more than 90 degrees refused, ModNormalFlippingT) down to --decimate_fraction
+// Decimated: src/mesh/mesh_decimation.h (OpenMesh's Decimater, quadric error priority, collapses
+// that would turn a face normal by more than 90 degrees refused) down to --decimate_fraction
 // of the faces, or as close as legal collapses get; then garbage-collected, so the vertices and
 // faces are renumbered (face ids, and so constraints files, do not carry over).
 // Noisy: each vertex moved along its vertex normal (OpenMesh's, from the face normals) by a
@@ -16,14 +16,12 @@
 #include <gflags/gflags.h>
 
 #include <OpenMesh/Core/System/omstream.hh>
-#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
-#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
-#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <cmath>
 #include <cstdio>
 #include <random>
 #include <string>
 
+#include "mesh/mesh_decimation.h"
 #include "mesh/tri_mesh.h"
 
 DEFINE_string(mesh, "", "Input mesh (OBJ, OFF, PLY or STL; read and validated as ipvf does).");
@@ -35,29 +33,10 @@ DEFINE_int32(seed, 1, "Seed of the noise (std::mt19937).");
 
 namespace {
 
-using Decimater = OpenMesh::Decimater::DecimaterT<ipvf::TriMesh>;
-using ModQuadric = OpenMesh::Decimater::ModQuadricT<ipvf::TriMesh>::Handle;
-using ModNormalFlipping = OpenMesh::Decimater::ModNormalFlippingT<ipvf::TriMesh>::Handle;
-
 double MeanEdgeLength(const ipvf::TriMesh& mesh) {
   double sum = 0.0;
   for (const auto& eh : mesh.edges()) sum += mesh.calc_edge_length(eh);
   return mesh.n_edges() > 0 ? sum / mesh.n_edges() : 0.0;
-}
-
-void Decimate(ipvf::TriMesh* mesh, double fraction) {
-  const size_t target = static_cast<size_t>(std::lround(fraction * mesh->n_faces()));
-  mesh->request_face_normals();
-  mesh->update_face_normals();  // ModNormalFlippingT compares against them
-  Decimater decimater(*mesh);
-  ModQuadric quadric;
-  ModNormalFlipping normal_flipping;
-  decimater.add(quadric);
-  decimater.add(normal_flipping);
-  decimater.initialize();
-  decimater.decimate_to_faces(0, target);
-  mesh->garbage_collection();
-  mesh->release_face_normals();
 }
 
 void AddNoise(ipvf::TriMesh* mesh, double noise, int seed) {
@@ -122,8 +101,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (!FLAGS_decimated.empty()) {
-    ipvf::TriMesh mesh = input;
-    Decimate(&mesh, FLAGS_decimate_fraction);
+    ipvf::TriMesh mesh;
+    if (!ipvf::DecimateMesh(input, std::lround(FLAGS_decimate_fraction * input.n_faces()), &mesh,
+                            &error)) {
+      std::fprintf(stderr, "mesh_variants: %s\n", error.c_str());
+      return 1;
+    }
     if (!WriteChecked(mesh, FLAGS_decimated)) return 1;
   }
   if (!FLAGS_noisy.empty()) {

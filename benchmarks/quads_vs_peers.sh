@@ -12,7 +12,8 @@
 # IPVF_FLAGS="--quad_relax_sweeps=0" passes more flags to every ipvf run.
 # seconds: ipvf, the whole run (wall clock, date +%s.%N, reading the mesh and writing every output
 # included); QuadriFlow, the remesh operator alone (not Blender's start, import or export). The
-# last two columns are ipvf's own timers from report.json (result.solve_seconds, and
+# last two columns are ipvf's own timers from report.json (result.field_seconds: the proxy's and
+# the mesh's solve, and
 # integer_grid + quads + quads.relaxation seconds), used for nothing else. Seed 0, sharp-edge preservation off; on
 # meshes with a boundary QuadriFlow runs with --preserve_boundary (without it, it folds quads
 # along the boundary: inspired_mesh at 1000 quads, minimum scaled Jacobian -0.995 against 0.561
@@ -100,7 +101,7 @@ try:
     r = json.load(open(sys.argv[1]))
 except (OSError, ValueError):
     print("– –"); sys.exit(0)
-solve = r.get("result", {}).get("solve_seconds")
+solve = r.get("result", {}).get("field_seconds", r.get("result", {}).get("solve_seconds"))
 g, q = r.get("integer_grid", {}), r.get("quads", {})
 stage = g["seconds"] + q["seconds"] if "seconds" in g and "seconds" in q else None
 if stage is not None:

@@ -42,6 +42,7 @@ add_executable(ipvf_tests
   quad_relaxation_test.cc
   mesh_smoothing_test.cc
   field_transfer_test.cc
+  proxy_solve_test.cc
   singularity_pairs_test.cc
   curvature_test.cc
   curvature_constraints_test.cc

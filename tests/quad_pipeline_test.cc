@@ -34,14 +34,9 @@ void RunQuadPipeline(const std::string& path, long target_quads, double design_s
   inputs.design_smoothing = design_smoothing;
   std::string error;
   ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
-  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
-  run->solve = SolveField(SolverOptions(), StoppingTest(), domain, run->initial, nullptr);
-  ASSERT_TRUE(run->solve.stopping_test_met);
   IntegerGridOptions grid;
   grid.target_quads = target_quads;
-  run->quad = ComputeQuads(grid, run->input, run->constraints.features, domain, run->solve.field);
-  ASSERT_TRUE(run->quad.ok) << run->quad.error;
-  run->on_mesh = ResultsOnMesh(*run);
+  test::SolveAndComputeQuads(SolverOptions(), grid, nullptr, run);
 }
 
 using test::EulerCharacteristic;

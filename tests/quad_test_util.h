@@ -2,6 +2,8 @@
 #ifndef IPVF_TESTS_QUAD_TEST_UTIL_H_
 #define IPVF_TESTS_QUAD_TEST_UTIL_H_
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <limits>
 #include <map>
@@ -9,9 +11,23 @@
 
 #include "mesh/closest_point.h"
 #include "mesh/tri_mesh.h"
+#include "pipeline/field_pipeline.h"
 #include "quad/quad_extraction.h"
 
 namespace ipvf::test {
+
+// After PrepareField, the stages as `ipvf --target_quads` runs them: the solve with `options`
+// (from `start` when given: the proxy's field), then the integer-grid map and the quads, and the
+// results on the mesh. Fails the test when the stopping test is not met or there is no map.
+inline void SolveAndComputeQuads(const SolverOptions& options, const IntegerGridOptions& grid,
+                                 const FrameField* start, FieldRun* run) {
+  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
+  run->solve = SolveField(options, StoppingTest(), domain, run->initial, nullptr, start);
+  ASSERT_TRUE(run->solve.stopping_test_met);
+  run->quad = ComputeQuads(grid, run->input, run->constraints.features, domain, run->solve.field);
+  ASSERT_TRUE(run->quad.ok) << run->quad.error;
+  run->on_mesh = ResultsOnMesh(*run);
+}
 
 // V - E + F of a quad mesh.
 inline int EulerCharacteristic(const QuadMesh& q) {

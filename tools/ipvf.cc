@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "pipeline/field_pipeline.h"
+#include "pipeline/proxy_solve.h"
 #include "render/render_results.h"
 #include "render/render_scene.h"
 #include "report/run_outputs.h"
@@ -85,6 +86,12 @@ DEFINE_double(feature_corner_angle, 45.0,
 DEFINE_bool(cancel_singularity_pairs, true,
             "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
             "edge in the field designed for the quad scale.");
+DEFINE_double(proxy_faces_per_quad, 4.0,
+              "With --quad_size or --target_quads on a mesh with more than twice this many "
+              "faces per quad: the field is first solved on a decimated copy with this many "
+              "faces per quad, and the solve on the mesh starts from its field (0: off).");
+DEFINE_int64(proxy_min_faces, 8000,
+             "--proxy_faces_per_quad: the proxy has at least this many faces.");
 DEFINE_double(quad_time_limit_s, 300.0,
               "Rounding budget in seconds: past it, what is left is rounded to the nearest "
               "integers at once and the quads are extracted from that (<= 0: no limit).");
@@ -242,6 +249,12 @@ bool CheckRunFlags(std::string* error) {
   if (FLAGS_target_quads < 0)
     return fail("--target_quads must be >= 0 (got " + std::to_string(FLAGS_target_quads) + ")");
   if (std::isnan(FLAGS_quad_time_limit_s)) return fail("--quad_time_limit_s must be a number");
+  if (!(FLAGS_proxy_faces_per_quad == 0.0 ||
+        (FLAGS_proxy_faces_per_quad >= 1.0 && std::isfinite(FLAGS_proxy_faces_per_quad))))
+    return fail("--proxy_faces_per_quad must be 0 (off) or a number >= 1");
+  if (FLAGS_proxy_min_faces < 4)
+    return fail("--proxy_min_faces must be >= 4 (got " + std::to_string(FLAGS_proxy_min_faces) +
+                ")");
   if (FLAGS_quad_relax_sweeps < 0)
     return fail("--quad_relax_sweeps must be >= 0 (got " + std::to_string(FLAGS_quad_relax_sweeps) +
                 ")");
@@ -400,11 +413,34 @@ int main(int argc, char** argv) {
   stopping.poisson_error = FLAGS_stop_poisson_error;
   stopping.curl_max = FLAGS_stop_curl;
   const ipvf::SolveDomain domain = ipvf::DomainOf(run.input, run.constraints, run.initial);
-  run.solve = ipvf::SolveField(options, stopping, domain, run.initial, progress);
+  if (integer_grid) {
+    ipvf::ProxyOptions proxy;
+    proxy.faces_per_quad = FLAGS_proxy_faces_per_quad;
+    proxy.min_faces = FLAGS_proxy_min_faces;
+    run.proxy =
+        ipvf::SolveOnProxy(proxy, options, stopping, run.input, domain, run.initial, progress);
+    if (!run.proxy.skipped.empty() && !FLAGS_quiet)
+      std::printf("ipvf: no proxy: %s\n", run.proxy.skipped.c_str());
+  }
+  if (run.proxy.used) {
+    if (!FLAGS_quiet)
+      std::printf(
+          "ipvf: proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities "
+          "(initial field %d, start on the mesh %d); the mesh's solve starts at w_s %.3g\n",
+          run.proxy.mesh.n_faces(), run.proxy.decimation_seconds,
+          run.proxy.solve.report.total_accepted_steps, run.proxy.seconds,
+          run.proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
+          run.proxy.singularities_proxy, run.proxy.singularities_initial,
+          run.proxy.singularities_warm_start, run.proxy.w_smooth_next);
+    run.solve = ipvf::SolveField(ipvf::OptionsOnMesh(run.proxy, options), stopping, domain,
+                                 run.initial, progress, &run.proxy.warm_start);
+  } else {
+    run.solve = ipvf::SolveField(options, stopping, domain, run.initial, progress);
+  }
   if (integer_grid && run.solve.integration.ok) {
     // Retries at nearby scales (ComputeQuads) only within three quarters of the field solve's
     // time, so that the quad stage (with the relaxation) stays shorter than the solve.
-    grid.retry_seconds = 0.75 * run.solve.report.seconds;
+    grid.retry_seconds = 0.75 * (run.proxy.seconds + run.solve.report.seconds);
     if (grid.time_limit_s > 0.0)
       grid.retry_seconds = std::min(grid.retry_seconds, grid.time_limit_s);
     run.quad =

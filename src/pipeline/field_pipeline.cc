@@ -420,9 +420,11 @@ bool MeetsStoppingTest(const IntegrationSummary& integration, const CurlStats& c
 
 SolveResult SolveField(const SolverOptions& options, const StoppingTest& stopping,
                        const SolveDomain& domain, const InitialFieldResult& initial,
-                       const std::function<void(const std::string&)>& progress) {
+                       const std::function<void(const std::string&)>& progress,
+                       const FrameField* start) {
+  const FrameField& first = start ? *start : initial.field;
   SolveResult result;
-  result.field = initial.field;
+  result.field = first;
   result.stop_curl = stopping.curl_max;
   StagedSolver solver(options);
   auto observer = [&](const StageReport& s, const FrameField& field) {
@@ -461,8 +463,8 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
     };
   result.report =
       solver.Solve(domain.geometry, domain.constraints, &result.field, observer, editor);
-  // The returned field is the initial one when no stage ran.
-  if (result.report.stages.empty()) result.field = initial.field;
+  // The returned field is the starting one when no stage ran.
+  if (result.report.stages.empty()) result.field = first;
   // The field returned must be the one integrated: integrate again only if the last stage was
   // not (stopping test off, or no stage ran).
   if (!stopping.enabled || result.stage_diagnostics.size() != result.report.stages.size() ||
@@ -517,8 +519,12 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   // The flip check is greedy too: on some meshes it ends with more defects than rounding to
   // the nearest integer (3holes at quad size 4: 60 non-quad faces with it at commit 7cbfde8,
   // 13 without it at af3b03b). When the quad mesh has defects away from the boundary, round
-  // again without it and keep the quad mesh with fewer defects; the seconds count both.
-  if (options.avoid_flips && result.report.Defects(/*interior_only=*/true) > 0) {
+  // again without it and keep the quad mesh with fewer defects; the seconds count both. Like
+  // the retries below, only while one more rounding (taken as long as the first) fits in
+  // options.retry_seconds: 129110__sf at 1000 quads spent 7.0 s on the two against a field solve
+  // of 7.0 s.
+  if (options.avoid_flips && result.report.Defects(/*interior_only=*/true) > 0 &&
+      2.0 * elapsed() <= options.retry_seconds) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
     attempt(nearest);

@@ -209,6 +209,34 @@ struct SolveResult {
   int pair_cancellations = 0;  // quad-scale design: pairs cancelled again between stages
 };
 
+// Stage 4a, before the solve with quads (src/pipeline/proxy_solve.h): the solve on a decimated
+// copy whose field the solve on the mesh starts from.
+struct ProxyOptions {
+  // Faces of the proxy per quad asked for (0: no proxy), and at least this many: the proxy
+  // must carry the shape as well as the quads (fertility_tri at 1000 quads on a proxy of 4,000
+  // faces: holes in the quad mesh, 6 boundary edges; on 6,000: none).
+  double faces_per_quad = 0.0;
+  long min_faces = 8000;
+};
+
+struct ProxyResult {
+  bool used = false;    // the solve on the mesh starts from the proxy's field
+  std::string skipped;  // why there is no proxy (empty when used or not asked for)
+  long target_faces = 0;
+  TriMesh mesh;
+  MeshGeometry geometry;
+  std::vector<FaceConstraint> constraints;  // the solve mesh's, on the proxy's faces
+  std::vector<bool> constrained;
+  SolveResult solve;           // on the proxy (from the solve mesh's initial field, resampled)
+  FrameField warm_start;       // the proxy's field resampled to the solve mesh
+  double w_smooth_next = 0.0;  // the smoothness weight the solve on the mesh starts at
+  // Singular vertices of the solve mesh's initial field, of the proxy's solved field, and of the
+  // warm start on the solve mesh.
+  int singularities_initial = 0, singularities_proxy = 0, singularities_warm_start = 0;
+  int repaired_faces = 0;  // of the warm start, whose order Im(beta conj(alpha)) was restored
+  double decimation_seconds = 0.0, seconds = 0.0;  // seconds: all of it, the solve included
+};
+
 // Stage 5: the integer-grid map of the returned field and the quad mesh extracted from it (on
 // the mesh: same faces, same UVs), relaxed.
 struct QuadResult {
@@ -236,6 +264,7 @@ struct FieldRun {
   MeshInput input;
   ConstraintSet constraints;
   InitialFieldResult initial;
+  ProxyResult proxy;  // with --quad_size / --target_quads and a mesh finer than the quads
   SolveResult solve;
   QuadResult quad;  // with --quad_size / --target_quads
   MeshResults on_mesh;
@@ -258,16 +287,18 @@ FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);
 IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,
                                        IntegrationResult* result, ParamMeasures* measures);
 
-// Stage 4: the staged solver from initial.field, integrating after every stage for the
-// stopping test; `progress` gets one line per stage.
+// Stage 4: the staged solver from initial.field (or from `start`, the proxy's field on the
+// solve mesh, src/pipeline/proxy_solve.h), integrating after every stage for the stopping test;
+// `progress` gets one line per stage.
 SolveResult SolveField(const SolverOptions& options, const StoppingTest& stopping,
                        const SolveDomain& domain, const InitialFieldResult& initial,
-                       const std::function<void(const std::string&)>& progress);
+                       const std::function<void(const std::string&)>& progress,
+                       const FrameField* start = nullptr);
 
 // Stage 5: the integer-grid map of `field` (where it was solved) and the quad mesh extracted
 // from it on input.mesh. With options.avoid_flips, a quad mesh with defects away from the
-// boundary makes it round a second time to the nearest integers, then (within
-// options.retry_seconds) at scales 2% and 4% off the one asked for, and keep the first quad mesh
+// boundary makes it round a second time to the nearest integers, then at scales 2% and 4% off
+// the one asked for (each while it fits in options.retry_seconds), and keep the first quad mesh
 // with the fewest defects (away from the boundary, then in all) (IntegerGridMap::roundings,
 // avoid_flips, scale_factor say which).
 QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,

@@ -46,8 +46,9 @@ struct IntegerGridOptions {
   // Multiplies the scale chosen from quad_size or target_quads (1: as asked; the pipeline's
   // retries at a nearby scale, ComputeQuads).
   double scale_factor = 1.0;
-  // The pipeline's budget (seconds) for rounding again at nearby scales when the quad mesh has
-  // defects away from the boundary (ComputeQuads); 0: none.
+  // The pipeline's budget (seconds) for rounding again, to the nearest integers and then at
+  // nearby scales, when the quad mesh has defects away from the boundary (ComputeQuads); 0:
+  // none.
   double retry_seconds = 0.0;
   double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
   // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its

@@ -158,6 +158,8 @@ json Result(const FieldRun& run, double total_seconds) {
             {"iterations", steps},
             {"stages", run.solve.report.stages.size()},
             {"solve_seconds", run.solve.report.seconds},
+            // The whole field solve: the proxy's (everything it does) and the mesh's.
+            {"field_seconds", run.proxy.seconds + run.solve.report.seconds},
             {"jacobian_seconds", jac},
             {"residual_seconds", res},
             {"linear_solver_seconds", lin},
@@ -316,6 +318,32 @@ json QuadScaleDesign(const FieldRun& run) {
           {"tried", ladder}};
 }
 
+// The proxy solve (src/pipeline/proxy_solve.h): the decimated copy the solve on the mesh
+// started from; "stages" and "result" are of the solve on the mesh.
+json ProxyJson(const FieldRun& run) {
+  const ProxyResult& p = run.proxy;
+  json j = {{"used", p.used}, {"skipped", p.skipped}, {"target_faces", p.target_faces}};
+  if (!p.used) return j;
+  const SolveResult& s = p.solve;
+  j.update({{"faces", p.mesh.n_faces()},
+            {"vertices", p.mesh.n_vertices()},
+            {"constrained_faces", p.constraints.size()},
+            {"iterations", s.report.total_accepted_steps},
+            {"stages", s.report.stages.size()},
+            {"stopping_test_met", s.stopping_test_met},
+            {"flipped_faces", s.measures.flipped_faces},
+            {"poisson_mean", s.measures.poisson_mean},
+            {"w_smooth_handed_on", p.w_smooth_next},
+            {"singularities_initial_field", p.singularities_initial},
+            {"singularities_proxy", p.singularities_proxy},
+            {"singularities_start_on_mesh", p.singularities_warm_start},
+            {"repaired_faces", p.repaired_faces},
+            {"decimation_seconds", p.decimation_seconds},
+            {"solve_seconds", s.report.seconds},
+            {"seconds", p.seconds}});
+  return j;
+}
+
 // Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
 // is one piece of the surface; the solve treats all at once (their terms do not interact).
 json Components(const FieldRun& run) {
@@ -387,6 +415,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
     j["integer_grid"] = IntegerGrid(run.on_mesh.grid);
     j["quads"] = QuadsJson(run);
   }
+  if (run.proxy.used || !run.proxy.skipped.empty()) j["proxy"] = ProxyJson(run);
   if (run.initial.design.active) {
     j["quad_scale_design"] = QuadScaleDesign(run);
     j["result_on_mesh"] = Diagnostics(run.on_mesh.diagnostics);

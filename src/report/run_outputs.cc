@@ -82,11 +82,15 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
                                   : run.solve.stage_diagnostics.back();
   const ParamMeasures& m = run.on_mesh.measures;
   const IntegrationResult& integration = run.on_mesh.integration;
-  out(Format("%s after %d iterations in %.2fs (%s)",
+  const std::string on_proxy =
+      run.proxy.used ? Format(" (and %d on the proxy)", run.proxy.solve.report.total_accepted_steps)
+                     : std::string();
+  out(Format("%s after %d iterations%s in %.2fs (%s)",
              !run.solve.report.ok          ? "FAILED"
              : run.solve.stopping_test_met ? "done"
                                            : "NOT CONVERGED",
-             run.solve.report.total_accepted_steps, seconds, run.solve.report.termination.c_str()));
+             run.solve.report.total_accepted_steps, on_proxy.c_str(), seconds,
+             run.solve.report.termination.c_str()));
   out(Format("max curl %.2e -> %.2e, reversed frames %d", run.initial.diagnostics.curl.max,
              d.curl.max, d.reversed_faces));
   if (integration.ok)

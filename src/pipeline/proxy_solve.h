@@ -1,0 +1,45 @@
+// The proxy solve (quad issue, item 1 "a design on a decimated proxy transferred back", and the
+// whole run within 10x of QuadriFlow's time). With quads asked for at a size much coarser than
+// the triangles (joint at 3000 quads: 14 faces per quad), most of the run is the field solve
+// on faces far finer than the field needs (joint: 60 Gauss-Newton iterations of 0.8 s). The
+// staged solve first runs to the paper's stopping test on a decimated copy of the solve mesh
+// with a few faces per quad (src/mesh/mesh_decimation.h), and its field, resampled to the solve
+// mesh (src/field/field_resample.h), is where the solve on the mesh starts, at the next stage's
+// smoothness weight. The solve on the mesh then runs with its own constraints and its own
+// stopping test as always: every figure of the run (curl, flips, Poisson error, quads) is of
+// the mesh, and the proxy only chooses where the mesh's solve starts.
+// The proxy has max(faces_per_quad x quads asked for, min_faces) faces (ProxyOptions). Without
+// the quad flags, or when the solve mesh has fewer than twice the proxy's faces, there is no
+// proxy and the run is as before.
+#ifndef IPVF_PIPELINE_PROXY_SOLVE_H_
+#define IPVF_PIPELINE_PROXY_SOLVE_H_
+
+#include <functional>
+#include <string>
+
+#include "pipeline/field_pipeline.h"
+
+namespace ipvf {
+
+// The proxy stage for the solve on `domain` from initial.field (see above); `progress` gets the
+// proxy's stage lines, prefixed "proxy ". Skipped (used = false, `skipped` says why) without a
+// quad-scale design, when the mesh is already that coarse, or when the proxy fails (a
+// decimated face too degenerate for a frame, a failed solve).
+// The quads asked for are counted on input's surface (area / L^2, L the design's quad edge).
+ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options,
+                         const StoppingTest& stopping, const MeshInput& input,
+                         const SolveDomain& domain, const InitialFieldResult& initial,
+                         const std::function<void(const std::string&)>& progress);
+
+// The options of the solve on the mesh after a proxy: `options` with w_s at
+// proxy.w_smooth_next, and exact Gauss-Newton steps (SolverOptions::reuse_factorization off).
+// From the resampled field the first steps change J^T J too much for CG with the last factor:
+// at 3000 quads, the first stage on the mesh had all 4 CG attempts fail after their 10
+// iterations on joint and on fertility_tri (40 CG iterations and 5 factorizations for 5 steps),
+// and without them the stage took 4.53 s instead of 5.90 s on joint. The proxy's own solve
+// keeps the option as given. Without a proxy: `options`.
+SolverOptions OptionsOnMesh(const ProxyResult& proxy, const SolverOptions& options);
+
+}  // namespace ipvf
+
+#endif  // IPVF_PIPELINE_PROXY_SOLVE_H_

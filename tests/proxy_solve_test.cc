@@ -1,0 +1,171 @@
+// The proxy solve (src/pipeline/proxy_solve.h) and its parts: the closest-triangle grid, the
+// decimated copy, the field resampled between two meshes of one surface, and the pipeline with
+// a proxy on a mesh much finer than the quads asked for.
+#include "pipeline/proxy_solve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "field/field_resample.h"
+#include "mesh/mesh_decimation.h"
+#include "mesh/triangle_grid.h"
+#include "quad_test_util.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+Eigen::Vector3d Point(const TriMesh& mesh, OpenMesh::VertexHandle v) {
+  const auto& p = mesh.point(v);
+  return {p[0], p[1], p[2]};
+}
+
+int EulerCharacteristic(const TriMesh& mesh) {
+  return static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) +
+         static_cast<int>(mesh.n_faces());
+}
+
+TEST(TriangleGridTest, ClosestFaceIsTheBruteForceOne) {
+  // Points inside the torus' bounding box and up to its size outside it.
+  const TriMesh torus = test::MakeTorusMesh(1.0, 0.3, 40, 16);
+  const TriangleGrid grid(torus);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coordinate(-3.0, 3.0);
+  for (int i = 0; i < 400; ++i) {
+    const Eigen::Vector3d p(coordinate(rng), coordinate(rng), 0.4 * coordinate(rng));
+    int face = -1;
+    const double best = (test::NearestPointOnMesh(torus, p, &face) - p).squaredNorm();
+    const TriangleGrid::Hit hit = grid.Closest(p);
+    ASSERT_GE(hit.face, 0);
+    EXPECT_NEAR(hit.squared_distance, best, 1e-12) << p.transpose();
+    EXPECT_NEAR((hit.point - p).squaredNorm(), best, 1e-12);
+  }
+  // A point on the surface: distance 0.
+  const auto v = torus.vertex_handle(5);
+  EXPECT_NEAR(grid.Closest(Point(torus, v)).squared_distance, 0.0, 1e-24);
+}
+
+TEST(MeshDecimationTest, CopyHasTheTargetFacesAndTheSameTopology) {
+  const TriMesh torus = test::MakeTorusMesh(1.0, 0.3, 60, 24);  // 2880 faces, genus 1
+  TriMesh coarse;
+  std::string error;
+  ASSERT_TRUE(DecimateMesh(torus, 720, &coarse, &error)) << error;
+  EXPECT_LE(coarse.n_faces(), 722u);
+  EXPECT_GE(coarse.n_faces(), 700u);
+  EXPECT_EQ(EulerCharacteristic(coarse), 0);
+  MeshGeometry geometry;
+  EXPECT_TRUE(ComputeMeshGeometry(coarse, &geometry, &error)) << error;
+  // Every vertex of the copy is one of the torus' (collapses keep one end).
+  const TriangleGrid grid(torus);
+  for (const auto& vh : coarse.vertices())
+    EXPECT_LT(grid.Closest(Point(coarse, vh)).squared_distance, 1e-20);
+}
+
+TEST(FieldResampleTest, ConstantFieldOnAPlaneIsKept) {
+  // On a plane the projection changes nothing: a constant field resampled to a decimated copy
+  // and back is the same field, face for face.
+  const TriMesh plane = test::MakeGridMesh(24, 24, [](double, double) { return 0.0; });
+  TriMesh coarse;
+  std::string error;
+  ASSERT_TRUE(DecimateMesh(plane, 200, &coarse, &error)) << error;
+  MeshGeometry g_plane, g_coarse;
+  ASSERT_TRUE(ComputeMeshGeometry(plane, &g_plane, &error));
+  ASSERT_TRUE(ComputeMeshGeometry(coarse, &g_coarse, &error));
+  const Eigen::Vector3d a(1.0, 0.5, 0.0), b(-0.2, 1.0, 0.0);
+  FrameField field(g_plane.num_faces());
+  for (int f = 0; f < g_plane.num_faces(); ++f)
+    field.set(f, g_plane.ToLocal(f, a), g_plane.ToLocal(f, b));
+  int repaired = -1;
+  const FrameField there =
+      ResampleField(g_plane, field, g_coarse, ClosestFaces(TriangleGrid(plane), coarse), &repaired);
+  EXPECT_EQ(repaired, 0);
+  const FrameField back =
+      ResampleField(g_coarse, there, g_plane, ClosestFaces(TriangleGrid(coarse), plane), &repaired);
+  EXPECT_EQ(repaired, 0);
+  for (int f = 0; f < g_plane.num_faces(); ++f) {
+    EXPECT_LT((g_plane.ToWorld(f, back.alpha(f)) - a).norm(), 1e-12);
+    EXPECT_LT((g_plane.ToWorld(f, back.beta(f)) - b).norm(), 1e-12);
+  }
+}
+
+// The pipeline as `ipvf --target_quads` runs it, with the proxy (faces_per_quad; 0: none).
+void RunWithProxy(const std::string& path, long target_quads, double faces_per_quad,
+                  FieldRun* run) {
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  inputs.target_quads = target_quads;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
+  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
+  ProxyOptions proxy;
+  proxy.faces_per_quad = faces_per_quad;
+  proxy.min_faces = 100;
+  const SolverOptions options;
+  run->proxy =
+      SolveOnProxy(proxy, options, StoppingTest(), run->input, domain, run->initial, nullptr);
+  IntegerGridOptions grid;
+  grid.target_quads = target_quads;
+  test::SolveAndComputeQuads(OptionsOnMesh(run->proxy, options), grid,
+                             run->proxy.used ? &run->proxy.warm_start : nullptr, run);
+}
+
+std::string WriteMesh(const TriMesh& mesh, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/" + name + ".obj";
+  EXPECT_TRUE(OpenMesh::IO::write_mesh(mesh, path, OpenMesh::IO::Options::Default, 17));
+  return path;
+}
+
+TEST(ProxySolveTest, FineMeshStartsFromTheProxyAndEndsCurlFreeOnTheMesh) {
+  // A bumpy sphere of 5120 faces asked for 100 quads: 51 faces a quad, so a proxy of about 400.
+  const std::string path =
+      WriteMesh(test::MakeBumpySphereMesh(4, 0.08, 20.0), "ipvf_proxy_bumpy_sphere");
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 4.0, &run));
+  const ProxyResult& p = run.proxy;
+  ASSERT_TRUE(p.used) << p.skipped;
+  EXPECT_NEAR(static_cast<double>(p.mesh.n_faces()), static_cast<double>(p.target_faces), 4.0);
+  EXPECT_NEAR(static_cast<double>(p.target_faces), 400.0, 60.0);
+  EXPECT_TRUE(p.solve.stopping_test_met);
+  EXPECT_EQ(p.solve.integration.singularities.index_sum, 8);
+  EXPECT_LT(p.w_smooth_next, SolverOptions().w_smooth);
+  // The mesh's own test, on the mesh: no flip, Poisson error below the paper's threshold, and
+  // a pure quad mesh with the sphere's index sum.
+  EXPECT_EQ(run.on_mesh.measures.flipped_faces, 0);
+  EXPECT_LT(run.on_mesh.measures.poisson_mean, 1e-3);
+  EXPECT_EQ(run.on_mesh.integration.singularities.index_sum, 8);
+  EXPECT_TRUE(run.quad.report.IsPureQuadMesh());
+  EXPECT_NEAR(run.quad.report.quads, 100, 30);
+  // The proxy saves iterations on the mesh: the same run without it needs more.
+  FieldRun direct;
+  ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 0.0, &direct));
+  EXPECT_FALSE(direct.proxy.used);
+  EXPECT_TRUE(direct.proxy.skipped.empty());
+  std::printf("bumpy sphere: %d iterations on the mesh after %d on the proxy, %d without it\n",
+              run.solve.report.total_accepted_steps, p.solve.report.total_accepted_steps,
+              direct.solve.report.total_accepted_steps);
+  EXPECT_LT(run.solve.report.total_accepted_steps, direct.solve.report.total_accepted_steps);
+}
+
+TEST(ProxySolveTest, NoProxyWhenTheMeshIsAlreadyCoarse) {
+  // 1152 faces for 3000 quads: fewer faces than the proxy would have.
+  const std::string path = WriteMesh(test::MakeTorusMesh(1.0, 0.3, 48, 12), "ipvf_proxy_torus");
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  inputs.target_quads = 3000;
+  FieldRun run;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
+  ProxyOptions proxy;
+  proxy.faces_per_quad = 4.0;
+  proxy.min_faces = 100;
+  const ProxyResult p =
+      SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run.input,
+                   DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
+  EXPECT_FALSE(p.used);
+  EXPECT_NE(p.skipped.find("fewer than twice"), std::string::npos) << p.skipped;
+}
+
+}  // namespace
+}  // namespace ipvf
