@@ -86,7 +86,7 @@ DEFINE_double(feature_corner_angle, 45.0,
 DEFINE_bool(cancel_singularity_pairs, true,
             "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
             "edge in the field designed for the quad scale.");
-DEFINE_double(proxy_faces_per_quad, 4.0,
+DEFINE_double(proxy_faces_per_quad, 3.0,
               "With --quad_size or --target_quads on a mesh with more than twice this many "
               "faces per quad: the field is first solved on a decimated copy with this many "
               "faces per quad, and the solve on the mesh starts from its field (0: off).");
