@@ -167,5 +167,27 @@ TEST(ProxySolveTest, NoProxyWhenTheMeshIsAlreadyCoarse) {
   EXPECT_NE(p.skipped.find("fewer than twice"), std::string::npos) << p.skipped;
 }
 
+TEST(ProxySolveTest, NoProxyWithConstraints) {
+  // A cube of 1200 faces asked for 10 quads would have a proxy of 100 faces, but its 12 edges
+  // are followed: constraints on the faces along them.
+  const std::string path = WriteMesh(test::MakeCubeMesh(10), "ipvf_proxy_cube");
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  inputs.target_quads = 10;
+  inputs.features.sharp_angle_deg = 30.0;
+  FieldRun run;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
+  ASSERT_GT(run.constraints.features.sharp_edges, 0);
+  ProxyOptions proxy;
+  proxy.faces_per_quad = 4.0;
+  proxy.min_faces = 100;
+  const ProxyResult p =
+      SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run.input,
+                   DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
+  EXPECT_FALSE(p.used);
+  EXPECT_NE(p.skipped.find("constraints"), std::string::npos) << p.skipped;
+}
+
 }  // namespace
 }  // namespace ipvf

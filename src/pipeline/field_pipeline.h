@@ -225,7 +225,7 @@ struct ProxyResult {
   long target_faces = 0;
   TriMesh mesh;
   MeshGeometry geometry;
-  std::vector<FaceConstraint> constraints;  // the solve mesh's, on the proxy's faces
+  std::vector<FaceConstraint> constraints;  // none (there is no proxy with constraints)
   std::vector<bool> constrained;
   SolveResult solve;           // on the proxy (from the solve mesh's initial field, resampled)
   FrameField warm_start;       // the proxy's field resampled to the solve mesh

@@ -35,6 +35,12 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
     result.skipped = "no quad-scale design";
     return result;
   }
+  // Constraints do not carry over to a decimated copy well enough (docs/quads.md, section 1b):
+  // bands along sharp edges are bevelled away, dense frames conflict on the larger faces.
+  if (!domain.constraints.empty()) {
+    result.skipped = "the solve has constraints, which a decimated copy does not carry";
+    return result;
+  }
   // On the input's surface: a smoothed design copy has less area than the mesh.
   double area = 0.0;
   for (double a : input.geometry.face_area) area += a;
@@ -52,32 +58,13 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   }
   result.decimation_seconds = since(start);
 
-  // Mesh -> proxy: each proxy face takes the initial field and the constraint (if any) of the
-  // mesh face closest to its centroid. The field keeps the scale the mesh's constraints were
-  // scaled to (InitialFieldOn), so the proxy's constraints need no other scaling.
+  // Mesh -> proxy: each proxy face takes the initial field of the mesh face closest to its
+  // centroid (an exact search, src/mesh/triangle_grid.h).
   const TriangleGrid mesh_grid(domain.mesh);
+  const TriangleGrid proxy_grid(result.mesh);
   const std::vector<int> to_mesh = ClosestFaces(mesh_grid, result.mesh);
-  std::vector<int> constraint_of_face(domain.geometry.num_faces(), -1);
-  for (size_t k = 0; k < domain.constraints.size(); ++k)
-    constraint_of_face[domain.constraints[k].face] = static_cast<int>(k);
+  const std::vector<int> to_proxy = ClosestFaces(proxy_grid, domain.mesh);
   result.constrained.assign(result.geometry.num_faces(), false);
-  for (int g = 0; g < result.geometry.num_faces(); ++g) {
-    const int k = constraint_of_face[to_mesh[g]];
-    if (k < 0) continue;
-    const FaceConstraint& c = domain.constraints[k];
-    FaceConstraint on_proxy = c;
-    on_proxy.face = g;
-    on_proxy.alpha = result.geometry.ToLocal(g, domain.geometry.ToWorld(c.face, c.alpha));
-    on_proxy.beta = result.geometry.ToLocal(g, domain.geometry.ToWorld(c.face, c.beta));
-    // A face whose plane turned so far from the mesh face's that a constraint vector lost half
-    // its length, or a full constraint its order Im(beta conj(alpha)) > 0 (PrepareConstraints'),
-    // is left free: the mesh's solve holds the constraint anyway.
-    const bool shrunk = std::abs(on_proxy.alpha) < 0.5 * std::abs(c.alpha) ||
-                        (c.full && std::abs(on_proxy.beta) < 0.5 * std::abs(c.beta));
-    if (shrunk || (c.full && std::imag(on_proxy.beta * std::conj(on_proxy.alpha)) <= 0.0)) continue;
-    result.constraints.push_back(on_proxy);
-    result.constrained[g] = true;
-  }
   InitialFieldResult on_proxy;
   on_proxy.design.active = true;
   on_proxy.design.cancel_pairs = design.cancel_pairs;
@@ -85,11 +72,6 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   int repaired = 0;
   on_proxy.field =
       ResampleField(domain.geometry, initial.field, result.geometry, to_mesh, &repaired);
-  // Constrained proxy faces start at their constraint (a partial one: alpha), as the mesh's
-  // initial field meets its own.
-  for (const FaceConstraint& c : result.constraints)
-    on_proxy.field.set(c.face, c.alpha, c.full ? c.beta : on_proxy.field.beta(c.face));
-  RepairOrientation(&on_proxy.field);
 
   const SolveDomain proxy_domain{result.mesh, result.geometry, result.constraints,
                                  result.constrained};
@@ -105,9 +87,8 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   }
 
   // Proxy -> mesh: each mesh face takes the field of the proxy face closest to its centroid.
-  const TriangleGrid proxy_grid(result.mesh);
-  result.warm_start = ResampleField(result.geometry, result.solve.field, domain.geometry,
-                                    ClosestFaces(proxy_grid, domain.mesh), &result.repaired_faces);
+  result.warm_start = ResampleField(result.geometry, result.solve.field, domain.geometry, to_proxy,
+                                    &result.repaired_faces);
   result.w_smooth_next = result.solve.report.stages.back().w_smooth * options.smoothness_decay;
   result.singularities_initial = SingularVertices(domain.mesh, domain.geometry, initial.field);
   result.singularities_proxy = SingularVertices(result.mesh, result.geometry, result.solve.field);

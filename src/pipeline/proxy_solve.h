@@ -5,12 +5,12 @@
 // staged solve first runs to the paper's stopping test on a decimated copy of the solve mesh
 // with a few faces per quad (src/mesh/mesh_decimation.h), and its field, resampled to the solve
 // mesh (src/field/field_resample.h), is where the solve on the mesh starts, at the next stage's
-// smoothness weight. The solve on the mesh then runs with its own constraints and its own
-// stopping test as always: every figure of the run (curl, flips, Poisson error, quads) is of
-// the mesh, and the proxy only chooses where the mesh's solve starts.
-// The proxy has max(faces_per_quad x quads asked for, min_faces) faces (ProxyOptions). Without
-// the quad flags, or when the solve mesh has fewer than twice the proxy's faces, there is no
-// proxy and the run is as before.
+// smoothness weight. The solve on the mesh then runs with its own stopping test as always:
+// every figure of the run (curl, flips, Poisson error, quads) is of the mesh, and the proxy only
+// chooses where the mesh's solve starts. The proxy has max(faces_per_quad x quads asked for,
+// min_faces) faces (ProxyOptions). Without the quad flags, with constraints (they do not carry
+// over to a decimated copy well enough, docs/quads.md section 1b), or when the solve mesh has
+// fewer than twice the proxy's faces, there is no proxy and the run is as before.
 #ifndef IPVF_PIPELINE_PROXY_SOLVE_H_
 #define IPVF_PIPELINE_PROXY_SOLVE_H_
 
@@ -23,7 +23,8 @@ namespace ipvf {
 
 // The proxy stage for the solve on `domain` from initial.field (see above); `progress` gets the
 // proxy's stage lines, prefixed "proxy ". Skipped (used = false, `skipped` says why) without a
-// quad-scale design, when the mesh is already that coarse, or when the proxy fails (a
+// quad-scale design, with constraints (of any source), when the mesh is already that coarse, or
+// when the proxy fails (a
 // decimated face too degenerate for a frame, a failed solve).
 // The quads asked for are counted on input's surface (area / L^2, L the design's quad edge).
 ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options,

@@ -327,7 +327,6 @@ json ProxyJson(const FieldRun& run) {
   const SolveResult& s = p.solve;
   j.update({{"faces", p.mesh.n_faces()},
             {"vertices", p.mesh.n_vertices()},
-            {"constrained_faces", p.constraints.size()},
             {"iterations", s.report.total_accepted_steps},
             {"stages", s.report.stages.size()},
             {"stopping_test_met", s.stopping_test_met},
