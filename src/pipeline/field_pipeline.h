@@ -234,7 +234,8 @@ struct ProxyResult {
   // warm start on the solve mesh.
   int singularities_initial = 0, singularities_proxy = 0, singularities_warm_start = 0;
   int repaired_faces = 0;  // of the warm start, whose order Im(beta conj(alpha)) was restored
-  double decimation_seconds = 0.0, seconds = 0.0;  // seconds: all of it, the solve included
+  // seconds: all of it, the solve included (also when it failed and the proxy is not used).
+  double decimation_seconds = 0.0, seconds = 0.0;
 };
 
 // Stage 5: the integer-grid map of the returned field and the quad mesh extracted from it (on

@@ -54,6 +54,7 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   if (!DecimateMesh(domain.mesh, static_cast<size_t>(result.target_faces), &result.mesh, &error) ||
       !ComputeMeshGeometry(result.mesh, &result.geometry, &error)) {
     result.skipped = error;
+    result.seconds = since(start);
     return result;
   }
   result.decimation_seconds = since(start);
@@ -83,6 +84,7 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   result.solve = SolveField(options, proxy_stopping, proxy_domain, on_proxy, proxy_progress);
   if (!result.solve.report.ok || result.solve.report.stages.empty()) {
     result.skipped = "the solve on the proxy failed (" + result.solve.report.error + ")";
+    result.seconds = since(start);  // spent all the same (report.json's field_seconds)
     return result;
   }
 
