@@ -3,9 +3,11 @@
 //   mesh_variants --mesh=IN --decimated=OUT.obj --decimate_fraction=0.5
 //                 --noisy=OUT2.obj --noise=0.2 --seed=1  (one command line)
 // Decimated: src/mesh/mesh_decimation.h (OpenMesh's Decimater, quadric error priority, collapses
-// that would turn a face normal by more than 90 degrees refused) down to --decimate_fraction
-// of the faces, or as close as legal collapses get; then garbage-collected, so the vertices and
-// faces are renumbered (face ids, and so constraints files, do not carry over).
+// that would turn a face normal by more than 90 degrees or leave a thinner triangle refused) down
+// to --decimate_fraction of the faces, or as close as legal collapses get; then rebuilt through
+// the input checks, so the vertices and faces are renumbered (face ids, and so constraints files,
+// do not carry over). The aspect-ratio bound came with the proxy solve (bd08ca7); the Fig. 8
+// figures in benchmarks/README.md were measured without it.
 // Noisy: each vertex moved along its vertex normal (OpenMesh's, from the face normals) by a
 // uniform random amount in [-noise, noise] times the mean edge length (std::mt19937 seeded with
 // --seed, vertices in order); same connectivity, same vertex and face order, so the input's
