@@ -13,8 +13,8 @@
 # seconds: ipvf, the whole run (wall clock, date +%s.%N, reading the mesh and writing every output
 # included); QuadriFlow, the remesh operator alone (not Blender's start, import or export). The
 # last two columns are ipvf's own timers from report.json (result.field_seconds: the proxy's and
-# the mesh's solve, and
-# integer_grid + quads + quads.relaxation seconds), used for nothing else. Seed 0, sharp-edge preservation off; on
+# the mesh's solve; and integer_grid + quads + quads.relaxation seconds), used for nothing else.
+# Seed 0, sharp-edge preservation off; on
 # meshes with a boundary QuadriFlow runs with --preserve_boundary (without it, it folds quads
 # along the boundary: inspired_mesh at 1000 quads, minimum scaled Jacobian -0.995 against 0.561
 # with it), as a user would run it. One process at a time.

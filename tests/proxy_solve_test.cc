@@ -148,6 +148,17 @@ TEST(ProxySolveTest, FineMeshStartsFromTheProxyAndEndsCurlFreeOnTheMesh) {
   EXPECT_LT(run.solve.report.total_accepted_steps, direct.solve.report.total_accepted_steps);
 }
 
+// PrepareField on `inputs`, then the proxy stage with 4 faces per quad and at least 100 faces.
+ProxyResult ProxyFor(const FieldInputs& inputs, FieldRun* run) {
+  std::string error;
+  EXPECT_TRUE(PrepareField(inputs, run, &error)) << error;
+  ProxyOptions proxy;
+  proxy.faces_per_quad = 4.0;
+  proxy.min_faces = 100;
+  return SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run->input,
+                      DomainOf(run->input, run->constraints, run->initial), run->initial, nullptr);
+}
+
 TEST(ProxySolveTest, NoProxyWhenTheMeshIsAlreadyCoarse) {
   // 1152 faces for 3000 quads: fewer faces than the proxy would have.
   const std::string path = WriteMesh(test::MakeTorusMesh(1.0, 0.3, 48, 12), "ipvf_proxy_torus");
@@ -155,14 +166,7 @@ TEST(ProxySolveTest, NoProxyWhenTheMeshIsAlreadyCoarse) {
   inputs.mesh_path = path;
   inputs.target_quads = 3000;
   FieldRun run;
-  std::string error;
-  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
-  ProxyOptions proxy;
-  proxy.faces_per_quad = 4.0;
-  proxy.min_faces = 100;
-  const ProxyResult p =
-      SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run.input,
-                   DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
+  const ProxyResult p = ProxyFor(inputs, &run);
   EXPECT_FALSE(p.used);
   EXPECT_NE(p.skipped.find("fewer than twice"), std::string::npos) << p.skipped;
 }
@@ -176,15 +180,8 @@ TEST(ProxySolveTest, NoProxyWithConstraints) {
   inputs.target_quads = 10;
   inputs.features.sharp_angle_deg = 30.0;
   FieldRun run;
-  std::string error;
-  ASSERT_TRUE(PrepareField(inputs, &run, &error)) << error;
+  const ProxyResult p = ProxyFor(inputs, &run);
   ASSERT_GT(run.constraints.features.sharp_edges, 0);
-  ProxyOptions proxy;
-  proxy.faces_per_quad = 4.0;
-  proxy.min_faces = 100;
-  const ProxyResult p =
-      SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run.input,
-                   DomainOf(run.input, run.constraints, run.initial), run.initial, nullptr);
   EXPECT_FALSE(p.used);
   EXPECT_NE(p.skipped.find("constraints"), std::string::npos) << p.skipped;
 }

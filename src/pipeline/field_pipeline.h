@@ -225,8 +225,6 @@ struct ProxyResult {
   long target_faces = 0;
   TriMesh mesh;
   MeshGeometry geometry;
-  std::vector<FaceConstraint> constraints;  // none (there is no proxy with constraints)
-  std::vector<bool> constrained;
   SolveResult solve;           // on the proxy (from the solve mesh's initial field, resampled)
   FrameField warm_start;       // the proxy's field resampled to the solve mesh
   double w_smooth_next = 0.0;  // the smoothness weight the solve on the mesh starts at

@@ -65,17 +65,16 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   const TriangleGrid proxy_grid(result.mesh);
   const std::vector<int> to_mesh = ClosestFaces(mesh_grid, result.mesh);
   const std::vector<int> to_proxy = ClosestFaces(proxy_grid, domain.mesh);
-  result.constrained.assign(result.geometry.num_faces(), false);
   InitialFieldResult on_proxy;
   on_proxy.design.active = true;
   on_proxy.design.cancel_pairs = design.cancel_pairs;
   on_proxy.design.length = design.length;
-  int repaired = 0;
-  on_proxy.field =
-      ResampleField(domain.geometry, initial.field, result.geometry, to_mesh, &repaired);
+  on_proxy.field = ResampleField(domain.geometry, initial.field, result.geometry, to_mesh, nullptr);
 
-  const SolveDomain proxy_domain{result.mesh, result.geometry, result.constraints,
-                                 result.constrained};
+  // No constraints on the proxy (there is no proxy with constraints, above).
+  const std::vector<FaceConstraint> no_constraints;
+  const std::vector<bool> free_faces(result.geometry.num_faces(), false);
+  const SolveDomain proxy_domain{result.mesh, result.geometry, no_constraints, free_faces};
   StoppingTest proxy_stopping = stopping;
   proxy_stopping.curl_max = 0.0;  // the strict test is the mesh's to pass
   auto proxy_progress = [&](const std::string& line) {
