@@ -5,7 +5,8 @@
 //   quads (4 distinct corners) | non-quad faces | irregular vertices (not on a boundary edge,
 //   valence != 4) | boundary edges (used by one face) | corner angle |angle - 90 deg| mean and
 //   p95 over the quads' corners | scaled Jacobian: minimum over the quads and mean of the
-//   per-quad minima | two-sided Hausdorff distance / the input's bounding-box diagonal
+//   per-quad minima | two-sided Hausdorff distance / the input's bounding-box diagonal |
+//   non-manifold edges (used by more than two faces)
 //   quad_quality --input=mesh.obj --quads=out/quads.obj [--header] [--json]
 // Scaled Jacobian at a corner: ((e1 x e2) . n) / (|e1| |e2|), e1 to the next corner, e2 to the
 // previous one, n the quad's unit Newell normal; 1 on a square, <= 0 at a reflex or folded
@@ -226,7 +227,7 @@ double MaxDistance(const std::vector<Vec>& samples, const Bvh& other) {
 
 struct Quality {
   int input_faces = 0, faces = 0, quads = 0, non_quad_faces = 0, irregular_vertices = 0,
-      boundary_edges = 0, corners = 0;
+      boundary_edges = 0, non_manifold_edges = 0, corners = 0;
   double angle_mean = NAN, angle_p95 = NAN, jacobian_min = NAN, jacobian_min_mean = NAN;
   double hausdorff = 0, input_to_quads = 0, quads_to_input = 0, diagonal = 0;
 };
@@ -248,6 +249,7 @@ void MeasureConnectivity(const PolyMesh& m, Quality* q) {
   std::vector<bool> on_boundary(m.points.size(), false);
   for (const auto& [e, count] : edge_faces)
     if (count == 1) ++q->boundary_edges, on_boundary[e.first] = on_boundary[e.second] = true;
+  for (const auto& [e, count] : edge_faces) q->non_manifold_edges += count > 2;
   for (size_t v = 0; v < m.points.size(); ++v)
     if (!neighbours[v].empty() && !on_boundary[v] && neighbours[v].size() != 4)
       ++q->irregular_vertices;
@@ -370,25 +372,27 @@ int main(int argc, char** argv) {
         "\"quad_corners\": %d, \"angle_deviation_mean\": %s, \"angle_deviation_p95\": %s, "
         "\"scaled_jacobian_min\": %s, \"scaled_jacobian_min_mean\": %s, "
         "\"input_to_quads\": %s, \"quads_to_input\": %s, \"hausdorff\": %s, "
-        "\"diagonal\": %s, \"hausdorff_over_diagonal\": %s}\n",
+        "\"diagonal\": %s, \"hausdorff_over_diagonal\": %s, \"non_manifold_edges\": %d}\n",
         JsonString(FLAGS_input).c_str(), JsonString(FLAGS_quads).c_str(), q.input_faces, q.faces,
         q.quads, q.non_quad_faces, q.irregular_vertices, q.boundary_edges, q.corners,
         JsonNumber(q.angle_mean).c_str(), JsonNumber(q.angle_p95).c_str(),
         JsonNumber(q.jacobian_min).c_str(), JsonNumber(q.jacobian_min_mean).c_str(),
         JsonNumber(q.input_to_quads).c_str(), JsonNumber(q.quads_to_input).c_str(),
         JsonNumber(q.hausdorff).c_str(), JsonNumber(q.diagonal).c_str(),
-        JsonNumber(relative).c_str());
+        JsonNumber(relative).c_str(), q.non_manifold_edges);
     return 0;
   }
   if (FLAGS_header) {
     std::printf(
         "| quads | non-quad faces | irregular vertices | boundary edges | angle dev mean ° | "
-        "angle dev p95 ° | min scaled Jacobian | mean per-quad min SJ | Hausdorff / diagonal |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        "angle dev p95 ° | min scaled Jacobian | mean per-quad min SJ | Hausdorff / diagonal | "
+        "non-manifold edges |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   }
-  std::printf("| %d | %d | %d | %d | %s | %s | %s | %s | %s |\n", q.quads, q.non_quad_faces,
+  std::printf("| %d | %d | %d | %d | %s | %s | %s | %s | %s | %d |\n", q.quads, q.non_quad_faces,
               q.irregular_vertices, q.boundary_edges, Number(q.angle_mean, "%.2f").c_str(),
               Number(q.angle_p95, "%.2f").c_str(), Number(q.jacobian_min, "%.3f").c_str(),
-              Number(q.jacobian_min_mean, "%.3f").c_str(), Number(relative, "%.4f").c_str());
+              Number(q.jacobian_min_mean, "%.3f").c_str(), Number(relative, "%.4f").c_str(),
+              q.non_manifold_edges);
   return 0;
 }

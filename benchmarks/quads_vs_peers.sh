@@ -36,10 +36,10 @@ out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 read -r -a sizes <<<"${SIZES:-target_quads=1000 target_quads=3000 quad_size=1}"
 read -r -a ipvf_flags <<<"${IPVF_FLAGS:-}"
-blank=" | | | | | | | |"  # the 8 quality cells after the first, on a failure row
+blank=" | | | | | | | | |"  # the 9 quality cells after the first, on a failure row
 
-echo "| mesh | faces | size | method | quads | non-quad faces | irregular vertices | boundary edges | angle dev mean ° | angle dev p95 ° | min scaled Jacobian | mean per-quad min SJ | Hausdorff / diagonal | seconds | ipvf field solve s | ipvf quad stage s |"
-echo "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
+echo "| mesh | faces | size | method | quads | non-quad faces | irregular vertices | boundary edges | angle dev mean ° | angle dev p95 ° | min scaled Jacobian | mean per-quad min SJ | Hausdorff / diagonal | non-manifold edges | seconds | ipvf field solve s | ipvf quad stage s |"
+echo "|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for mesh in "$@"; do
   name=$(basename "${mesh%.*}")
   obj=$mesh

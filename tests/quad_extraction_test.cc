@@ -397,7 +397,7 @@ TEST(QuadHoleFillingTest, TheMissingQuadIsWrittenBack) {
   EXPECT_EQ(f, (std::vector<int>{6, 7, 12, 11}));
 }
 
-TEST(QuadHoleFillingTest, TwoAndThreeMissingQuadsInARowGetAFan) {
+TEST(QuadHoleFillingTest, TwoAndThreeMissingQuadsInARowAreFilled) {
   for (int k : {2, 3}) {
     std::set<std::pair<int, int>> missing;
     for (int i = 0; i < k; ++i) missing.insert({1 + i, 2});
@@ -414,17 +414,87 @@ TEST(QuadHoleFillingTest, TwoAndThreeMissingQuadsInARowGetAFan) {
   }
 }
 
+TEST(QuadWalkTest, DanglingLinesAreDroppedOneLineAtATime) {
+  // A square 0 1 2 3 with a line from 3 to 4 and nothing else at 4: the walk around the square
+  // goes out to 4 and back.
+  std::vector<int> dropped(10, 0);
+  std::vector<int> spike = {0, 1, 2, 3, 4, 3};
+  EXPECT_EQ(DropDanglingLines(&spike, &dropped), 1);
+  EXPECT_EQ(spike, (std::vector<int>{3, 0, 1, 2}));
+  EXPECT_EQ(dropped[3], 1);
+  EXPECT_EQ(dropped[4], 1);
+  // A chain 3 - 5 - 6, and a spike across the walk's start (4's neighbours are the last and
+  // the second corner).
+  dropped.assign(10, 0);
+  std::vector<int> chain = {0, 1, 2, 3, 5, 6, 5, 3};
+  EXPECT_EQ(DropDanglingLines(&chain, &dropped), 2);
+  std::sort(chain.begin(), chain.end());
+  EXPECT_EQ(chain, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(dropped[5], 2);
+  EXPECT_EQ(dropped[3] + dropped[6], 2);
+  std::vector<int> across = {4, 3, 0, 1, 2, 3};
+  EXPECT_EQ(DropDanglingLines(&across, &dropped), 1);
+  EXPECT_EQ(across, (std::vector<int>{3, 0, 1, 2}));
+  // Nothing to drop in a quad, nor in two lines between the same two vertices.
+  std::vector<int> quad = {0, 1, 2, 3}, digon = {0, 1};
+  EXPECT_EQ(DropDanglingLines(&quad, &dropped) + DropDanglingLines(&digon, &dropped), 0);
+  EXPECT_EQ(quad, (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(digon, (std::vector<int>{0, 1}));
+}
+
+TEST(QuadWalkTest, AWalkThatComesBackToAVertexIsSplitThere) {
+  // A hexagon and a quad that touch at 0, walked as one; then one inside another's corner.
+  EXPECT_EQ(SplitAtRepeatedVertices({0, 1, 2, 3, 4, 5, 0, 6, 7, 8}),
+            (std::vector<std::vector<int>>{{0, 1, 2, 3, 4, 5}, {0, 6, 7, 8}}));
+  EXPECT_EQ(SplitAtRepeatedVertices({0, 1, 2, 9, 1, 3, 0, 5, 6, 7}),
+            (std::vector<std::vector<int>>{{1, 2, 9}, {0, 1, 3}, {0, 5, 6, 7}}));
+  EXPECT_EQ(SplitAtRepeatedVertices({0, 1, 2, 3}), (std::vector<std::vector<int>>{{0, 1, 2, 3}}));
+}
+
+TEST(QuadWalkTest, PillowsAreDroppedInPairs) {
+  // Faces 1 and 3 are one quad walked both ways (rotated); face 2 is face 0 rotated, the
+  // same orientation: no pillow.
+  std::vector<std::vector<int>> faces = {
+      {0, 1, 2, 3}, {4, 5, 6, 7}, {1, 2, 3, 0}, {6, 5, 4, 7}, {8, 9, 10, 11, 12, 13}};
+  std::vector<size_t> index;
+  EXPECT_EQ(DropPillowQuads(&faces, &index), 1);
+  EXPECT_EQ(faces,
+            (std::vector<std::vector<int>>{{0, 1, 2, 3}, {1, 2, 3, 0}, {8, 9, 10, 11, 12, 13}}));
+  EXPECT_EQ(index[0], 0u);
+  EXPECT_EQ(index[2], 1u);
+  EXPECT_EQ(index[4], 2u);
+}
+
+TEST(QuadHoleFillingTest, AnLIsSplitIntoItsOwnSquares) {
+  // An L of four missing quads is a loop of 10 corners and no vertex inside: of the splits by
+  // diagonals, the one that gives back the four unit squares is the only one with no distorted
+  // quad (smallest scaled Jacobian 1), and the filling must find it.
+  QuadMesh l = GridWithHoles(6, {{1, 1}, {2, 1}, {3, 1}, {1, 2}});
+  const size_t before = l.faces.size();
+  const HoleFilling h = FillQuadHoles(&l);
+  EXPECT_EQ(h.filled, 1);
+  EXPECT_EQ(h.quads, 4);
+  EXPECT_EQ(h.left, 0);
+  ExpectClosedExceptTheOuterBoundary(l, 6);
+  for (size_t f = before; f < l.faces.size(); ++f) {
+    const Eigen::Vector3d a = l.vertices[l.faces[f][0]], c = l.vertices[l.faces[f][2]];
+    EXPECT_NEAR((a - c).norm(), std::sqrt(2.0), 1e-12) << "not a unit square: quad " << f;
+  }
+}
+
 TEST(QuadHoleFillingTest, LargerHolesAndTheInputBoundaryStayOpen) {
   // A 2 x 2 block of missing quads (a loop of 8 corners around a vertex no face has) is filled;
-  // an L of four (a loop of 10) is counted, not filled; a quad missing at the outer boundary
+  // a row of six (a loop of 14) is counted, not filled; a quad missing at the outer boundary
   // is part of the input's boundary.
   QuadMesh block = GridWithHoles(6, {{1, 1}, {2, 1}, {1, 2}, {2, 2}});
   EXPECT_EQ(FillQuadHoles(&block).quads, 3);
-  QuadMesh l = GridWithHoles(6, {{1, 1}, {2, 1}, {3, 1}, {1, 2}});
-  const HoleFilling h = FillQuadHoles(&l);
+  std::set<std::pair<int, int>> row;
+  for (int i = 1; i <= 6; ++i) row.insert({i, 1});
+  QuadMesh long_row = GridWithHoles(8, row);
+  const HoleFilling h = FillQuadHoles(&long_row);
   EXPECT_EQ(h.filled, 0);
   EXPECT_EQ(h.left, 1);
-  EXPECT_EQ(h.left_edges, 10);
+  EXPECT_EQ(h.left_edges, 14);
   QuadMesh edge = GridWithHoles(4, {{0, 1}});
   const HoleFilling e = FillQuadHoles(&edge);
   EXPECT_EQ(e.filled + e.left, 0);

@@ -98,10 +98,18 @@ void ExpectFacesAccountedFor(const QuadExtractionReport& r, const QuadMesh& q, b
   int polygons = 0;
   for (const auto& [n, count] : sizes)
     if (n != 4) polygons += count;
-  EXPECT_EQ(sizes.count(4) ? sizes.at(4) : 0, r.quads + r.hole_quads);
+  EXPECT_EQ(sizes.count(4) ? sizes.at(4) : 0, r.quads + r.hole_quads + r.split_quads);
   EXPECT_EQ(polygons, r.polygons);
-  EXPECT_EQ(r.non_quad_faces, r.polygons + r.degenerate_faces + r.unclosed_faces);
-  EXPECT_EQ(static_cast<int>(q.faces.size()), r.quads + r.polygons + r.hole_quads);
+  EXPECT_EQ(r.non_quad_faces, r.polygons + r.split_polygons + r.collapsed_digons +
+                                  r.degenerate_faces + r.unclosed_faces);
+  EXPECT_EQ(static_cast<int>(q.faces.size()), r.quads + r.polygons + r.hole_quads + r.split_quads);
+  EXPECT_LE(r.split_polygons, r.split_quads);
+  // Every vertex written is on a written face.
+  std::vector<bool> on_face(q.vertices.size(), false);
+  for (const auto& f : q.faces)
+    for (int v : f) on_face[v] = true;
+  EXPECT_EQ(std::count(on_face.begin(), on_face.end(), false), 0);
+  EXPECT_EQ(static_cast<int>(q.vertices.size()), r.vertices);
   EXPECT_LE(r.holes_filled, r.hole_quads);
   if (!closed) return;
   std::map<std::pair<int, int>, int> edges;

@@ -167,7 +167,11 @@ class QuadExtractor {
     CloseBoundaryLoops();
     WalkFaces(quads);
     WriteVertices(quads);
+    DropPillows(quads);
+    SplitPolygons(quads);
     FillHoles(quads);
+    DropUnusedVertices(quads);
+    CountNonManifoldEdges(*quads);
     report_.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report_;
@@ -184,8 +188,13 @@ class QuadExtractor {
   void PairRays();
   void CloseBoundaryLoops();
   void WalkFaces(QuadMesh* quads);
+  void AddFace(const std::vector<int>& cycle, bool on_boundary, QuadMesh* quads);
   void WriteVertices(QuadMesh* quads);
+  void DropPillows(QuadMesh* quads);
+  void SplitPolygons(QuadMesh* quads);
   void FillHoles(QuadMesh* quads);
+  void DropUnusedVertices(QuadMesh* quads);
+  void CountNonManifoldEdges(const QuadMesh& quads);
 
   // The key of an integer point z of face fi at loc: equal for the same point seen from the
   // faces that share it (a mesh vertex, a place on a mesh edge, or a face's interior).
@@ -226,6 +235,8 @@ class QuadExtractor {
   const Parameterization& igm_;
   const int nf_;
   QuadExtractionReport report_;
+  std::vector<int> dropped_rays_;  // per quad vertex: its rays on dangling lines (WalkFaces)
+  std::vector<size_t> to_split_;   // the written faces SplitPolygons splits (WalkFaces)
   std::vector<Face> faces_;
   std::vector<QuadVertex> vertices_;
   std::map<Key, int> index_;
@@ -597,10 +608,61 @@ void QuadExtractor::CloseBoundaryLoops() {
       if (ray.twin >= 0) ray.twin += shift[ray.target];
 }
 
-// Faces: from a line a -> b, turn to the line before the reverse one at b. Every walk is
-// counted once: a quad or another simple polygon (written), a closed walk that is no simple
-// polygon (degenerate, not written), or a walk that cannot close because it runs into a lost
-// or unmatched iso-line (unclosed, not written; open_lines and unmatched_lines say why).
+// A simple polygon of an even number n of corners (4 <= n <= kMaxSplitCorners,
+// counter-clockwise) as n/2 - 1 quads by diagonals: of all such quadrangulations, the one whose
+// smallest scaled Jacobian (against the polygon's Newell normal, so that a quad folded over is
+// negative) is largest, by dynamic programming over the sub-polygons v_i..v_j (j - i odd): the
+// chord j - i is an edge of one quad (i, a, b, j), and the three sub-polygons between its
+// corners are quadrangulated the same way. Each diagonal adds one edge at both its ends
+// (valence). Returns the quads added to quads->faces.
+constexpr int kMaxSplitCorners = 12;
+int QuadrangulatePolygon(const std::vector<int>& loop, QuadMesh* quads) {
+  const int n = static_cast<int>(loop.size());
+  const Eigen::Vector3d normal = NewellNormal(quads->vertices, loop);
+  auto quality = [&](int i, int a, int b, int j) {
+    const std::vector<int> quad = {loop[i], loop[a], loop[b], loop[j]};
+    double worst = INFINITY;
+    for (int k = 0; k < 4; ++k)
+      worst = std::min(worst, ScaledJacobian(quads->vertices, quad, k, normal));
+    return worst;
+  };
+  // best[i][j]: the largest smallest scaled Jacobian of v_i..v_j (INFINITY for an edge);
+  // choice[i][j]: the corners a, b of its quad on the chord.
+  std::vector<std::vector<double>> best(n, std::vector<double>(n, INFINITY));
+  std::vector<std::vector<std::pair<int, int>>> choice(n, std::vector<std::pair<int, int>>(n));
+  for (int len = 3; len < n; len += 2)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      best[i][j] = -INFINITY;
+      for (int a = i + 1; a < j; a += 2)
+        for (int b = a + 1; b < j; b += 2) {
+          const double q = std::min({quality(i, a, b, j), best[i][a], best[a][b], best[b][j]});
+          if (q > best[i][j]) best[i][j] = q, choice[i][j] = {a, b};
+        }
+    }
+  int added = 0;
+  std::vector<std::pair<int, int>> todo = {{0, n - 1}};
+  while (!todo.empty()) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 3) continue;
+    const auto [a, b] = choice[i][j];
+    quads->faces.push_back({loop[i], loop[a], loop[b], loop[j]});
+    ++added;
+    for (const auto& [p, q] : {std::pair{i, a}, std::pair{a, b}, std::pair{b, j}})
+      if (q - p >= 3) {  // a diagonal
+        ++quads->valence[loop[p]];
+        ++quads->valence[loop[q]];
+        todo.push_back({p, q});
+      }
+  }
+  return added;
+}
+
+// Faces: from a line a -> b, turn to the line before the reverse one at b. A walk that cannot
+// close because it runs into a lost or unmatched iso-line is counted (unclosed, not written;
+// open_lines and unmatched_lines say why). A closed one loses its dangling lines, is split
+// where it comes back to a vertex, and each part is one face (AddFace).
 void QuadExtractor::WalkFaces(QuadMesh* quads) {
   std::vector<std::vector<bool>> used(vertices_.size());
   size_t total_rays = 0;
@@ -608,7 +670,7 @@ void QuadExtractor::WalkFaces(QuadMesh* quads) {
     used[v].assign(vertices_[v].rays.size(), false);
     total_rays += vertices_[v].rays.size();
   }
-  std::map<std::pair<int, int>, int> edge_use;
+  dropped_rays_.assign(vertices_.size(), 0);
   for (size_t v0 = 0; v0 < vertices_.size(); ++v0)
     for (size_t r0 = 0; r0 < vertices_[v0].rays.size(); ++r0) {
       if (used[v0][r0]) continue;
@@ -627,7 +689,6 @@ void QuadExtractor::WalkFaces(QuadMesh* quads) {
         // A boundary edge's reverse would be the backward boundary direction at its target,
         // after the last ray there.
         const int next_r = ray.twin == kBoundaryTwin ? k - 1 : (ray.twin + k - 1) % k;
-        ++edge_use[std::minmax(v, next_v)];
         v = next_v;
         r = next_r;
         if (v == static_cast<int>(v0) && r == static_cast<int>(r0)) {
@@ -635,46 +696,61 @@ void QuadExtractor::WalkFaces(QuadMesh* quads) {
           break;
         }
       }
-      if (closed && cycle.size() == 4) {
-        quads->faces.push_back(cycle);
-        ++report_.quads;
-        continue;
-      }
-      ++report_.non_quad_faces;
-      report_.non_quad_boundary_faces += on_boundary;
       if (!closed) {
+        ++report_.non_quad_faces;
+        report_.non_quad_boundary_faces += on_boundary;
         ++report_.unclosed_faces;
         continue;
       }
-      // A closed walk that visits a vertex twice (around a dangling or lost line) or has
-      // fewer than 3 corners (two lines between the same two vertices) is no polygon an OBJ
-      // reader takes: counted, not written.
-      std::vector<int> sorted = cycle;
-      std::sort(sorted.begin(), sorted.end());
-      const bool degenerate =
-          cycle.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
-      if (degenerate) {
-        ++report_.degenerate_faces;
-        continue;
-      }
-      quads->faces.push_back(cycle);
-      ++report_.polygons;
+      report_.dangling_lines += DropDanglingLines(&cycle, &dropped_rays_);
+      const std::vector<std::vector<int>> parts = SplitAtRepeatedVertices(cycle);
+      report_.pinched_walks += parts.size() > 1;
+      for (const std::vector<int>& part : parts) AddFace(part, on_boundary, quads);
     }
-  for (const auto& [edge, count] : edge_use) report_.non_manifold_edges += count > 2;
+}
+
+// One closed walk (or a part of one, SplitAtRepeatedVertices) with no dangling line: a quad, a
+// digon away from the boundary (collapsed: its two lines are one edge of the faces on their
+// other sides), an interior polygon of an even number of corners up to kMaxSplitCorners (split
+// into quads, SplitPolygons), another polygon, or fewer than 3 corners at the boundary
+// (degenerate: not written).
+void QuadExtractor::AddFace(const std::vector<int>& cycle, bool on_boundary, QuadMesh* quads) {
+  if (cycle.size() == 2 && !on_boundary && cycle[0] != cycle[1]) {
+    ++report_.non_quad_faces;
+    ++report_.collapsed_digons;
+    ++dropped_rays_[cycle[0]];
+    ++dropped_rays_[cycle[1]];
+    return;
+  }
+  if (cycle.size() == 4) {
+    quads->faces.push_back(cycle);
+    ++report_.quads;
+    return;
+  }
+  ++report_.non_quad_faces;
+  report_.non_quad_boundary_faces += on_boundary;
+  if (cycle.size() < 3) {
+    ++report_.degenerate_faces;
+    return;
+  }
+  if (!on_boundary && cycle.size() % 2 == 0 && cycle.size() <= kMaxSplitCorners)
+    to_split_.push_back(quads->faces.size());
+  else
+    ++report_.polygons;
+  quads->faces.push_back(cycle);
 }
 
 void QuadExtractor::WriteVertices(QuadMesh* quads) {
   for (const QuadVertex& qv : vertices_) {
     quads->vertices.push_back(qv.position);
     // At a boundary vertex the incoming boundary edge is not one of its rays.
-    const int valence = static_cast<int>(qv.rays.size()) + (qv.boundary ? 1 : 0);
+    const int valence = static_cast<int>(qv.rays.size()) + (qv.boundary ? 1 : 0) -
+                        dropped_rays_[quads->vertices.size() - 1];
     quads->valence.push_back(valence);
     quads->mesh_vertex.push_back(qv.mesh_vertex);
     quads->mesh_face.push_back(qv.face);
     quads->on_boundary.push_back(qv.boundary);
-    report_.boundary_vertices += qv.boundary;
   }
-  report_.vertices = static_cast<int>(vertices_.size());
 }
 
 void QuadExtractor::FillHoles(QuadMesh* quads) {
@@ -683,12 +759,155 @@ void QuadExtractor::FillHoles(QuadMesh* quads) {
   report_.hole_quads = h.quads;
   report_.holes_left = h.left;
   report_.holes_left_edges = h.left_edges;
-  // Irregular vertices: counted here, after the fans' diagonals.
-  for (size_t v = 0; v < quads->valence.size(); ++v)
+}
+
+// Quads of the walks with the same corners in opposite orders (DropPillowQuads).
+void QuadExtractor::DropPillows(QuadMesh* quads) {
+  std::vector<size_t> index;
+  const int pillows = DropPillowQuads(&quads->faces, &index);
+  report_.pillows = pillows;
+  report_.quads -= 2 * pillows;
+  for (size_t& i : to_split_) i = index[i];  // polygons: never dropped
+}
+
+// Edges of the written mesh with more than two faces.
+void QuadExtractor::CountNonManifoldEdges(const QuadMesh& quads) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& f : quads.faces)
+    for (size_t i = 0; i < f.size(); ++i) ++uses[std::minmax(f[i], f[(i + 1) % f.size()])];
+  for (const auto& [edge, count] : uses) report_.non_manifold_edges += count > 2;
+}
+
+// The interior polygons of 6 to kMaxSplitCorners corners, even, that the walks found (WalkFaces)
+// as quads, as a hole of that size is filled (QuadrangulatePolygon). Polygons with a boundary
+// edge stay as they are: they are the cells the boundary cuts.
+void QuadExtractor::SplitPolygons(QuadMesh* quads) {
+  if (to_split_.empty()) return;
+  std::vector<bool> split(quads->faces.size(), false);
+  for (size_t i : to_split_) split[i] = true;
+  std::vector<std::vector<int>> faces, polygons;
+  for (size_t i = 0; i < quads->faces.size(); ++i)
+    (split[i] ? polygons : faces).push_back(std::move(quads->faces[i]));
+  quads->faces = std::move(faces);
+  for (const std::vector<int>& p : polygons) report_.split_quads += QuadrangulatePolygon(p, quads);
+  report_.split_polygons = static_cast<int>(polygons.size());
+}
+
+// Quad vertices on no written face (the far ends of dangling lines, the corners of walks not
+// written) are not written; the counts of vertices are of the mesh written, after the
+// diagonals of the split polygons and filled holes.
+void QuadExtractor::DropUnusedVertices(QuadMesh* quads) {
+  std::vector<int> index(quads->vertices.size(), -1);
+  for (const auto& f : quads->faces)
+    for (int v : f) index[v] = 0;
+  int kept = 0;
+  for (size_t v = 0; v < index.size(); ++v) {
+    if (index[v] < 0) continue;
+    index[v] = kept;
+    quads->vertices[kept] = quads->vertices[v];
+    quads->valence[kept] = quads->valence[v];
+    quads->mesh_vertex[kept] = quads->mesh_vertex[v];
+    quads->mesh_face[kept] = quads->mesh_face[v];
+    quads->on_boundary[kept] = quads->on_boundary[v];
+    ++kept;
+  }
+  quads->vertices.resize(kept);
+  quads->valence.resize(kept);
+  quads->mesh_vertex.resize(kept);
+  quads->mesh_face.resize(kept);
+  quads->on_boundary.resize(kept);
+  for (auto& f : quads->faces)
+    for (int& v : f) v = index[v];
+  report_.vertices = kept;
+  report_.boundary_vertices = 0;
+  for (int v = 0; v < kept; ++v) {
+    report_.boundary_vertices += quads->on_boundary[v];
     report_.irregular_vertices += !quads->on_boundary[v] && quads->valence[v] != 4;
+  }
 }
 
 }  // namespace
+
+// Two quads with the same corners in opposite orders: where the rounding folded the map, a
+// pocket of no area (each is the other's neighbour across all four edges) that hangs on the
+// surface's edges. Both are dropped; the faces around keep every edge's two sides.
+int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index) {
+  auto canonical = [](std::vector<int> f) {
+    std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
+    return f;
+  };
+  std::map<std::vector<int>, size_t> unpaired;  // a quad's corners, from the smallest
+  std::vector<bool> drop(faces->size(), false);
+  int pillows = 0;
+  for (size_t i = 0; i < faces->size(); ++i) {
+    const std::vector<int>& f = (*faces)[i];
+    if (f.size() != 4) continue;
+    const auto twin = unpaired.find(canonical({f.rbegin(), f.rend()}));
+    if (twin == unpaired.end()) {
+      unpaired.emplace(canonical(f), i);
+      continue;
+    }
+    drop[i] = drop[twin->second] = true;
+    unpaired.erase(twin);
+    ++pillows;
+  }
+  index->assign(faces->size(), 0);
+  size_t kept = 0;
+  for (size_t i = 0; i < faces->size(); ++i) {
+    (*index)[i] = kept;
+    if (drop[i]) continue;
+    if (kept != i) (*faces)[kept] = std::move((*faces)[i]);
+    ++kept;
+  }
+  faces->resize(kept);
+  return pillows;
+}
+
+// A walk that runs x -> y -> x turned back at y: the line x - y is the only one at y (rounding
+// put singularities together there, or a fold left y with one line). Both sides of that line
+// are in this walk; it bounds no face, and the walk without it is the face around it. Dropped
+// (repeatedly: a chain of such lines goes one line at a time), with y's and x's rays on it
+// counted in dropped_rays. Returns the lines dropped.
+int DropDanglingLines(std::vector<int>* cycle, std::vector<int>* dropped_rays) {
+  int dropped = 0;
+  for (bool found = true; found && cycle->size() > 2;) {
+    found = false;
+    const size_t n = cycle->size();
+    for (size_t i = 0; i < n; ++i) {
+      if ((*cycle)[(i + n - 1) % n] != (*cycle)[(i + 1) % n]) continue;
+      // x = cycle[i - 1], y = cycle[i]: bring x to the front, then erase y and x's repeat.
+      std::rotate(cycle->begin(), cycle->begin() + (i + n - 1) % n, cycle->end());
+      ++(*dropped_rays)[(*cycle)[0]];
+      ++(*dropped_rays)[(*cycle)[1]];
+      cycle->erase(cycle->begin() + 1, cycle->begin() + 3);
+      ++dropped;
+      found = true;
+      break;
+    }
+  }
+  return dropped;
+}
+
+// A closed walk that comes back to a vertex (not along a dangling line) bounds two faces that
+// touch at that vertex: split there, repeatedly, into walks with distinct corners. The faces
+// around the vertex still close a fan (each of the walk's two corners there is one face now).
+std::vector<std::vector<int>> SplitAtRepeatedVertices(std::vector<int> cycle) {
+  std::vector<std::vector<int>> parts;
+  for (bool found = true; found;) {
+    found = false;
+    std::map<int, size_t> first;
+    for (size_t j = 0; j < cycle.size() && !found; ++j) {
+      const auto [it, inserted] = first.emplace(cycle[j], j);
+      if (inserted) continue;
+      const size_t i = it->second;
+      parts.emplace_back(cycle.begin() + i, cycle.begin() + j);
+      cycle.erase(cycle.begin() + i + 1, cycle.begin() + j + 1);
+      found = true;
+    }
+  }
+  parts.push_back(std::move(cycle));
+  return parts;
+}
 
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
                                   QuadMesh* quads) {
@@ -736,40 +955,14 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
       closed += n;
       continue;
     }
-    if (!simple || n < 4 || n % 2 != 0 || n > 8) {
+    if (!simple || n < 4 || n % 2 != 0 || n > kMaxSplitCorners) {
       ++h.left;
       continue;
     }
     closed += n;
     // The faces around run a -> b along the loop; the filling runs b -> a: the loop reversed.
     std::reverse(loop.begin(), loop.end());
-    // Of the fans from each corner, the one whose quads are least distorted: the largest
-    // smallest scaled Jacobian, against the normal of the hole as a whole (Newell's), so that a
-    // quad folded over is negative.
-    const Eigen::Vector3d normal = NewellNormal(quads->vertices, loop);
-    auto fan_quality = [&](int first) {
-      double worst = INFINITY;
-      for (int k = 1; k + 2 < n; k += 2) {
-        const std::vector<int> quad = {loop[first], loop[(first + k) % n],
-                                       loop[(first + k + 1) % n], loop[(first + k + 2) % n]};
-        for (int i = 0; i < 4; ++i)
-          worst = std::min(worst, ScaledJacobian(quads->vertices, quad, i, normal));
-      }
-      return worst;
-    };
-    int first = 0;
-    double best = fan_quality(0);
-    for (int f = 1; f < (n == 4 ? 1 : n); ++f)
-      if (const double q = fan_quality(f); q > best) first = f, best = q;
-    std::rotate(loop.begin(), loop.begin() + first, loop.end());
-    for (int k = 1; k + 2 < n; k += 2) {
-      quads->faces.push_back({loop[0], loop[k], loop[k + 1], loop[k + 2]});
-      ++h.quads;
-      if (k > 1) {  // the fan's diagonal loop[0] - loop[k]: one more edge at both ends
-        ++quads->valence[loop[0]];
-        ++quads->valence[loop[k]];
-      }
-    }
+    h.quads += QuadrangulatePolygon(loop, quads);
     ++h.filled;
   }
   // Every open half-edge not filled and not on a loop of the input's boundary, also those a

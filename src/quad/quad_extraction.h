@@ -45,8 +45,9 @@ struct QuadExtractionReport {
   // Every walk of the face graph is one of: a quad (written), another simple polygon
   // (`polygons`, written), a closed walk that repeats a vertex or has < 3 corners
   // (`degenerate_faces`, not written: no OBJ reader takes it), or a walk that runs into a lost
-  // or unmatched iso-line and cannot close (`unclosed_faces`, not written). non_quad_faces =
-  // polygons + degenerate_faces + unclosed_faces.
+  // or unmatched iso-line and cannot close (`unclosed_faces`, not written); after dangling
+  // lines are dropped from it (below). non_quad_faces = polygons + split_polygons +
+  // collapsed_digons + degenerate_faces + unclosed_faces.
   int non_quad_faces = 0;           // faces with other than 4 corners (boundary ones included)
   int non_quad_boundary_faces = 0;  // of those, the ones with a boundary edge
   int polygons = 0;                 // of those, written as the polygon they are
@@ -54,7 +55,7 @@ struct QuadExtractionReport {
   int unclosed_faces = 0;
   int open_lines = 0;                       // iso-lines lost inside the mesh (gave up tracing)
   int unmatched_lines = 0;                  // traced lines whose reverse line was not found
-  int non_manifold_edges = 0;               // quad edges used by more than two faces
+  int non_manifold_edges = 0;               // edges of the written mesh with over two faces
   int irregular_vertices = 0;               // interior vertices of valence != 4
   int boundary_vertices = 0;                // on the mesh boundary (regular: valence 3; corners 2)
   int boundary_crossings = 0;               // of those, where an iso-line leaves the mesh
@@ -62,10 +63,27 @@ struct QuadExtractionReport {
   // Holes: loops of edges with a face on one side only, away from the input's boundary, that
   // the walks not written leave in the quad mesh (around a fold the rounding left, a walk runs
   // into a lost line). One with 4 distinct corners is the quad the walk missed and is written
-  // as that quad; one with 6 or 8 as 2 or 3 quads (fanned from one corner); the others
-  // stay holes (holes_left; holes_left_edges: the edges with a face on one side only, off the
+  // as that quad; one with 6 to 12 (even) as 2 to 5 quads (by diagonals); the others stay
+  // holes (holes_left; holes_left_edges: the edges with a face on one side only, off the
   // input's boundary, that are left).
   int holes_filled = 0, hole_quads = 0;
+  // Interior polygons of 6 to 12 (even) corners among those the walks found, written as quads
+  // the same way; not in `polygons`, in non_quad_faces.
+  int split_polygons = 0, split_quads = 0;
+  // Iso-lines to a vertex with no other line, where rounding put singularities together: a
+  // walk runs along both sides and turns back. Not written (nor the vertex at their far end);
+  // the walk without them is the face (a quad, or a polygon as any other). A defect.
+  int dangling_lines = 0;
+  // Walks of two corners away from the boundary: two lines between the same two vertices with
+  // no face between them. Not written; the faces on their other sides share the one edge
+  // between the two (its ends lose one edge each). In non_quad_faces.
+  int collapsed_digons = 0;
+  // Closed walks that came back to a vertex: split there into the faces that touch at it,
+  // each counted as what it is.
+  int pinched_walks = 0;
+  // Pairs of quads with the same corners in opposite orders (a pocket of no area where the
+  // rounding folded the map): both dropped, not in `quads`.
+  int pillows = 0;
   int holes_left = 0, holes_left_edges = 0;
   double seconds = 0.0;
   // What went wrong in the extraction itself: non-quad faces, lost and unmatched lines,
@@ -73,7 +91,7 @@ struct QuadExtractionReport {
   // pipeline rounds again while this is not 0 (ComputeQuads).
   int Defects(bool interior_only = false) const {
     return non_quad_faces - (interior_only ? non_quad_boundary_faces : 0) + open_lines +
-           unmatched_lines + non_manifold_edges;
+           unmatched_lines + non_manifold_edges + dangling_lines + pinched_walks + pillows;
   }
   // The mesh written: quads only, no hole (after the filling), manifold edges, every boundary
   // loop of the input reached.
@@ -86,13 +104,24 @@ struct QuadExtractionReport {
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
                                   QuadMesh* quads);
 
+// The clean-up of one closed walk of the extraction's face graph (its corners in order),
+// exposed for tests. DropDanglingLines removes every x, y, x (cyclically: the walk went to y
+// along the only line there and came back), repeatedly, counting in dropped_rays[v] the rays
+// of v removed; returns the lines removed. SplitAtRepeatedVertices splits a walk that comes
+// back to a vertex into walks with distinct corners (the faces that touch there).
+int DropDanglingLines(std::vector<int>* cycle, std::vector<int>* dropped_rays);
+std::vector<std::vector<int>> SplitAtRepeatedVertices(std::vector<int> cycle);
+// Drops every pair of quads with the same corners in opposite orders (a pocket of no area);
+// index[i] is face i's place afterwards (for the faces kept). Returns the pairs dropped.
+int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index);
+
 // The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
-// loops of half-edges no face has the reverse of, followed where unambiguous. Loops of 4, 6 or
-// 8 distinct corners get 1, 2 or 3 quads (of the fans from each corner, the one with the largest
-// smallest scaled Jacobian against the hole's Newell normal; its diagonals add to the corners'
-// valence); the others are counted. ExtractQuads calls it last. Not in the paper (§6
-// "Integer rounding" rounds with Bommes et al. 2009 and says no more about extraction); ours
-// (docs/quads.md).
+// loops of half-edges no face has the reverse of, followed where unambiguous. Loops of an even
+// number n of distinct corners, 4 <= n <= 12, get n/2 - 1 quads by diagonals (of all such
+// splits, the one with the largest smallest scaled Jacobian against the hole's Newell normal;
+// the diagonals add to the corners' valence); the others are counted. ExtractQuads calls it. Not in
+// the paper (§6 "Integer rounding" rounds with Bommes et al. 2009 and says no more about
+// extraction); ours (docs/quads.md).
 struct HoleFilling {
   int filled = 0, quads = 0, left = 0, left_edges = 0;
 };

@@ -119,14 +119,16 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
   const QuadExtractionReport& q = run.quad.report;
   out(
       Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
-             "non-quad faces (%d at the boundary; written: %d polygons; not written: %d "
-             "degenerate, %d unclosed), %d open and %d unmatched iso-lines, %d non-manifold "
-             "edges; the holes they leave: %d filled with %d quads, %d left (%d edges): %s "
-             "(%.2fs)",
+             "non-quad faces (%d at the boundary; written: %d polygons, %d split into %d quads; "
+             "not written: %d digons collapsed, %d degenerate, %d unclosed), %d walks split "
+             "where they touch, %d pillows dropped, %d open, %d unmatched and %d dangling "
+             "iso-lines, %d non-manifold edges; the holes they leave: %d filled with %d quads, "
+             "%d left (%d edges): %s (%.2fs)",
              q.quads, q.vertices, q.irregular_vertices, q.boundary_vertices, q.non_quad_faces,
-             q.non_quad_boundary_faces, q.polygons, q.degenerate_faces, q.unclosed_faces,
-             q.open_lines, q.unmatched_lines, q.non_manifold_edges, q.holes_filled, q.hole_quads,
-             q.holes_left, q.holes_left_edges,
+             q.non_quad_boundary_faces, q.polygons, q.split_polygons, q.split_quads,
+             q.collapsed_digons, q.degenerate_faces, q.unclosed_faces, q.pinched_walks, q.pillows,
+             q.open_lines, q.unmatched_lines, q.dangling_lines, q.non_manifold_edges,
+             q.holes_filled, q.hole_quads, q.holes_left, q.holes_left_edges,
              q.IsPureQuadMesh() ? "a pure quad mesh" : "NOT a pure quad mesh", q.seconds));
   const QuadRelaxReport& r = run.quad.relax;
   if (r.sweeps > 0)
