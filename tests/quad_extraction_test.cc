@@ -482,6 +482,29 @@ TEST(QuadHoleFillingTest, AnLIsSplitIntoItsOwnSquares) {
   }
 }
 
+TEST(QuadHoleFillingTest, NoDiagonalAlongAnEdgeThatIsThere) {
+  // Two missing quads side by side: the hexagon's best split is the middle edge, which gives
+  // the two squares back. With that edge already on another face (here a made-up one), the
+  // split must take another diagonal, or the edge would have three faces. (The made-up faces
+  // are one quad both ways, so that they add no open edge.)
+  for (const bool taken : {false, true}) {
+    QuadMesh q = GridWithHoles(4, {{1, 1}, {2, 1}});
+    const int a = 2 + 5 * 1, b = 2 + 5 * 2;  // vertices (2, 1) and (2, 2)
+    if (taken) {
+      q.faces.push_back({a, b, 0, 1});
+      q.faces.push_back({1, 0, b, a});
+    }
+    const size_t before = q.faces.size();
+    const HoleFilling h = FillQuadHoles(&q);
+    EXPECT_EQ(h.quads, 2) << taken;
+    bool middle = false;
+    for (size_t f = before; f < q.faces.size(); ++f)
+      for (size_t k = 0; k < 4; ++k)
+        middle |= std::minmax(q.faces[f][k], q.faces[f][(k + 1) % 4]) == std::minmax(a, b);
+    EXPECT_EQ(middle, !taken) << taken;
+  }
+}
+
 TEST(QuadHoleFillingTest, LargerHolesAndTheInputBoundaryStayOpen) {
   // A 2 x 2 block of missing quads (a loop of 8 corners around a vertex no face has) is filled;
   // a row of six (a loop of 14) is counted, not filled; a quad missing at the outer boundary

@@ -613,10 +613,19 @@ void QuadExtractor::CloseBoundaryLoops() {
 // smallest scaled Jacobian (against the polygon's Newell normal, so that a quad folded over is
 // negative) is largest, by dynamic programming over the sub-polygons v_i..v_j (j - i odd): the
 // chord j - i is an edge of one quad (i, a, b, j), and the three sub-polygons between its
-// corners are quadrangulated the same way. Each diagonal adds one edge at both its ends
-// (valence). Returns the quads added to quads->faces.
+// corners are quadrangulated the same way. A diagonal between two corners that `edges` (the
+// mesh's edges, as ordered pairs) already joins is not taken: it would give that edge a third
+// face. Each diagonal adds one edge at both its ends (valence) and goes into `edges`. Returns
+// the quads added to quads->faces, 0 when every split needs such a diagonal (nothing added).
 constexpr int kMaxSplitCorners = 12;
-int QuadrangulatePolygon(const std::vector<int>& loop, QuadMesh* quads) {
+using EdgeSet = std::set<std::pair<int, int>>;
+EdgeSet EdgesOf(const std::vector<std::vector<int>>& faces) {
+  EdgeSet edges;
+  for (const auto& f : faces)
+    for (size_t i = 0; i < f.size(); ++i) edges.insert(std::minmax(f[i], f[(i + 1) % f.size()]));
+  return edges;
+}
+int QuadrangulatePolygon(const std::vector<int>& loop, QuadMesh* quads, EdgeSet* edges) {
   const int n = static_cast<int>(loop.size());
   const Eigen::Vector3d normal = NewellNormal(quads->vertices, loop);
   auto quality = [&](int i, int a, int b, int j) {
@@ -634,12 +643,14 @@ int QuadrangulatePolygon(const std::vector<int>& loop, QuadMesh* quads) {
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
       best[i][j] = -INFINITY;
+      if (j - i < n - 1 && edges->count(std::minmax(loop[i], loop[j]))) continue;
       for (int a = i + 1; a < j; a += 2)
         for (int b = a + 1; b < j; b += 2) {
           const double q = std::min({quality(i, a, b, j), best[i][a], best[a][b], best[b][j]});
           if (q > best[i][j]) best[i][j] = q, choice[i][j] = {a, b};
         }
     }
+  if (best[0][n - 1] == -INFINITY) return 0;
   int added = 0;
   std::vector<std::pair<int, int>> todo = {{0, n - 1}};
   while (!todo.empty()) {
@@ -653,6 +664,7 @@ int QuadrangulatePolygon(const std::vector<int>& loop, QuadMesh* quads) {
       if (q - p >= 3) {  // a diagonal
         ++quads->valence[loop[p]];
         ++quads->valence[loop[q]];
+        edges->insert(std::minmax(loop[p], loop[q]));
         todo.push_back({p, q});
       }
   }
@@ -785,12 +797,20 @@ void QuadExtractor::SplitPolygons(QuadMesh* quads) {
   if (to_split_.empty()) return;
   std::vector<bool> split(quads->faces.size(), false);
   for (size_t i : to_split_) split[i] = true;
+  EdgeSet edges = EdgesOf(quads->faces);
   std::vector<std::vector<int>> faces, polygons;
   for (size_t i = 0; i < quads->faces.size(); ++i)
     (split[i] ? polygons : faces).push_back(std::move(quads->faces[i]));
   quads->faces = std::move(faces);
-  for (const std::vector<int>& p : polygons) report_.split_quads += QuadrangulatePolygon(p, quads);
-  report_.split_polygons = static_cast<int>(polygons.size());
+  for (std::vector<int>& p : polygons) {
+    if (const int added = QuadrangulatePolygon(p, quads, &edges); added > 0) {
+      report_.split_quads += added;
+      ++report_.split_polygons;
+    } else {
+      ++report_.polygons;  // no split without an edge that is there already: kept
+      quads->faces.push_back(std::move(p));
+    }
+  }
 }
 
 // Quad vertices on no written face (the far ends of dangling lines, the corners of walks not
@@ -929,6 +949,7 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
       next[e.first].push_back(e.second);
       ++open;
     }
+  EdgeSet edges = EdgesOf(quads->faces);
   std::set<int> done;
   for (const auto& [start, targets] : next) {
     if (done.count(start)) continue;
@@ -959,10 +980,15 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
       ++h.left;
       continue;
     }
-    closed += n;
     // The faces around run a -> b along the loop; the filling runs b -> a: the loop reversed.
     std::reverse(loop.begin(), loop.end());
-    h.quads += QuadrangulatePolygon(loop, quads);
+    const int added = QuadrangulatePolygon(loop, quads, &edges);
+    if (added == 0) {
+      ++h.left;
+      continue;
+    }
+    closed += n;
+    h.quads += added;
     ++h.filled;
   }
   // Every open half-edge not filled and not on a loop of the input's boundary, also those a

@@ -118,8 +118,9 @@ int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* i
 // The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
 // loops of half-edges no face has the reverse of, followed where unambiguous. Loops of an even
 // number n of distinct corners, 4 <= n <= 12, get n/2 - 1 quads by diagonals (of all such
-// splits, the one with the largest smallest scaled Jacobian against the hole's Newell normal;
-// the diagonals add to the corners' valence); the others are counted. ExtractQuads calls it. Not in
+// splits, the one with the largest smallest scaled Jacobian against the hole's Newell normal,
+// with no diagonal along an edge the mesh has; the diagonals add to the corners' valence); the
+// others are counted. ExtractQuads calls it. Not in
 // the paper (§6 "Integer rounding" rounds with Bommes et al. 2009 and says no more about
 // extraction); ours (docs/quads.md).
 struct HoleFilling {
