@@ -13,10 +13,12 @@
 // are counted as non-quad faces (and separately as boundary faces), never hidden.
 //
 // Everything that goes wrong is counted, not hidden: lines lost inside the mesh, lines whose
-// reverse is not found, faces that are not quads, edges used by more than two faces. The
-// result is a pure quad mesh only when all of those are 0, which needs an integer-grid map
-// without flips and with every rounded quantity integer (and, with boundaries, a boundary
-// that follows the iso-lines).
+// reverse is not found, faces that are not quads, edges used by more than two faces, and what
+// the clean-up of the walks removed or split (dangling lines, digons, pinched walks, pillows,
+// polygons split into quads; docs/quads.md section 4). The written mesh is a pure quad mesh
+// (QuadExtractionReport::IsPureQuadMesh) when it has only quads, no hole and manifold edges; a
+// map without flips, with every rounded quantity integer (and, with boundaries, a boundary that
+// follows the iso-lines) gives one with nothing to clean.
 #ifndef IPVF_QUAD_QUAD_EXTRACTION_H_
 #define IPVF_QUAD_QUAD_EXTRACTION_H_
 
@@ -42,12 +44,13 @@ struct QuadMesh {
 
 struct QuadExtractionReport {
   int vertices = 0, quads = 0;
-  // Every walk of the face graph is one of: a quad (written), another simple polygon
-  // (`polygons`, written), a closed walk that repeats a vertex or has < 3 corners
-  // (`degenerate_faces`, not written: no OBJ reader takes it), or a walk that runs into a lost
-  // or unmatched iso-line and cannot close (`unclosed_faces`, not written); after dangling
-  // lines are dropped from it (below). non_quad_faces = polygons + split_polygons +
-  // collapsed_digons + degenerate_faces + unclosed_faces.
+  // A walk of the face graph that runs into a lost or unmatched iso-line and cannot close is
+  // `unclosed_faces` (not written). A closed walk loses its dangling lines and is split where
+  // it comes back to a vertex (below); each part is a quad (written), a digon
+  // (`collapsed_digons`), an interior polygon split into quads (`split_polygons`), another
+  // polygon (`polygons`, written), or at the boundary one of fewer than 3 corners
+  // (`degenerate_faces`, not written: no OBJ reader takes it). non_quad_faces = polygons +
+  // split_polygons + collapsed_digons + degenerate_faces + unclosed_faces.
   int non_quad_faces = 0;           // faces with other than 4 corners (boundary ones included)
   int non_quad_boundary_faces = 0;  // of those, the ones with a boundary edge
   int polygons = 0;                 // of those, written as the polygon they are
@@ -120,9 +123,8 @@ int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* i
 // number n of distinct corners, 4 <= n <= 12, get n/2 - 1 quads by diagonals (of all such
 // splits, the one with the largest smallest scaled Jacobian against the hole's Newell normal,
 // with no diagonal along an edge the mesh has; the diagonals add to the corners' valence); the
-// others are counted. ExtractQuads calls it. Not in
-// the paper (§6 "Integer rounding" rounds with Bommes et al. 2009 and says no more about
-// extraction); ours (docs/quads.md).
+// others are counted. ExtractQuads calls it. Not in the paper (§6 "Integer rounding" rounds
+// with Bommes et al. 2009 and says no more about extraction); ours (docs/quads.md).
 struct HoleFilling {
   int filled = 0, quads = 0, left = 0, left_edges = 0;
 };
