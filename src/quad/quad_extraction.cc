@@ -774,12 +774,18 @@ void QuadExtractor::FillHoles(QuadMesh* quads) {
 }
 
 // Quads of the walks with the same corners in opposite orders (DropPillowQuads).
+// Their edges that no other face has are gone: one edge less at both ends (valence).
 void QuadExtractor::DropPillows(QuadMesh* quads) {
+  const EdgeSet before = EdgesOf(quads->faces);
   std::vector<size_t> index;
   const int pillows = DropPillowQuads(&quads->faces, &index);
+  if (pillows == 0) return;
   report_.pillows = pillows;
   report_.quads -= 2 * pillows;
   for (size_t& i : to_split_) i = index[i];  // polygons: never dropped
+  const EdgeSet after = EdgesOf(quads->faces);
+  for (const auto& [a, b] : before)
+    if (!after.count({a, b})) --quads->valence[a], --quads->valence[b];
 }
 
 // Edges of the written mesh with more than two faces.
