@@ -41,16 +41,6 @@ int Fail(const std::string& message) {
   return 1;
 }
 
-ipvf::Triangle3 Triangle(const ipvf::TriMesh& mesh, int f) {
-  ipvf::Triangle3 t;
-  int k = 0;
-  for (auto v : mesh.fv_range(mesh.face_handle(f))) {
-    const auto& p = mesh.point(v);
-    t[k++] = Eigen::Vector3d(p[0], p[1], p[2]);
-  }
-  return t;
-}
-
 Eigen::Vector3d Normal(const ipvf::Triangle3& t) {
   return (t[1] - t[0]).cross(t[2] - t[0]).normalized();
 }
@@ -82,7 +72,7 @@ int main(int argc, char** argv) {
   std::vector<bool> taken(transfer ? target.n_faces() : mesh.n_faces(), false);
   int dropped = 0;
   for (ipvf::RawConstraint c : raw) {
-    const ipvf::Triangle3 t = Triangle(mesh, c.face);
+    const ipvf::Triangle3 t = ipvf::FaceTriangle(mesh, c.face);
     Eigen::Vector3d n = Normal(t);
     if (transfer) {
       const Eigen::Vector3d centroid = (t[0] + t[1] + t[2]) / 3.0;
@@ -90,11 +80,11 @@ int main(int argc, char** argv) {
       int best_face = -1;
       for (int g = 0; g < static_cast<int>(target.n_faces()); ++g) {
         const double d =
-            (ipvf::ClosestPoint(centroid, Triangle(target, g)) - centroid).squaredNorm();
+            (ipvf::ClosestPoint(centroid, ipvf::FaceTriangle(target, g)) - centroid).squaredNorm();
         if (d < best) best = d, best_face = g;
       }
       c.face = best_face;
-      n = Normal(Triangle(target, best_face));
+      n = Normal(ipvf::FaceTriangle(target, best_face));
       c.a = Project(c.a, n);
       c.b = Project(c.b, n);
     }

@@ -13,16 +13,6 @@
 namespace ipvf {
 namespace {
 
-Triangle3 TriangleOf(const TriMesh& mesh, int f) {
-  Triangle3 t;
-  int k = 0;
-  for (const auto& vh : OpenMesh::make_smart(mesh.face_handle(f), mesh).vertices()) {
-    const auto& p = mesh.point(vh);
-    t[k++] = Eigen::Vector3d(p[0], p[1], p[2]);
-  }
-  return t;
-}
-
 double DistanceToMesh(const TriMesh& mesh, const Eigen::Vector3d& p) {
   return (test::NearestPointOnMesh(mesh, p) - p).norm();
 }
@@ -99,10 +89,10 @@ TEST(QuadRelaxationTest, SquaresAJitteredGridInThePlane) {
       EXPECT_EQ(quads.vertices[v], before.vertices[v]);
     }
     // The kept triangle holds the point (ties on shared edges allowed).
-    EXPECT_LT(
-        (ClosestPoint(quads.vertices[v], TriangleOf(mesh, quads.mesh_face[v])) - quads.vertices[v])
-            .norm(),
-        1e-12);
+    EXPECT_LT((ClosestPoint(quads.vertices[v], FaceTriangle(mesh, quads.mesh_face[v])) -
+               quads.vertices[v])
+                  .norm(),
+              1e-12);
   }
   EXPECT_EQ(quads.faces, before.faces);
 

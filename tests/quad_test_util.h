@@ -45,13 +45,7 @@ inline Eigen::Vector3d NearestPointOnMesh(const TriMesh& mesh, const Eigen::Vect
   double best = std::numeric_limits<double>::infinity();
   Eigen::Vector3d nearest = p;
   for (const auto& fh : mesh.faces()) {
-    Triangle3 t;
-    int k = 0;
-    for (const auto& vh : fh.vertices()) {
-      const auto& x = mesh.point(vh);
-      t[k++] = Eigen::Vector3d(x[0], x[1], x[2]);
-    }
-    const Eigen::Vector3d q = ClosestPoint(p, t);
+    const Eigen::Vector3d q = ClosestPoint(p, FaceTriangle(mesh, fh.idx()));
     if ((q - p).norm() < best) {
       best = (q - p).norm();
       nearest = q;

@@ -1,15 +1,29 @@
 // The closest point of a triangle to a point: the quad relaxation's projection onto the input
 // surface (src/quad/quad_relaxation.cc) and the distance tools (benchmarks/hausdorff,
-// benchmarks/quad_quality, benchmarks/edit_constraints).
+// benchmarks/quad_quality, benchmarks/edit_constraints), the proxy's closest faces
+// (src/mesh/triangle_grid.h).
 #ifndef IPVF_MESH_CLOSEST_POINT_H_
 #define IPVF_MESH_CLOSEST_POINT_H_
 
 #include <Eigen/Core>
 #include <array>
 
+#include "mesh/tri_mesh.h"
+
 namespace ipvf {
 
 using Triangle3 = std::array<Eigen::Vector3d, 3>;
+
+// The corners of face f of the mesh, in its order.
+inline Triangle3 FaceTriangle(const TriMesh& mesh, int f) {
+  Triangle3 t;
+  int k = 0;
+  for (const auto& vh : mesh.fv_range(mesh.face_handle(f))) {
+    const auto& p = mesh.point(vh);
+    t[k++] = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  return t;
+}
 
 // Ericson, Real-Time Collision Detection, 5.1.5: the closest point of triangle abc to p.
 inline Eigen::Vector3d ClosestPoint(const Eigen::Vector3d& p, const Triangle3& t) {

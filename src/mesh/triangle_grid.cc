@@ -10,12 +10,7 @@ TriangleGrid::TriangleGrid(const TriMesh& mesh) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
   double edge_sum = 0.0;
   for (const auto& fh : mesh.faces()) {
-    Triangle3 t;
-    int j = 0;
-    for (const auto& vh : fh.vertices()) {
-      const auto& q = mesh.point(vh);
-      t[j++] = Eigen::Vector3d(q[0], q[1], q[2]);
-    }
+    const Triangle3 t = FaceTriangle(mesh, fh.idx());
     for (const auto& p : t) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     edge_sum += (t[1] - t[0]).norm() + (t[2] - t[1]).norm() + (t[0] - t[2]).norm();
     triangles_.push_back(t);

@@ -24,11 +24,7 @@ class Surface {
     triangles_.resize(mesh.n_faces());
     normals_.resize(mesh.n_faces());
     for (const auto& fh : mesh.faces()) {
-      int k = 0;
-      for (const auto& vh : fh.vertices()) {
-        const auto& p = mesh.point(vh);
-        triangles_[fh.idx()][k++] = Vec3(p[0], p[1], p[2]);
-      }
+      triangles_[fh.idx()] = FaceTriangle(mesh, fh.idx());
       const Triangle3& t = triangles_[fh.idx()];
       const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
       normals_[fh.idx()] = n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
