@@ -7,7 +7,7 @@
 // to --decimate_fraction of the faces, or as close as legal collapses get; then rebuilt through
 // the input checks, so the vertices and faces are renumbered (face ids, and so constraints files,
 // do not carry over). The aspect-ratio bound came with the proxy solve (bd08ca7); the Fig. 8
-// figures in benchmarks/README.md were measured without it.
+// decimated row in benchmarks/README.md was measured again with it.
 // Noisy: each vertex moved along its vertex normal (OpenMesh's, from the face normals) by a
 // uniform random amount in [-noise, noise] times the mean edge length (std::mt19937 seeded with
 // --seed, vertices in order); same connectivity, same vertex and face order, so the input's
