@@ -4,6 +4,8 @@
 #ifndef IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
 #define IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
 
+#include "common/edge_constants.h"
+
 namespace ipvf {
 
 // Re(v * conj(e)) for v = (v_re, v_im) and a unit edge e = (e_re, e_im): the 3-D dot
@@ -11,6 +13,16 @@ namespace ipvf {
 template <typename T>
 inline T EdgeProjection(const T& v_re, const T& v_im, double e_re, double e_im) {
   return v_re * e_re + v_im * e_im;
+}
+
+// The four projections on an interior edge, each face's vectors on the edge in its own frame:
+// p = (x_f, y_f, x_g, y_g), x = <alpha, e>, y = <beta, e> (PolyCurl, PolyQuotient, matched curl).
+template <typename T>
+inline void EdgeProjections(const T* z_f, const T* z_g, const EdgeConstants& edge, T* p) {
+  p[0] = EdgeProjection(z_f[0], z_f[1], edge.e_f.real(), edge.e_f.imag());
+  p[1] = EdgeProjection(z_f[2], z_f[3], edge.e_f.real(), edge.e_f.imag());
+  p[2] = EdgeProjection(z_g[0], z_g[1], edge.e_g.real(), edge.e_g.imag());
+  p[3] = EdgeProjection(z_g[2], z_g[3], edge.e_g.real(), edge.e_g.imag());
 }
 
 // Complex product (a_re + i a_im)(b_re + i b_im), written out so that it works for Jets.

@@ -20,10 +20,9 @@ namespace ipvf {
 template <typename T>
 void PolyCurlResidual(const T* z_f, const T* z_g, const EdgeConstants& edge, double scale0,
                       double scale2, T* residual) {
-  const T x_f = EdgeProjection(z_f[0], z_f[1], edge.e_f.real(), edge.e_f.imag());
-  const T y_f = EdgeProjection(z_f[2], z_f[3], edge.e_f.real(), edge.e_f.imag());
-  const T x_g = EdgeProjection(z_g[0], z_g[1], edge.e_g.real(), edge.e_g.imag());
-  const T y_g = EdgeProjection(z_g[2], z_g[3], edge.e_g.real(), edge.e_g.imag());
+  T p[4];
+  EdgeProjections(z_f, z_g, edge, p);
+  const T &x_f = p[0], &y_f = p[1], &x_g = p[2], &y_g = p[3];
   residual[0] = scale0 * (x_f * x_f * y_f * y_f - x_g * x_g * y_g * y_g);
   residual[1] = scale2 * ((x_g * x_g + y_g * y_g) - (x_f * x_f + y_f * y_f));
 }

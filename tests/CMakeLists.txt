@@ -10,6 +10,7 @@ add_executable(ipvf_tests
   polyquotient_term_test.cc
   barrier_term_test.cc
   closeness_term_test.cc
+  matched_curl_term_test.cc
   # src/
   mesh_geometry_test.cc
   field_io_test.cc

@@ -127,6 +127,39 @@ TEST(EndToEndTest, CeresMinimizersMeetTheStrictTestInTheSameIterations) {
   }
 }
 
+TEST(EndToEndTest, MatchedCurlMeetsTheStrictTestSoonerWithEitherMinimizer) {
+  // --w_matched_curl (cost_functions/matched_curl_term.h): switched on once the matchings have
+  // settled, it takes the sample to the strict test in fewer iterations than without it, with
+  // Gauss-Newton and with Ceres' dogleg (the term's scale and matchings change between Solves).
+  const std::string base = testing::TempDir() + "/e2e_matched_";
+  std::string log;
+  const std::string plain = base + "off";
+  fs::remove_all(plain);
+  ASSERT_EQ(RunIpvf(SampleArgs() + " --stop_curl=1e-3 --output_dir=" + plain, &log), 0) << log;
+  const auto reference = ReadJson(plain + "/report.json");
+  EXPECT_FALSE(reference["stopping_test"].contains("matched_curl_from_stage"));
+  for (const std::string minimizer : {"gauss_newton", "dogleg"}) {
+    const std::string out = base + minimizer;
+    fs::remove_all(out);
+    ASSERT_EQ(RunIpvf(SampleArgs() + " --stop_curl=1e-3 --w_matched_curl=10 --minimizer=" +
+                          minimizer + " --output_dir=" + out,
+                      &log),
+              0)
+        << minimizer << ": " << log;
+    const auto report = ReadJson(out + "/report.json");
+    EXPECT_TRUE(report["stopping_test"]["met"].get<bool>()) << minimizer;
+    ASSERT_TRUE(report["stopping_test"].contains("matched_curl_from_stage")) << minimizer;
+    EXPECT_GE(report["stopping_test"]["matched_curl_from_stage"].get<int>(), 1) << minimizer;
+    EXPECT_LT(report["result"]["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>(),
+              1e-3)
+        << minimizer;
+    EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0) << minimizer;
+    EXPECT_LT(report["result"]["iterations"].get<int>(),
+              reference["result"]["iterations"].get<int>())
+        << minimizer;
+  }
+}
+
 TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   // The core issue's figures, with the stopping test off and 100 iterations.
   const std::string out = testing::TempDir() + "/e2e_solver";

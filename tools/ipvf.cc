@@ -118,6 +118,14 @@ DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
 DEFINE_double(barrier_s, 0.5,
               "s, where the barrier starts to act (Eq. 22); with --quad_size or --target_quads "
               "and not given: 0.7 (squarer quads, paper Fig. 11).");
+DEFINE_double(w_matched_curl, 10.0,
+              "w_m: the curl under the field's order-preserving matchings, switched on late in "
+              "the run once the matchings have settled (a departure from the paper, which has "
+              "no such term; needs the stopping test). 0 = off (configs/paper.flags). With "
+              "--quad_size or --target_quads and not given: 0.");
+DEFINE_int32(matched_curl_settle, 2,
+             "Stages in a row with no flipped face and an unchanged singularity count before "
+             "the matched curl is switched on (or the paper's test holds).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_string(partial_constraints, "direction",
               "What a partial constraint holds: vector (alpha pulled to the constraint vector, "
@@ -136,9 +144,10 @@ DEFINE_int32(max_iterations, 500,
 DEFINE_bool(stopping_test, true,
             "Integrate after every stage and stop when no face is flipped and the mean Poisson "
             "error is below --stop_poisson_error (paper §5).");
-DEFINE_double(stop_curl, 0.0,
+DEFINE_double(stop_curl, 1e-3,
               "Strict stopping test: also the largest relative order-preserving curl (edges "
-              "between two constrained faces left out) below this; 0: the paper's test alone.");
+              "between two constrained faces left out) below this; 0: the paper's test alone "
+              "(configs/paper.flags). With --quad_size or --target_quads and not given: 0.");
 DEFINE_double(stop_poisson_error, 1e-3,
               "Mean Poisson error threshold of the stopping test (paper: 1e-3; 5e-3 = no visible "
               "misalignment).");
@@ -191,6 +200,8 @@ bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
   o.w_barrier = FLAGS_w_barrier;
   o.barrier_s = FLAGS_barrier_s;
   o.w_constraint = FLAGS_w_constraint;
+  o.w_matched_curl = FLAGS_w_matched_curl;
+  o.matched_curl_settle = FLAGS_matched_curl_settle;
   o.w_regularization = FLAGS_w_regularization;
   o.w_regularization_unconstrained = FLAGS_w_regularization_unconstrained;
   o.iterations_per_stage = FLAGS_iterations_per_stage;
@@ -388,6 +399,12 @@ int main(int argc, char** argv) {
   // meshes at 3000 quads (benchmarks/README.md).
   if (integer_grid && gflags::GetCommandLineFlagInfoOrDie("barrier_s").is_default)
     gflags::SetCommandLineOption("barrier_s", kQuadModeBarrierS);
+  // Quad mode keeps the paper's test and no matched curl unless given: the quad figures
+  // (benchmarks/README.md, against QuadriFlow) were measured so, before the strict test and
+  // the matched curl became the field-only default.
+  for (const char* flag : {"stop_curl", "w_matched_curl"})
+    if (integer_grid && gflags::GetCommandLineFlagInfoOrDie(flag).is_default)
+      gflags::SetCommandLineOption(flag, "0");
   ipvf::SolverOptions options;
   if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
 

@@ -427,6 +427,13 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
   result.field = first;
   result.stop_curl = stopping.curl_max;
   StagedSolver solver(options);
+  // The matched curl (SolverOptions::w_matched_curl) is switched on once the matchings have
+  // settled: a stage ended with no flipped face and the same singularity count as the stage
+  // before, `matched_curl_settle` times in a row; or the paper's test holds (and --stop_curl
+  // does not, or the run would have ended).
+  const bool matched_curl = options.w_matched_curl > 0.0 && stopping.enabled;
+  int settled_stages = 0, last_singularities = -1;
+  bool paper_test_met = false;
   auto observer = [&](const StageReport& s, const FrameField& field) {
     result.stage_diagnostics.push_back(Diagnose(domain, field));
     FieldDiagnostics& d = result.stage_diagnostics.back();
@@ -434,6 +441,11 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
     if (stopping.enabled) {
       d.integration = IntegrateAndMeasure(domain, field, &result.integration, &result.measures);
       met = MeetsStoppingTest(d.integration, d.curl, stopping);
+      const bool flip_free = d.integration.ok && d.integration.measures.flipped_faces == 0;
+      paper_test_met = flip_free && d.integration.measures.poisson_mean < stopping.poisson_error;
+      settled_stages =
+          flip_free && d.integration.singularities == last_singularities ? settled_stages + 1 : 0;
+      last_singularities = d.integration.singularities;
     }
     if (progress) {
       char line[512];
@@ -454,12 +466,19 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
   // Quad-scale design: the solve's smoothness term brings back close +/- pairs cancelled in
   // the initial field; they are cancelled again between stages.
   StageEditor editor;
-  if (initial.design.active && initial.design.cancel_pairs)
-    editor = [&](int, FrameField* field) {
-      result.pair_cancellations +=
-          CancelSingularityPairs(domain.mesh, domain.geometry, domain.constrained,
-                                 initial.design.length, field)
-              .cancelled;
+  const bool cancel_pairs = initial.design.active && initial.design.cancel_pairs;
+  if (cancel_pairs || matched_curl)
+    editor = [&](int next_stage, FrameField* field, StageControl* control) {
+      if (cancel_pairs)
+        result.pair_cancellations +=
+            CancelSingularityPairs(domain.mesh, domain.geometry, domain.constrained,
+                                   initial.design.length, field)
+                .cancelled;
+      if (matched_curl && !control->matched_curl &&
+          (paper_test_met || settled_stages >= options.matched_curl_settle)) {
+        control->matched_curl = true;
+        result.matched_curl_stage = next_stage;
+      }
     };
   result.report =
       solver.Solve(domain.geometry, domain.constraints, &result.field, observer, editor);

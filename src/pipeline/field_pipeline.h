@@ -207,6 +207,8 @@ struct SolveResult {
   bool stopping_test_met = false;
   double stop_curl = 0.0;      // StoppingTest::curl_max of the run (0: the paper's test alone)
   int pair_cancellations = 0;  // quad-scale design: pairs cancelled again between stages
+  // The first stage with the matched-curl term on (SolverOptions::w_matched_curl), or -1.
+  int matched_curl_stage = -1;
 };
 
 // Stage 4a, before the solve with quads (src/pipeline/proxy_solve.h): the solve on a decimated

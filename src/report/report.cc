@@ -391,6 +391,8 @@ json StoppingTestJson(const FieldRun& run) {
                    : run.solve.stop_curl > 0.0  ? "stopping test (no flips, Poisson error, curl)"
                                                 : "stopping test (no flips, Poisson error)"}};
   if (run.solve.stop_curl > 0.0) t["curl_max"] = run.solve.stop_curl;
+  if (run.solve.matched_curl_stage >= 0)
+    t["matched_curl_from_stage"] = run.solve.matched_curl_stage;
   return t;
 }
 

@@ -7,6 +7,7 @@
 
 #include "cost_functions/barrier_term.h"
 #include "cost_functions/closeness_term.h"
+#include "cost_functions/matched_curl_term.h"
 #include "cost_functions/polycurl_term.h"
 #include "cost_functions/polyquotient_term.h"
 #include "cost_functions/smoothness_term.h"
@@ -27,6 +28,8 @@ const char* TermName(Term term) {
       return "constraint";
     case Term::kRegularization:
       return "regularization";
+    case Term::kMatchedCurl:
+      return "matched_curl";
   }
   return "?";
 }
@@ -34,7 +37,10 @@ const char* TermName(Term term) {
 IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
                                                const std::vector<FaceConstraint>& constraints,
                                                const SolverOptions& options, FrameField* field)
-    : field_(field), w_s_(options.w_smooth) {
+    : field_(field),
+      geometry_(geometry),
+      w_matched_(options.w_matched_curl),
+      w_s_(options.w_smooth) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // we own the wrapper
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // costs_ owns them
@@ -46,8 +52,10 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   for (const InteriorEdge& e : geometry.interior_edges)
     DCHECK(e.f >= 0 && e.f < num_faces && e.g >= 0 && e.g < num_faces && e.f != e.g);
   anchor_ = field->data();
-  // At most 3 blocks per interior edge and 3 per face (barrier, constraint, regularization).
-  const size_t max_blocks = 3 * geometry.interior_edges.size() + 3 * size_t(num_faces);
+  // At most 3 blocks per interior edge (4 with the matched curl) and 3 per face (barrier,
+  // constraint, regularization).
+  const size_t max_blocks =
+      (w_matched_ > 0.0 ? 4 : 3) * geometry.interior_edges.size() + 3 * size_t(num_faces);
   costs_.reserve(max_blocks);
   block_terms_.reserve(max_blocks);
   target_.assign(field->data().size(), 0.0);
@@ -91,6 +99,20 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
              : BarrierFunctor::Create(options.barrier_s, barrier_scale),
         nullptr, field->face(f));
 
+  // The matched curl (a departure, cost_functions/matched_curl_term.h), scale 0 until
+  // SetMatchedCurl(true).
+  if (w_matched_ > 0.0) {
+    matched_shift_.assign(geometry.interior_edges.size(), 0);  // never resized: blocks point in
+    for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
+      const InteriorEdge& edge = geometry.interior_edges[i];
+      const int* shift = &matched_shift_[i];
+      AddBlock(Term::kMatchedCurl,
+               hand ? static_cast<ceres::CostFunction*>(
+                          new MatchedCurlCost(edge.constants, shift, &matched_scale_))
+                    : MatchedCurlFunctor::Create(edge.constants, shift, &matched_scale_),
+               nullptr, field->face(edge.f), field->face(edge.g));
+    }
+  }
   // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only; by default only alpha's
   // direction, a departure, closeness_term.h), free entries to z_prev.
   any_constraint_ = !constraints.empty();
@@ -162,6 +184,16 @@ void IntegrableFieldProblem::SetSmoothnessWeight(double w_s) {
   w_s_ = w_s;
   smoothness_loss_->Reset(new ceres::ScaledLoss(nullptr, w_s, ceres::DO_NOT_TAKE_OWNERSHIP),
                           ceres::TAKE_OWNERSHIP);
+}
+
+void IntegrableFieldProblem::SetMatchedCurl(bool on) {
+  if (w_matched_ <= 0.0) return;
+  matched_scale_ = on ? ResidualScale(w_matched_) : 0.0;
+  if (!on) return;
+  for (size_t i = 0; i < geometry_.interior_edges.size(); ++i) {
+    const InteriorEdge& e = geometry_.interior_edges[i];
+    matched_shift_[i] = MatchedCurlShift(field_->face(e.f), field_->face(e.g), e.constants);
+  }
 }
 
 void IntegrableFieldProblem::ResetAnchorToCurrentField() {

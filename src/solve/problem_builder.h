@@ -24,9 +24,10 @@ enum class Term {
   kPolyQuotient,
   kBarrier,
   kConstraint,
-  kRegularization
+  kRegularization,
+  kMatchedCurl  // only with SolverOptions::w_matched_curl > 0, and 0 until switched on
 };
-inline constexpr int kNumTerms = 6;
+inline constexpr int kNumTerms = 7;
 const char* TermName(Term term);
 
 // Ceres minimizes 1/2 sum ||r||^2, the paper sum w ||.||^2: a paper weight w scales a residual
@@ -55,6 +56,11 @@ class IntegrableFieldProblem {
   double smoothness_weight() const { return w_s_; }
   // Moves the regularization anchor z_prev of Eq. 23 to the current field. Between Solves only.
   void ResetAnchorToCurrentField();
+  // Switches the matched-curl term (cost_functions/matched_curl_term.h) on, with the
+  // order-preserving matchings of the current field, or off. Between Solves only; a no-op
+  // unless the problem was built with w_matched_curl > 0.
+  void SetMatchedCurl(bool on);
+  bool matched_curl_on() const { return matched_scale_ > 0.0; }
   // False if some residual cannot be evaluated (a face with Im(beta conj(alpha)) <= 0).
   bool EvaluateEnergies(TermEnergies* energies);
   bool any_constraint() const { return any_constraint_; }
@@ -65,6 +71,7 @@ class IntegrableFieldProblem {
                 double* z1 = nullptr);
 
   FrameField* field_;
+  const MeshGeometry& geometry_;
   // The cost functions, owned here (declared before problem_, so destroyed after it): a Problem
   // that owns them keeps a map node per cost function to count references, about 48 bytes per
   // residual block (31 MB on koala; benchmarks/README.md, "Peak memory").
@@ -76,6 +83,9 @@ class IntegrableFieldProblem {
   // Term and residual count of every residual block, in insertion order (the order of
   // Problem::Evaluate's residual vector).
   std::vector<std::pair<Term, int>> block_terms_;
+  std::vector<int> matched_shift_;  // per interior edge; the matched-curl blocks point here
+  double matched_scale_ = 0.0;      // their residual scale (they point here too)
+  double w_matched_ = 0.0;
   double w_s_ = 1.0;
   double w_r_ = 1.0;
   bool any_constraint_ = false;

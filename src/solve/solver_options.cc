@@ -114,12 +114,17 @@ bool SolverOptions::IsValid(std::string* error) const {
       !NonNegative(w_polyquotient, "w_polyquotient", error) ||
       !NonNegative(w_barrier, "w_barrier", error) || !Positive(barrier_s, "barrier_s", error) ||
       !Positive(w_constraint, "w_constraint", error) ||
+      !NonNegative(w_matched_curl, "w_matched_curl", error) ||
       !Positive(w_regularization, "w_regularization", error) ||
       !Positive(w_regularization_unconstrained, "w_regularization_unconstrained", error) ||
       !Positive(initial_trust_region_radius, "initial_trust_region_radius", error) ||
       !NonNegative(function_tolerance, "function_tolerance", error) ||
       !Positive(cg_tolerance, "cg_tolerance", error))
     return false;
+  if (matched_curl_settle < 0) {
+    *error = "matched_curl_settle must be >= 0 (got " + std::to_string(matched_curl_settle) + ")";
+    return false;
+  }
   if (iterations_per_stage < 1) {
     *error = "iterations_per_stage must be >= 1 (got " + std::to_string(iterations_per_stage) + ")";
     return false;

@@ -65,6 +65,13 @@ struct SolverOptions {
   // direction only (w_cn) and alpha's length is regularized like a free face's (w_r);
   // kVector: Eq. 23 as printed (configs/paper.flags). Measured in benchmarks/README.md.
   PartialConstraint partial_constraints = PartialConstraint::kDirection;
+  // w_m of the matched curl (cost_functions/matched_curl_term.h; a departure from the paper,
+  // 0 = not in the problem at all). It is 0 in the energy until the pipeline switches it on
+  // (src/pipeline/field_pipeline.h, SolveField): with the stopping test on, once a stage ends
+  // with no flipped face and the singularity count has not changed over the last
+  // `matched_curl_settle` stages, or the paper's test holds and only --stop_curl does not.
+  double w_matched_curl = 0.0;
+  int matched_curl_settle = 2;
 
   // ---- Schedule (paper §5 "smoothness dampening") ----
   int iterations_per_stage = 5;   // accepted steps per Solve

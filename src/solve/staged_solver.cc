@@ -184,16 +184,20 @@ SolveReport StagedSolver::Solve(const MeshGeometry& geometry,
   }
 
   double w_s = options_.w_smooth;
+  StageControl control;
   for (int stage = 0; report.total_accepted_steps < options_.max_iterations; ++stage) {
     if (stage > 0) {
-      if (editor) editor(stage, field);
+      if (editor) editor(stage, field, &control);
       w_s *= options_.smoothness_decay;
       problem.SetSmoothnessWeight(w_s);
       problem.ResetAnchorToCurrentField();
+      if (control.matched_curl || problem.matched_curl_on())
+        problem.SetMatchedCurl(control.matched_curl);
     }
     StageReport s;
     s.stage = stage;
     s.w_smooth = w_s;
+    s.matched_curl = problem.matched_curl_on();
     if (!problem.EvaluateEnergies(&s.start)) {
       // The barrier (Eq. 15) is infinite on reversed frames; any other non-finite residual
       // comes from NaN or Inf in the data (field or geometry).

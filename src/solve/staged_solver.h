@@ -48,6 +48,7 @@ struct StageReport {
   int cg_iterations = 0;  // gauss_newton only: CG iterations with a reused factorization
   int backtracks = 0, grown_steps = 0;  // gauss_newton only: halvings of t; steps with t > 1
   double min_orientation = 0.0;         // min over faces of Im(beta conj(alpha)) at the stage's end
+  bool matched_curl = false;            // the matched-curl term was on in this stage
 };
 
 struct SolveReport {
@@ -62,11 +63,17 @@ struct SolveReport {
 // Called after every stage (progress lines, diagnostics). Returning false stops the run
 // (the hook for the stopping test of the integration stage).
 using StageObserver = std::function<bool(const StageReport&, const FrameField&)>;
+// What the pipeline may switch between stages, besides the field.
+struct StageControl {
+  // The matched-curl term (SolverOptions::w_matched_curl > 0 only): on from the next stage,
+  // with that stage's matchings (recomputed before every stage while it is on).
+  bool matched_curl = false;
+};
 // Called between stages, after the observer and before the next stage's weights and anchor
-// are set: may change the field (the next stage starts from it and anchors to it), never the
-// objective of a running stage. The pipeline's quad-scale design cancels close singularity
-// pairs there.
-using StageEditor = std::function<void(int next_stage, FrameField*)>;
+// are set: may change the field (the next stage starts from it and anchors to it) and the
+// control, never the objective of a running stage. The pipeline's quad-scale design cancels
+// close singularity pairs there; strict runs switch the matched curl on there.
+using StageEditor = std::function<void(int next_stage, FrameField*, StageControl*)>;
 
 class StagedSolver {
  public:
