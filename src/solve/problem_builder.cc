@@ -92,12 +92,16 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   }
 
   // Eq. 22 on every face. With w_b = 0 the barrier still rejects steps that reverse a frame.
-  for (int f = 0; f < num_faces; ++f)
-    AddBlock(
-        Term::kBarrier,
+  // Its cost function has no per-face data, so all faces share one (Ceres allows a cost
+  // function in many residual blocks; about 100 bytes per face less: koala 10 MB).
+  if (num_faces > 0) {
+    costs_.emplace_back(
         hand ? static_cast<ceres::CostFunction*>(new BarrierCost(options.barrier_s, barrier_scale))
-             : BarrierFunctor::Create(options.barrier_s, barrier_scale),
-        nullptr, field->face(f));
+             : BarrierFunctor::Create(options.barrier_s, barrier_scale));
+    ceres::CostFunction* barrier = costs_.back().get();
+    for (int f = 0; f < num_faces; ++f)
+      AddBlock(Term::kBarrier, barrier, nullptr, field->face(f), nullptr, /*owned=*/false);
+  }
 
   // The matched curl (a departure, cost_functions/matched_curl_term.h), scale 0 until
   // SetMatchedCurl(true).
@@ -170,9 +174,10 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
 }
 
 void IntegrableFieldProblem::AddBlock(Term term, ceres::CostFunction* cost,
-                                      ceres::LossFunction* loss, double* z0, double* z1) {
+                                      ceres::LossFunction* loss, double* z0, double* z1,
+                                      bool owned) {
   block_terms_.emplace_back(term, cost->num_residuals());
-  costs_.emplace_back(cost);
+  if (owned) costs_.emplace_back(cost);
   if (z1 == nullptr) {
     problem_->AddResidualBlock(cost, loss, z0);
   } else {

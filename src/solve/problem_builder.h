@@ -67,8 +67,10 @@ class IntegrableFieldProblem {
   double w_regularization() const { return w_r_; }
 
  private:
+  // Takes ownership of `cost` unless `owned` is false (a cost function shared by many blocks,
+  // already in costs_).
   void AddBlock(Term term, ceres::CostFunction* cost, ceres::LossFunction* loss, double* z0,
-                double* z1 = nullptr);
+                double* z1 = nullptr, bool owned = true);
 
   FrameField* field_;
   const MeshGeometry& geometry_;
