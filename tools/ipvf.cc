@@ -126,6 +126,9 @@ DEFINE_double(w_matched_curl, 10.0,
 DEFINE_int32(matched_curl_settle, 2,
              "Stages in a row with no flipped face and an unchanged singularity count before "
              "the matched curl is switched on (or the paper's test holds).");
+DEFINE_bool(matched_curl_flip_free, true,
+            "Only stages with no flipped face count as settled for the matched curl; false: "
+            "earlier where flips stay long, sometimes with more singularities (benchmarks).");
 DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
 DEFINE_string(partial_constraints, "direction",
               "What a partial constraint holds: vector (alpha pulled to the constraint vector, "
@@ -202,6 +205,7 @@ bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
   o.w_constraint = FLAGS_w_constraint;
   o.w_matched_curl = FLAGS_w_matched_curl;
   o.matched_curl_settle = FLAGS_matched_curl_settle;
+  o.matched_curl_flip_free = FLAGS_matched_curl_flip_free;
   o.w_regularization = FLAGS_w_regularization;
   o.w_regularization_unconstrained = FLAGS_w_regularization_unconstrained;
   o.iterations_per_stage = FLAGS_iterations_per_stage;

@@ -428,9 +428,9 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
   result.stop_curl = stopping.curl_max;
   StagedSolver solver(options);
   // The matched curl (SolverOptions::w_matched_curl) is switched on once the matchings have
-  // settled: a stage ended with no flipped face and the same singularity count as the stage
-  // before, `matched_curl_settle` times in a row; or the paper's test holds (and --stop_curl
-  // does not, or the run would have ended).
+  // settled: a stage ended with no flipped face (unless matched_curl_flip_free is false) and the
+  // same singularity count as the stage before, `matched_curl_settle` times in a row; or the
+  // paper's test holds (and --stop_curl does not, or the run would have ended).
   const bool matched_curl = options.w_matched_curl > 0.0 && stopping.enabled;
   int settled_stages = 0, last_singularities = -1;
   bool paper_test_met = false;
@@ -443,8 +443,10 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
       met = MeetsStoppingTest(d.integration, d.curl, stopping);
       const bool flip_free = d.integration.ok && d.integration.measures.flipped_faces == 0;
       paper_test_met = flip_free && d.integration.measures.poisson_mean < stopping.poisson_error;
-      settled_stages =
-          flip_free && d.integration.singularities == last_singularities ? settled_stages + 1 : 0;
+      settled_stages = (flip_free || !options.matched_curl_flip_free) &&
+                               d.integration.singularities == last_singularities
+                           ? settled_stages + 1
+                           : 0;
       last_singularities = d.integration.singularities;
     }
     if (progress) {
