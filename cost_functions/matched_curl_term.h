@@ -12,10 +12,11 @@
 // (x ~ y, so the quotient q = x/y ~ 1 and q - 1/q ~ 0) PolyQuotient hardly sees the reversed
 // pairing that PolyCurl is content with, and the order-preserving curl stalls there: on koala
 // with 20 curvature frames at 0.07 of the field length on the edges around one singular vertex
-// for hundreds of iterations (benchmarks/README.md, "Where koala's worst edges are"). Late in a
-// run, when the matchings have settled, this term with the matchings of the stage start
-// (recomputed between stages; the objective of one Solve stays fixed) finishes the job:
-// --matched_curl (src/solve/solver_options.h).
+// for hundreds of iterations (benchmarks/README.md, "Where koala's worst edges are" and "The
+// matched curl and the strict test by default"). Late in a run, when the matchings have settled,
+// this term with the matchings of the stage start (recomputed between stages; the objective of
+// one Solve stays fixed) finishes the job: --w_matched_curl, SolverOptions::w_matched_curl
+// (src/solve/solver_options.h; when it comes on: src/pipeline/field_pipeline.cc, SolveField).
 #ifndef IPVF_COST_FUNCTIONS_MATCHED_CURL_TERM_H_
 #define IPVF_COST_FUNCTIONS_MATCHED_CURL_TERM_H_
 
