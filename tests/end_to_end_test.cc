@@ -149,7 +149,11 @@ TEST(EndToEndTest, MatchedCurlMeetsTheStrictTestSoonerWithEitherMinimizer) {
     const auto report = ReadJson(out + "/report.json");
     EXPECT_TRUE(report["stopping_test"]["met"].get<bool>()) << minimizer;
     ASSERT_TRUE(report["stopping_test"].contains("matched_curl_from_stage")) << minimizer;
-    EXPECT_GE(report["stopping_test"]["matched_curl_from_stage"].get<int>(), 1) << minimizer;
+    const int from = report["stopping_test"]["matched_curl_from_stage"].get<int>();
+    EXPECT_GE(from, 1) << minimizer;
+    for (const auto& stage : report["stages"])  // off before that stage, on from it
+      EXPECT_EQ(stage["matched_curl"].get<bool>(), stage["stage"].get<int>() >= from)
+          << minimizer << ", stage " << stage["stage"].get<int>();
     EXPECT_LT(report["result"]["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>(),
               1e-3)
         << minimizer;

@@ -103,6 +103,7 @@ json Stages(const FieldRun& run) {
     const StageReport& s = run.solve.report.stages[i];
     json js = {{"stage", s.stage},
                {"w_smooth", s.w_smooth},
+               {"matched_curl", s.matched_curl},
                {"accepted_steps", s.accepted_steps},
                {"ceres_iterations", s.ceres_iterations},
                {"total_accepted_steps", s.total_accepted_steps},
