@@ -5,6 +5,8 @@
 # flips, singularities and whether the test was met. Markdown on stdout.
 #   benchmarks/stop_curl.sh "1e-3 1e-4" MESH... [-- EXTRA FLAGS]
 # IPVF=path for another ipvf binary; NO_OFF=1 leaves out the run with the paper's test alone.
+# --stop_curl is passed after the extra flags, so that it wins over a flag file's (configs/paper.flags
+# sets 0). The 0 run keeps the matched curl unless the extra flags turn it off (--w_matched_curl=0).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 values=$1
@@ -23,7 +25,7 @@ for mesh in "${meshes[@]}"; do
   name=$(basename "${mesh%.*}")
   for value in $([ "${NO_OFF:-0}" = 1 ] || echo 0) $values; do
     d=$out/$name.$value
-    "$ipvf" --mesh="$mesh" --output_dir="$d" --stop_curl="$value" --quiet "${extra[@]}" >"$d.log" 2>&1 || true
+    "$ipvf" --mesh="$mesh" --output_dir="$d" --quiet "${extra[@]}" --stop_curl="$value" >"$d.log" 2>&1 || true
     python3 - "$d/report.json" "$name" "$value" <<'PY'
 import json, sys
 name, value = sys.argv[2], sys.argv[3]
