@@ -1,8 +1,8 @@
 // Tests of the matched-curl term (cost_functions/matched_curl_term.h): hand-coded Jacobian ==
 // autodiff for all four shifts, Ceres' gradient checker, and the geometric facts: zero for the
 // gradients of piecewise-linear functions under the identity matching, zero under shift k when
-// g's frame is f's cyclically shifted by k, and the shift chosen is that of the curl measure
-// (field/curl_measure.h, which works in world coordinates).
+// g's frame is f's cyclically shifted by k, and the chosen shift finds a matching that the curl
+// measure (field/curl_measure.h, which works in world coordinates) also finds curl-free.
 #include "cost_functions/matched_curl_term.h"
 
 #include <gtest/gtest.h>
@@ -100,8 +100,10 @@ TEST(MatchedCurlTermTest, ZeroExactlyUnderTheMatchingThatRelatesTheFrames) {
 }
 
 // Lemma 4.1 on curved meshes: alpha = grad u, beta = grad v have equal projections on every
-// interior edge, so the identity matching has zero matched curl; the shift chosen is 0 and
-// agrees with the world-coordinate measure's on every edge, also after a random perturbation.
+// interior edge, so the identity matching has zero matched curl and the shift chosen is 0. With
+// each face's frame cyclically shifted at random, the field is still curl-free with some
+// order-preserving matching: the world-coordinate measure says 0 on every edge, and the shift
+// chosen here (in the faces' local frames) finds that matching on every edge.
 TEST(MatchedCurlTermTest, GradientFieldsAreCurlFreeAndShiftsAgreeWithTheCurlMeasure) {
   for (const NamedMesh& m : CurvedMeshes()) {
     SCOPED_TRACE(m.name);
@@ -115,8 +117,6 @@ TEST(MatchedCurlTermTest, GradientFieldsAreCurlFreeAndShiftsAgreeWithTheCurlMeas
       EXPECT_LT(std::max(std::fabs(r[0]), std::fabs(r[1])), 1e-10) << "edge " << e.edge_index;
       EXPECT_EQ(MatchedCurlShift(field.face(e.f), field.face(e.g), e.constants), 0);
     }
-    // Each face's frame cyclically shifted at random: still curl-free under some order-preserving
-    // matching (the measure's zero), and the chosen shift finds it.
     std::mt19937 rng(9);
     for (int f = 0; f < field.num_faces(); ++f) {
       Face z;
