@@ -147,6 +147,10 @@ DEFINE_int32(max_iterations, 500,
 DEFINE_bool(stopping_test, true,
             "Integrate after every stage and stop when no face is flipped and the mean Poisson "
             "error is below --stop_poisson_error (paper §5).");
+// DEPARTURE FROM THE PAPER (§5 "Implementation details": stop when nothing is flipped and the
+// mean Poisson error is below 1e-3): by default the largest curl must be below 1e-3 too, with
+// the matched curl (README departure 11; benchmarks/README.md, "The matched curl and the strict
+// test by default").
 DEFINE_double(stop_curl, 1e-3,
               "Strict stopping test: also the largest relative order-preserving curl (edges "
               "between two constrained faces left out) below this; 0: the paper's test alone "

@@ -407,12 +407,15 @@ IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameFie
 
 namespace {
 
-// Paper §5 "Implementation details": no inversions and a small mean Poisson residual; with
-// --stop_curl, also a curl-free field on every edge (constrained pairs left out).
+// Paper §5 "Implementation details": no inversions and a small mean Poisson residual.
+bool MeetsPaperTest(const IntegrationSummary& integration, const StoppingTest& stopping) {
+  return integration.ok && integration.measures.flipped_faces == 0 &&
+         integration.measures.poisson_mean < stopping.poisson_error;
+}
+// With --stop_curl, also a curl-free field on every edge (constrained pairs left out).
 bool MeetsStoppingTest(const IntegrationSummary& integration, const CurlStats& curl,
                        const StoppingTest& stopping) {
-  return integration.ok && integration.measures.flipped_faces == 0 &&
-         integration.measures.poisson_mean < stopping.poisson_error &&
+  return MeetsPaperTest(integration, stopping) &&
          (stopping.curl_max <= 0.0 || curl.max_unconstrained_pairs < stopping.curl_max);
 }
 
@@ -442,7 +445,7 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
       d.integration = IntegrateAndMeasure(domain, field, &result.integration, &result.measures);
       met = MeetsStoppingTest(d.integration, d.curl, stopping);
       const bool flip_free = d.integration.ok && d.integration.measures.flipped_faces == 0;
-      paper_test_met = flip_free && d.integration.measures.poisson_mean < stopping.poisson_error;
+      paper_test_met = MeetsPaperTest(d.integration, stopping);
       settled_stages = (flip_free || !options.matched_curl_flip_free) &&
                                d.integration.singularities == last_singularities
                            ? settled_stages + 1

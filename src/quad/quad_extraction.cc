@@ -7,6 +7,7 @@
 #include <complex>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -776,16 +777,16 @@ void QuadExtractor::FillHoles(QuadMesh* quads) {
 // Quads of the walks with the same corners in opposite orders (DropPillowQuads).
 // Their edges that no other face has are gone: one edge less at both ends (valence).
 void QuadExtractor::DropPillows(QuadMesh* quads) {
-  const EdgeSet before = EdgesOf(quads->faces);
   std::vector<size_t> index;
-  const int pillows = DropPillowQuads(&quads->faces, &index);
+  std::vector<std::vector<int>> dropped;
+  const int pillows = DropPillowQuads(&quads->faces, &index, &dropped);
   if (pillows == 0) return;
   report_.pillows = pillows;
   report_.quads -= 2 * pillows;
   for (size_t& i : to_split_) i = index[i];  // polygons: never dropped
-  const EdgeSet after = EdgesOf(quads->faces);
-  for (const auto& [a, b] : before)
-    if (!after.count({a, b})) --quads->valence[a], --quads->valence[b];
+  const EdgeSet kept = EdgesOf(quads->faces);
+  for (const auto& [a, b] : EdgesOf(dropped))  // a set: a pillow's shared edges once
+    if (!kept.count({a, b})) --quads->valence[a], --quads->valence[b];
 }
 
 // Edges of the written mesh with more than two faces.
@@ -857,7 +858,8 @@ void QuadExtractor::DropUnusedVertices(QuadMesh* quads) {
 // Two quads with the same corners in opposite orders: where the rounding folded the map, a
 // pocket of no area (each is the other's neighbour across all four edges) that hangs on the
 // surface's edges. Both are dropped; the faces around keep every edge's two sides.
-int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index) {
+int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index,
+                    std::vector<std::vector<int>>* dropped) {
   auto canonical = [](std::vector<int> f) {
     std::rotate(f.begin(), std::min_element(f.begin(), f.end()), f.end());
     return f;
@@ -881,7 +883,10 @@ int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* i
   size_t kept = 0;
   for (size_t i = 0; i < faces->size(); ++i) {
     (*index)[i] = kept;
-    if (drop[i]) continue;
+    if (drop[i]) {
+      if (dropped) dropped->push_back(std::move((*faces)[i]));
+      continue;
+    }
     if (kept != i) (*faces)[kept] = std::move((*faces)[i]);
     ++kept;
   }
@@ -955,7 +960,8 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
       next[e.first].push_back(e.second);
       ++open;
     }
-  EdgeSet edges = EdgesOf(quads->faces);
+  // The mesh's edges, for QuadrangulatePolygon: from `half`, when the first hole is filled.
+  std::optional<EdgeSet> edges;
   std::set<int> done;
   for (const auto& [start, targets] : next) {
     if (done.count(start)) continue;
@@ -988,7 +994,11 @@ HoleFilling FillQuadHoles(QuadMesh* quads) {
     }
     // The faces around run a -> b along the loop; the filling runs b -> a: the loop reversed.
     std::reverse(loop.begin(), loop.end());
-    const int added = QuadrangulatePolygon(loop, quads, &edges);
+    if (!edges) {
+      edges.emplace();
+      for (const auto& [e, count] : half) edges->insert(std::minmax(e.first, e.second));
+    }
+    const int added = QuadrangulatePolygon(loop, quads, &*edges);
     if (added == 0) {
       ++h.left;
       continue;

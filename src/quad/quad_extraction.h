@@ -115,8 +115,10 @@ QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& i
 int DropDanglingLines(std::vector<int>* cycle, std::vector<int>* dropped_rays);
 std::vector<std::vector<int>> SplitAtRepeatedVertices(std::vector<int> cycle);
 // Drops every pair of quads with the same corners in opposite orders (a pocket of no area);
-// index[i] is face i's place afterwards (for the faces kept). Returns the pairs dropped.
-int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index);
+// index[i] is face i's place afterwards (for the faces kept); the dropped faces go to `dropped`
+// when it is given. Returns the pairs dropped.
+int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index,
+                    std::vector<std::vector<int>>* dropped = nullptr);
 
 // The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
 // loops of half-edges no face has the reverse of, followed where unambiguous. Loops of an even
