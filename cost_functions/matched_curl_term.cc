@@ -5,7 +5,7 @@ namespace ipvf {
 bool MatchedCurlCost::Evaluate(double const* const* parameters, double* residuals,
                                double** jacobians) const {
   const int shift = *shift_ & 3;
-  const double scale = *scale_;
+  const double scale = scale_;
   MatchedCurlResidual(parameters[0], parameters[1], edge_, shift, scale, residuals);
   if (jacobians == nullptr) return true;
   // Residual i = scale (p_f,i - sign_i p_g,j_i), with p = x = <alpha, e> for even indices and

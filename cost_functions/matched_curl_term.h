@@ -62,30 +62,29 @@ inline int MatchedCurlShift(const double* z_f, const double* z_g, const EdgeCons
   return best;
 }
 
-// The cost functions read the shift and the scale through pointers into the problem, which
-// changes them between Solves only (IntegrableFieldProblem::SetMatchedCurl): scale 0 until the
-// term is switched on.
+// The cost functions read the shift through a pointer into the problem, which changes it
+// between Solves only (IntegrableFieldProblem::SetMatchedCurl); the term is switched on and off
+// by its blocks' loss (a ScaledLoss of 1 or 0), so that a minimizer may skip it while it is off.
 struct MatchedCurlFunctor {
-  MatchedCurlFunctor(const EdgeConstants& edge, const int* shift, const double* scale)
+  MatchedCurlFunctor(const EdgeConstants& edge, const int* shift, double scale)
       : edge_(edge), shift_(shift), scale_(scale) {}
   template <typename T>
   bool operator()(const T* z_f, const T* z_g, T* residual) const {
-    MatchedCurlResidual(z_f, z_g, edge_, *shift_ & 3, *scale_, residual);
+    MatchedCurlResidual(z_f, z_g, edge_, *shift_ & 3, scale_, residual);
     return true;
   }
-  static ceres::CostFunction* Create(const EdgeConstants& edge, const int* shift,
-                                     const double* scale) {
+  static ceres::CostFunction* Create(const EdgeConstants& edge, const int* shift, double scale) {
     return new ceres::AutoDiffCostFunction<MatchedCurlFunctor, 2, kFaceBlockSize, kFaceBlockSize>(
         new MatchedCurlFunctor(edge, shift, scale));
   }
   EdgeConstants edge_;
   const int* shift_;
-  const double* scale_;
+  double scale_;
 };
 
 class MatchedCurlCost final : public ceres::SizedCostFunction<2, kFaceBlockSize, kFaceBlockSize> {
  public:
-  MatchedCurlCost(const EdgeConstants& edge, const int* shift, const double* scale)
+  MatchedCurlCost(const EdgeConstants& edge, const int* shift, double scale)
       : edge_(edge), shift_(shift), scale_(scale) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
@@ -93,7 +92,7 @@ class MatchedCurlCost final : public ceres::SizedCostFunction<2, kFaceBlockSize,
  private:
   EdgeConstants edge_;
   const int* shift_;
-  const double* scale_;
+  double scale_;
 };
 
 }  // namespace ipvf

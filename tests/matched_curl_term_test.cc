@@ -35,15 +35,14 @@ Face Shifted(const Face& z, int k) {
 
 TEST(MatchedCurlTermTest, HandCodedMatchesAutodiffForEveryShift) {
   std::mt19937 rng(2015);
-  const double scale = kScale;
   for (int shift = 0; shift < 4; ++shift) {
     for (int k = 0; k < 20; ++k) {
       SCOPED_TRACE("shift " + std::to_string(shift) + ", point " + std::to_string(k));
       const EdgeConstants edge = RandomEdge(&rng);
       const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
       const std::unique_ptr<ceres::CostFunction> autodiff(
-          MatchedCurlFunctor::Create(edge, &shift, &scale));
-      const MatchedCurlCost hand_coded(edge, &shift, &scale);
+          MatchedCurlFunctor::Create(edge, &shift, kScale));
+      const MatchedCurlCost hand_coded(edge, &shift, kScale);
       ExpectCostsAgree(*autodiff, hand_coded, {z_f.data(), z_g.data()}, 1e-12);
       ExpectPartialRequestsAgree(hand_coded, {z_f.data(), z_g.data()});
       ExpectGradientCheckerPasses(hand_coded, {z_f.data(), z_g.data()});
@@ -51,19 +50,14 @@ TEST(MatchedCurlTermTest, HandCodedMatchesAutodiffForEveryShift) {
   }
 }
 
-TEST(MatchedCurlTermTest, ReadsShiftAndScaleAtEveryEvaluation) {
+// The shift is read at every evaluation (the problem changes it between Solves); switching the
+// term off is its loss's business (ProblemBuilderTest.MatchedCurlIsZeroUntilSwitchedOn...).
+TEST(MatchedCurlTermTest, ReadsTheShiftAtEveryEvaluation) {
   std::mt19937 rng(7);
   const EdgeConstants edge = RandomEdge(&rng);
   const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
   int shift = 0;
-  double scale = 0.0;
-  const MatchedCurlCost cost(edge, &shift, &scale);
-  const Evaluation off = EvaluateCost(cost, {z_f.data(), z_g.data()}, {true, true});
-  ASSERT_TRUE(off.ok);
-  for (double r : off.residuals) EXPECT_EQ(r, 0.0);
-  for (const auto& block : off.jacobians)
-    for (double j : block) EXPECT_EQ(j, 0.0);
-  scale = kScale;
+  const MatchedCurlCost cost(edge, &shift, kScale);
   double expected[2];
   for (shift = 0; shift < 4; ++shift) {
     MatchedCurlResidual(z_f.data(), z_g.data(), edge, shift, kScale, expected);

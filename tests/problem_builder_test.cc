@@ -164,6 +164,50 @@ TEST(ProblemBuilderTest, PartialConstraintHoldsTheDirectionOrTheVector) {
   }
 }
 
+// The matched curl (cost_functions/matched_curl_term.h): 0 in the energy until it is switched on;
+// then w_m sum over edges of the smallest, over the four order-preserving shifts k, max-curl pair
+// (<alpha_f - V_g[k], e>, <beta_f - V_g[k+1], e>) squared, from 3-D vectors; 0 again when off.
+double PaperMatchedCurl(const NoisyTorusProblem& p, double w_m) {
+  const MeshGeometry& geo = p.geometry;
+  double sum = 0.0;
+  for (const InteriorEdge& e : geo.interior_edges) {
+    const Vec3 edge = (Point(p.mesh, e.v1) - Point(p.mesh, e.v0)).normalized();
+    const double xf = geo.ToWorld(e.f, p.field.alpha(e.f)).dot(edge);
+    const double yf = geo.ToWorld(e.f, p.field.beta(e.f)).dot(edge);
+    const double xg = geo.ToWorld(e.g, p.field.alpha(e.g)).dot(edge);
+    const double yg = geo.ToWorld(e.g, p.field.beta(e.g)).dot(edge);
+    const double v[4] = {xg, yg, -xg, -yg};
+    double best = INFINITY, best_sq = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double d0 = xf - v[k], d1 = yf - v[(k + 1) % 4];
+      if (std::max(std::fabs(d0), std::fabs(d1)) < best)
+        best = std::max(std::fabs(d0), std::fabs(d1)), best_sq = d0 * d0 + d1 * d1;
+    }
+    sum += best_sq;
+  }
+  return w_m * sum;
+}
+
+TEST(ProblemBuilderTest, MatchedCurlIsZeroUntilSwitchedOnThenThePapersSum) {
+  NoisyTorusProblem p;
+  SolverOptions options;
+  options.w_matched_curl = 7.0;
+  IntegrableFieldProblem problem(p.geometry, {}, options, &p.field);
+  TermEnergies e;
+  ASSERT_TRUE(problem.EvaluateEnergies(&e));
+  EXPECT_EQ(Energy(e, Term::kMatchedCurl), 0.0);
+  EXPECT_FALSE(problem.matched_curl_on());
+  problem.SetMatchedCurl(true);
+  EXPECT_TRUE(problem.matched_curl_on());
+  ASSERT_TRUE(problem.EvaluateEnergies(&e));
+  const double expected = PaperMatchedCurl(p, 7.0);
+  ASSERT_GT(expected, 0.0);
+  EXPECT_NEAR(Energy(e, Term::kMatchedCurl), expected, 1e-10 * expected);
+  problem.SetMatchedCurl(false);
+  ASSERT_TRUE(problem.EvaluateEnergies(&e));
+  EXPECT_EQ(Energy(e, Term::kMatchedCurl), 0.0);
+}
+
 TEST(ProblemBuilderDeathTest, ProgrammerErrorsStopLoudly) {
   // A field of another mesh, or a constraint on a face that does not exist, is a bug in the
   // caller: CHECK stops with the reason instead of reading out of bounds.

@@ -245,8 +245,18 @@ bool GaussNewtonMinimizer::Impl::Evaluate(bool with_normal_equations, double* co
     std::fill(gradient.begin(), gradient.end(), 0.0);
     std::fill(x, x + cp[num_cols], 0.0);
   }
+  // A block whose (scaled) loss weighs it 0 adds nothing to the cost, the gradient or J^T J, so
+  // it is not evaluated at all (the matched curl before it is switched on; w_s = 0). The losses
+  // are scaled ones (Build checks rho'' = 0): rho' is the same at every s.
+  bool loss_off[128];
+  for (size_t i = 0; i < losses.size(); ++i) {
+    double rho[3];
+    losses[i]->Evaluate(1.0, rho);
+    loss_off[i] = rho[1] == 0.0;
+  }
   for (size_t bi = 0; bi < blocks.size(); ++bi) {
     const Block& b = blocks[bi];
+    if (b.loss >= 0 && loss_off[b.loss]) continue;
     double* r = residuals.data() + b.row;
     const int* fs = faces.data() + b.first_param;
     for (int j = 0; j < b.num_params; ++j) param_ptrs[j] = base + size_t(fs[j]) * n;

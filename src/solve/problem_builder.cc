@@ -103,18 +103,21 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
       AddBlock(Term::kBarrier, barrier, nullptr, field->face(f), nullptr, /*owned=*/false);
   }
 
-  // The matched curl (a departure, cost_functions/matched_curl_term.h), scale 0 until
-  // SetMatchedCurl(true).
+  // The matched curl (a departure, cost_functions/matched_curl_term.h), weighted 0 by its loss
+  // until SetMatchedCurl(true).
   if (w_matched_ > 0.0) {
+    matched_loss_ = std::make_unique<ceres::LossFunctionWrapper>(
+        new ceres::ScaledLoss(nullptr, 0.0, ceres::DO_NOT_TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
+    const double scale = ResidualScale(w_matched_);
     matched_shift_.assign(geometry.interior_edges.size(), 0);  // never resized: blocks point in
     for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
       const InteriorEdge& edge = geometry.interior_edges[i];
       const int* shift = &matched_shift_[i];
       AddBlock(Term::kMatchedCurl,
                hand ? static_cast<ceres::CostFunction*>(
-                          new MatchedCurlCost(edge.constants, shift, &matched_scale_))
-                    : MatchedCurlFunctor::Create(edge.constants, shift, &matched_scale_),
-               nullptr, field->face(edge.f), field->face(edge.g));
+                          new MatchedCurlCost(edge.constants, shift, scale))
+                    : MatchedCurlFunctor::Create(edge.constants, shift, scale),
+               matched_loss_.get(), field->face(edge.f), field->face(edge.g));
     }
   }
   // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only; by default only alpha's
@@ -193,7 +196,9 @@ void IntegrableFieldProblem::SetSmoothnessWeight(double w_s) {
 
 void IntegrableFieldProblem::SetMatchedCurl(bool on) {
   if (w_matched_ <= 0.0) return;
-  matched_scale_ = on ? ResidualScale(w_matched_) : 0.0;
+  matched_on_ = on;
+  matched_loss_->Reset(new ceres::ScaledLoss(nullptr, on ? 1.0 : 0.0, ceres::DO_NOT_TAKE_OWNERSHIP),
+                       ceres::TAKE_OWNERSHIP);
   if (!on) return;
   for (size_t i = 0; i < geometry_.interior_edges.size(); ++i) {
     const InteriorEdge& e = geometry_.interior_edges[i];

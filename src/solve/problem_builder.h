@@ -60,7 +60,7 @@ class IntegrableFieldProblem {
   // order-preserving matchings of the current field, or off. Between Solves only; a no-op
   // unless the problem was built with w_matched_curl > 0.
   void SetMatchedCurl(bool on);
-  bool matched_curl_on() const { return matched_scale_ > 0.0; }
+  bool matched_curl_on() const { return matched_on_; }
   // False if some residual cannot be evaluated (a face with Im(beta conj(alpha)) <= 0).
   bool EvaluateEnergies(TermEnergies* energies);
   bool any_constraint() const { return any_constraint_; }
@@ -86,7 +86,9 @@ class IntegrableFieldProblem {
   // Problem::Evaluate's residual vector).
   std::vector<std::pair<Term, int>> block_terms_;
   std::vector<int> matched_shift_;  // per interior edge; the matched-curl blocks point here
-  double matched_scale_ = 0.0;      // their residual scale (they point here too)
+  // Their loss, shared: ScaledLoss(0) while the term is off, ScaledLoss(1) while it is on.
+  std::unique_ptr<ceres::LossFunctionWrapper> matched_loss_;
+  bool matched_on_ = false;
   double w_matched_ = 0.0;
   double w_s_ = 1.0;
   double w_r_ = 1.0;
