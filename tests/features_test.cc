@@ -312,6 +312,36 @@ TEST(FeaturesTest, ShortSharpChainsAreIgnoredAndCounted) {
   EXPECT_NEAR(kept.length, 12.0, 1e-9);
 }
 
+// The run's warnings about the sharp edges: none on a cube with its 12 chains kept; one when
+// nothing is above the angle (a sphere), naming the flag; one when more than a quarter of the
+// sharp edges are in ignored chains (every chain of the icosphere at 1 degree, the cube's 24
+// edges with min_chain_edges = 3), with the counts and the share; none without the flag.
+TEST(FeaturesTest, WarningsSayWhenThereIsNothingOrOnlyShortChainsToFollow) {
+  const TriMesh cube = test::MakeCubeMesh(4);
+  EXPECT_TRUE(FeatureWarnings(Detect(cube, Sharp(30.0)), Sharp(30.0)).empty());
+
+  const TriMesh sphere = test::MakeIcosphereMesh(3);
+  const std::vector<std::string> nothing =
+      FeatureWarnings(Detect(sphere, Sharp(30.0)), Sharp(30.0));
+  ASSERT_EQ(nothing.size(), 1u);
+  EXPECT_NE(nothing[0].find("--align_sharp_edges=30: no edge"), std::string::npos) << nothing[0];
+  EXPECT_TRUE(FeatureWarnings(Detect(sphere, Boundary()), Boundary()).empty());
+
+  const TriMesh ico = test::MakeIcosphereMesh(1);
+  const int ne = static_cast<int>(ico.n_edges());
+  const std::vector<std::string> noise = FeatureWarnings(Detect(ico, Sharp(1.0)), Sharp(1.0));
+  ASSERT_EQ(noise.size(), 1u);
+  const std::string counts = std::to_string(ne) + " of the " + std::to_string(ne) +
+                             " sharp edges (100%) are in chains shorter than 3 edges";
+  EXPECT_NE(noise[0].find(counts), std::string::npos) << noise[0];
+
+  const TriMesh small_cube = test::MakeCubeMesh(2);
+  FeatureOptions options = Sharp(30.0);
+  EXPECT_EQ(FeatureWarnings(Detect(small_cube, options), options).size(), 1u);
+  options.min_chain_edges = 2;
+  EXPECT_TRUE(FeatureWarnings(Detect(small_cube, options), options).empty());
+}
+
 // An open 5 x 3 grid with boundary = true: the boundary turns by 90 degrees at the 4 grid
 // corners and 0 elsewhere. Corner angle 45 (default): 4 open chains, one per side (5, 3, 5, 3
 // edges, each straight from corner to corner), 4 corners. Corner angle 100: one closed chain of

@@ -182,8 +182,20 @@ TEST(ProxySolveTest, NoProxyWithConstraints) {
   FieldRun run;
   const ProxyResult p = ProxyFor(inputs, &run);
   ASSERT_GT(run.constraints.features.sharp_edges, 0);
+  EXPECT_TRUE(run.constraints.warnings.empty());  // 12 chains of 10 edges, none ignored
   EXPECT_FALSE(p.used);
   EXPECT_NE(p.skipped.find("constraints"), std::string::npos) << p.skipped;
+
+  // Above the cube's 90 degrees nothing is sharp, and the run says so (FeatureWarnings).
+  inputs.features.sharp_angle_deg = 100.0;
+  FieldRun flat;
+  std::string error;
+  ASSERT_TRUE(PrepareField(inputs, &flat, &error)) << error;
+  EXPECT_EQ(flat.constraints.features.sharp_edges, 0);
+  ASSERT_EQ(flat.constraints.warnings.size(), 1u);
+  EXPECT_NE(flat.constraints.warnings[0].find("no edge has a dihedral angle above 100"),
+            std::string::npos)
+      << flat.constraints.warnings[0];
 }
 
 }  // namespace

@@ -419,7 +419,8 @@ int main(int argc, char** argv) {
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldRun run;
   if (!ipvf::PrepareField(inputs, &run, &error)) return Fail(error);
-  for (const auto* warnings : {&run.input.warnings, &run.initial.warnings})
+  for (const auto* warnings :
+       {&run.input.warnings, &run.constraints.warnings, &run.initial.warnings})
     for (const std::string& w : *warnings) std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
 
   std::error_code ec;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace ipvf {
 namespace {
@@ -216,6 +217,29 @@ class FeatureDetector {
 Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
                         const FeatureOptions& options) {
   return FeatureDetector(mesh, geometry, options).Run();
+}
+
+std::vector<std::string> FeatureWarnings(const Features& features, const FeatureOptions& options) {
+  std::vector<std::string> warnings;
+  if (options.sharp_angle_deg <= 0.0) return warnings;
+  char angle[32];
+  std::snprintf(angle, sizeof angle, "%g", options.sharp_angle_deg);
+  const std::string flag = std::string("--align_sharp_edges=") + angle;
+  if (features.sharp_edges == 0) {
+    warnings.push_back(flag + ": no edge has a dihedral angle above " + angle +
+                       " degrees; there is no sharp edge to follow");
+  } else if (4 * features.ignored_edges > features.sharp_edges) {
+    const int percent =
+        static_cast<int>(std::lround(100.0 * features.ignored_edges / features.sharp_edges));
+    warnings.push_back(flag + ": " + std::to_string(features.ignored_edges) + " of the " +
+                       std::to_string(features.sharp_edges) + " sharp edges (" +
+                       std::to_string(percent) + "%) are in chains shorter than " +
+                       std::to_string(options.min_chain_edges) +
+                       " edges and are ignored: this looks like a tessellated smooth surface "
+                       "(rounded edges), not creases; a larger angle, or none, may give better "
+                       "quads");
+  }
+  return warnings;
 }
 
 }  // namespace ipvf

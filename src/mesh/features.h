@@ -13,6 +13,7 @@
 #ifndef IPVF_MESH_FEATURES_H_
 #define IPVF_MESH_FEATURES_H_
 
+#include <string>
 #include <vector>
 
 #include "mesh/mesh_geometry.h"
@@ -50,6 +51,15 @@ struct Features {
 
 Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
                         const FeatureOptions& options);
+
+// One line each, for the run's warnings, when the sharp edges look like nothing to follow: none
+// above the angle, or more than a quarter of them in chains too short to keep. The second is
+// what a smooth surface's tessellation looks like (rounded edges, a scan): its dihedral angles
+// fall off continuously past any threshold instead of clustering at the creases, so the edges
+// above it are scattered short runs. Measured at 30 degrees (benchmarks/README.md, "Quads that
+// follow sharp edges"): fandisk, deckel_input and joint ignore 0-0.8% of their sharp edges,
+// rocker-arm (a part with fillets) 62%, and following its kept chains costs quad quality.
+std::vector<std::string> FeatureWarnings(const Features& features, const FeatureOptions& options);
 
 }  // namespace ipvf
 

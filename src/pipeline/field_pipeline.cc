@@ -143,6 +143,7 @@ bool AddGeneratedConstraints(const FieldInputs& inputs, const MeshInput& input,
       options.window = 0.5 * QuadEdgeLength(inputs, input.geometry);
     result->features = DetectFeatures(input.mesh, input.geometry, options);
     result->feature_counts = AddFeatureConstraints(input.mesh, result->features, raw);
+    result->warnings = FeatureWarnings(result->features, options);
   }
   if (inputs.curvature_fraction > 0.0) {
     std::vector<RawConstraint> principal;

@@ -167,6 +167,7 @@ struct ConstraintSet {
   ConstraintSources sources;
   Features features;  // the feature curves followed
   FeatureConstraintCounts feature_counts;
+  std::vector<std::string> warnings;  // about the features (FeatureWarnings; also in report.json)
 };
 
 // Stage 3: where the field stage runs (the design copy when there is one, else the mesh), the

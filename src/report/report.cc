@@ -409,7 +409,8 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
                {"interior_edges", run.input.geometry.interior_edges.size()},
                {"components", run.input.num_components}};
   std::vector<std::string> warnings = run.input.warnings;
-  warnings.insert(warnings.end(), run.initial.warnings.begin(), run.initial.warnings.end());
+  for (const auto* more : {&run.constraints.warnings, &run.initial.warnings})
+    warnings.insert(warnings.end(), more->begin(), more->end());
   j["warnings"] = warnings;
   j["constraints"] = Constraints(run);
   if (run.constraints.features.sharp_edges + run.constraints.features.boundary_edges > 0)
