@@ -45,24 +45,7 @@ for mesh in "$@"; do
   obj=$mesh
   if [[ $mesh == *.off ]]; then  # Blender reads no OFF
     obj=$out/$name.obj
-    if ! python3 - "$mesh" "$obj" 2>"$out/off.err" <<'PY'
-import sys
-lines = [l.split("#", 1)[0].split() for l in open(sys.argv[1])]
-lines = [l for l in lines if l]
-head = lines[0]
-if not head[0].endswith("OFF"):
-    sys.exit(f"{sys.argv[1]}: not an OFF file")
-counts, rest = (head[1:4], lines[1:]) if len(head) > 1 else (lines[1][:3], lines[2:])
-nv, nf = int(counts[0]), int(counts[1])
-if len(rest) < nv + nf:
-    sys.exit(f"{sys.argv[1]}: {nv} vertices and {nf} faces announced, {len(rest)} lines follow")
-with open(sys.argv[2], "w") as f:
-    for l in rest[:nv]:
-        f.write("v " + " ".join(l[:3]) + "\n")
-    for l in rest[nv:nv + nf]:
-        f.write("f " + " ".join(str(int(i) + 1) for i in l[1:1 + int(l[0])]) + "\n")
-PY
-    then
+    if ! python3 benchmarks/off_to_obj.py "$mesh" "$obj" 2>"$out/off.err"; then
       echo "| $name | – | all | both | cannot convert to OBJ: $(tail -1 "$out/off.err" | tr '|' '/')$blank | | – | – |"
       continue
     fi
