@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "mesh/features.h"
 #include "noisy_torus_problem.h"
 #include "pipeline/field_pipeline.h"
 #include "solve/staged_solver.h"
@@ -30,14 +31,28 @@ double WorstTranslation(const Parameterization& p) {
   return worst;
 }
 
-TEST(IntegerGridMapTest, PlanarPatchIsAnExactScaledGrid) {
-  const TriMesh mesh = test::MakeGridMesh(8, 8, [](double, double) { return 0.0; });
+// The unit square as an n x n grid, with the field grad (x, y).
+struct PlanarGrid {
+  TriMesh mesh;
   MeshGeometry geometry;
+  FrameField field;
+};
+PlanarGrid MakePlanarGrid(int n) {
+  PlanarGrid g;
+  g.mesh = test::MakeGridMesh(n, n, [](double, double) { return 0.0; });
   std::string error;
-  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error));
-  const FrameField field = test::GradientField(
-      mesh, geometry, [](const Eigen::Vector3d& q) { return q.x(); },
+  EXPECT_TRUE(ComputeMeshGeometry(g.mesh, &g.geometry, &error)) << error;
+  g.field = test::GradientField(
+      g.mesh, g.geometry, [](const Eigen::Vector3d& q) { return q.x(); },
       [](const Eigen::Vector3d& q) { return q.y(); });
+  return g;
+}
+
+TEST(IntegerGridMapTest, PlanarPatchIsAnExactScaledGrid) {
+  const PlanarGrid grid = MakePlanarGrid(8);
+  const TriMesh& mesh = grid.mesh;
+  const MeshGeometry& geometry = grid.geometry;
+  const FrameField& field = grid.field;
   IntegerGridOptions options;
   options.quad_size = 2.0;  // two mean edge lengths per quad
   const IntegerGridMap igm = ComputeIntegerGridMap(mesh, geometry, field, options);
@@ -120,6 +135,47 @@ TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
   EXPECT_EQ(checked, igm.integer_vertices);
   EXPECT_LT(WorstTranslation(p), 1e-9);
   EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
+}
+
+// Feature alignment (constraints issue, item 3): the closed boundary of a square followed as one
+// chain without corners has its aligned coordinate change along it (v, u, v, u, as the field
+// turns at the square's corners), and every piece's iso-value is rounded, not only the first's:
+// all four sides end on integer iso-lines, checked from the written UVs.
+TEST(IntegerGridMapTest, EveryPieceOfAnAlignedChainIsRoundedToAnInteger) {
+  const PlanarGrid grid = MakePlanarGrid(12);
+  FeatureOptions features_options;
+  features_options.boundary = true;
+  features_options.corner_angle_deg = 100.0;  // the square's 90-degree turns are no corners
+  const Features features = DetectFeatures(grid.mesh, grid.geometry, features_options);
+  ASSERT_EQ(features.chains.size(), 1u);
+  ASSERT_TRUE(features.chains[0].closed);
+  IntegerGridOptions options;
+  options.quad_size = 2.3;  // mean edge lengths per quad: the sides are not at integers unrounded
+  options.aligned_chains.push_back(features.chains[0].edges);
+  const IntegerGridMap igm = ComputeIntegerGridMap(grid.mesh, grid.geometry, grid.field, options);
+  ASSERT_TRUE(igm.ok) << igm.error;
+  EXPECT_EQ(igm.integer_chains, 1);
+  EXPECT_GE(igm.integer_chain_pieces, 4);
+  EXPECT_EQ(igm.unaligned_edges, 0);
+  const Parameterization& unrounded = igm.seamless.param;
+  const Parameterization& p = igm.rounded.param;
+  double worst_before = 0.0;
+  int on_u = 0, on_v = 0;
+  for (size_t c = 0; c < p.uv.size(); ++c) {
+    const auto& q = grid.mesh.point(grid.mesh.vertex_handle(p.vertex_of[c]));
+    for (int axis = 0; axis < 2; ++axis) {
+      if (std::abs(q[axis]) > 1e-12 && std::abs(q[axis] - 1.0) > 1e-12) continue;
+      const double rounded = axis == 0 ? p.uv[c].real() : p.uv[c].imag();
+      const double before = axis == 0 ? unrounded.uv[c].real() : unrounded.uv[c].imag();
+      EXPECT_LT(std::abs(rounded - std::round(rounded)), 1e-9) << "copy " << c << " axis " << axis;
+      worst_before = std::max(worst_before, std::abs(before - std::round(before)));
+      ++(axis == 0 ? on_u : on_v);
+    }
+  }
+  EXPECT_EQ(on_u, 2 * 13);
+  EXPECT_EQ(on_v, 2 * 13);
+  EXPECT_GT(worst_before, 0.05);  // the premise: rounding had something to do
+  EXPECT_EQ(igm.rounded_measures.flipped_faces, 0);
 }
 
 TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {

@@ -34,7 +34,7 @@ int Find(std::vector<int>* parent, int i) {
 struct Candidates {
   std::vector<Quantity> quantity;
   std::vector<int> phase;
-  int translations = 0, copies = 0, chains = 0;
+  int translations = 0, copies = 0, chains = 0, chain_pieces = 0;
   IntegerRelations relations;
   // Feature alignment (constraints issue, item 3): per aligned edge, its endpoints' copies in
   // one of its faces and the coordinate constant along it, fixed to zero difference first.
@@ -43,14 +43,19 @@ struct Candidates {
 
 // The feature edges as iso-lines: per edge, the coordinate whose gradient is most
 // perpendicular to it in one of its faces (u when grad u = alpha~ is, else v), skipped when
-// the field is more than 25 degrees off the edge there; per chain, the iso-value of its first
-// aligned edge becomes a candidate (a real quantity: one coordinate of a copy).
+// the field is more than 25 degrees off the edge there. Per piece of a chain, the iso-value of
+// its first aligned edge becomes a candidate (a real quantity: one coordinate of a copy); a new
+// piece starts where the aligned coordinate changes (the field turns by a quarter along the
+// chain: a corner of the map where the mesh has none, e.g. around a small round hole) or where
+// consecutive aligned edges share no copy (a seam, or a skipped edge, between them). One
+// candidate per chain left the later pieces iso-lines at non-integer values.
 void AddAlignments(const TriMesh& mesh, const MeshGeometry& geometry, const Parameterization& p,
                    const std::vector<std::vector<int>>& chains, Candidates* out,
                    int* skipped_edges) {
   const double max_off = std::sin(25.0 * M_PI / 180.0);
   for (const std::vector<int>& chain : chains) {
     bool first = true;
+    int last_part = -1, last_a = -1, last_b = -1;  // the previous aligned edge's
     for (int e : chain) {
       const auto eh = mesh.edge_handle(e);
       auto h = mesh.halfedge_handle(eh, 0);
@@ -77,12 +82,16 @@ void AddAlignments(const TriMesh& mesh, const MeshGeometry& geometry, const Para
         continue;
       }
       out->alignments.push_back({false, cb, ca, part});
-      if (first) {
+      const bool joined =
+          part == last_part && (ca == last_a || ca == last_b || cb == last_a || cb == last_b);
+      if (!joined) {
         out->quantity.push_back({false, ca, -1, part});
         out->phase.push_back(1);
-        ++out->chains;
+        if (first) ++out->chains;
+        ++out->chain_pieces;
         first = false;
       }
+      last_part = part, last_a = ca, last_b = cb;
     }
   }
 }
@@ -478,6 +487,7 @@ IntegerGridMap ComputeIntegerGridMap(const TriMesh& mesh, const MeshGeometry& ge
   AddAlignments(mesh, geometry, p0, options.aligned_chains, &candidates, &out.unaligned_edges);
   out.aligned_edges = static_cast<int>(candidates.alignments.size());
   out.integer_chains = candidates.chains;
+  out.integer_chain_pieces = candidates.chain_pieces;
   out.integer_translations = candidates.translations;
   out.integer_relations = candidates.relations.relations;
   out.unresolved_relations = candidates.relations.unresolved;

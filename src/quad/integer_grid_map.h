@@ -90,9 +90,10 @@ struct IntegerGridMap {
   bool time_limit_hit = false;
   int integer_relations = 0, unresolved_relations = 0;  // integer_relations.h
   // Feature alignment: edges made iso-lines, edges skipped (field off the edge), edges
-  // contradicted by the others (not imposed), chains whose iso-value was rounded.
+  // contradicted by the others (not imposed), chains whose iso-values were rounded, and their
+  // pieces (one iso-value each: AddAlignments in the .cc says where a chain is cut).
   int aligned_edges = 0, unaligned_edges = 0, unaligned_edges_contradicted = 0;
-  int integer_chains = 0;
+  int integer_chains = 0, integer_chain_pieces = 0;
   // The flip repair after rounding (rounded_measures are after it).
   FlipRepairReport flip_repair;
   bool avoid_flips = true;  // the options' value this map was rounded with

@@ -228,6 +228,7 @@ json IntegerGrid(const IntegerGridMap& g) {
           {"unaligned_edges", g.unaligned_edges},
           {"alignment_contradicted", g.unaligned_edges_contradicted},
           {"integer_chains", g.integer_chains},
+          {"integer_chain_pieces", g.integer_chain_pieces},
           {"flip_repair",
            {{"flips_before", g.flip_repair.flips_before},
             {"flips_after", g.flip_repair.flips_after},
