@@ -8,7 +8,11 @@
 // within --tolerance quad edges (samples weighted by the length they stand for), the mean and the
 // largest misalignment in quad edges, and the mean quad-edge length.
 //   feature_alignment --input=mesh.off --quads=out/quads.obj [--angle=30] [--tolerance=0.05]
-//   [--header] [--misaligned=FILE]
+//   [--header] [--misaligned=FILE] [--min_run_edges=N]
+// --min_run_edges=N leaves out the sharp edges in runs of fewer than N edges (a run: sharp edges
+// joined through vertices where exactly two sharp edges meet), as ipvf ignores sharp chains
+// shorter than --feature_min_chain_edges. Found here independently: a run is not split at
+// sharp turns, as ipvf's chains are, so it leaves out no more than ipvf ignores.
 // --misaligned writes one line per sharp edge with a sample off by more than the tolerance:
 // its two vertex ids (0-based, the input's), the share of its samples off, its largest
 // misalignment in quad edges and its length; to find where the misses are.
@@ -34,6 +38,8 @@ DEFINE_double(angle, 30.0,
 DEFINE_double(tolerance, 0.05,
               "Distance, in mean quad-edge lengths, that counts as on a quad edge.");
 DEFINE_bool(header, false, "Print the markdown header first.");
+DEFINE_int32(min_run_edges, 0,
+             "Leave out sharp edges in runs of fewer edges (0: measure every sharp edge).");
 DEFINE_string(misaligned, "",
               "Write the misaligned sharp edges to this file: 'from to share_off max length'.");
 
@@ -161,10 +167,43 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "feature_alignment: %s: cannot write file\n", FLAGS_misaligned.c_str());
     return 1;
   }
+  std::vector<bool> is_sharp(mesh.n_edges(), false);
+  std::vector<int> sharp_at(mesh.n_vertices(), 0);  // sharp edges per vertex
   for (const auto& eh : mesh.edges()) {
     if (eh.is_boundary()) continue;
     const auto n0 = mesh.normal(eh.h0().face()), n1 = mesh.normal(eh.h1().face());
     if (OpenMesh::dot(n0, n1) >= cos_sharp) continue;
+    is_sharp[eh.idx()] = true;
+    ++sharp_at[eh.v0().idx()], ++sharp_at[eh.v1().idx()];
+  }
+  // Runs: union of the sharp edges at each vertex where exactly two meet.
+  std::vector<int> run(mesh.n_edges());
+  for (size_t e = 0; e < run.size(); ++e) run[e] = static_cast<int>(e);
+  auto find = [&](int e) {
+    while (run[e] != e) e = run[e] = run[run[e]];
+    return e;
+  };
+  for (const auto& vh : mesh.vertices()) {
+    if (sharp_at[vh.idx()] != 2) continue;
+    int first = -1;
+    for (const auto& eh : vh.edges())
+      if (is_sharp[eh.idx()]) {
+        if (first < 0)
+          first = eh.idx();
+        else
+          run[find(eh.idx())] = find(first);
+      }
+  }
+  std::vector<int> run_edges(mesh.n_edges(), 0);
+  for (const auto& eh : mesh.edges())
+    if (is_sharp[eh.idx()]) ++run_edges[find(eh.idx())];
+  int left_out = 0;
+  for (const auto& eh : mesh.edges()) {
+    if (!is_sharp[eh.idx()]) continue;
+    if (run_edges[find(eh.idx())] < FLAGS_min_run_edges) {
+      ++left_out;
+      continue;
+    }
     ++sharp;
     const auto pa = mesh.point(eh.h0().from()), pb = mesh.point(eh.h0().to());
     const Vec a(pa[0], pa[1], pa[2]), b(pb[0], pb[1], pb[2]);
@@ -192,6 +231,10 @@ int main(int argc, char** argv) {
         "| sharp edges | length | within %.3g quad edges | mean misalignment | max | quad edge |\n"
         "|---:|---:|---:|---:|---:|---:|\n",
         FLAGS_tolerance);
+  if (FLAGS_min_run_edges > 0)
+    std::fprintf(stderr,
+                 "feature_alignment: %d sharp edges in runs of fewer than %d edges left out\n",
+                 left_out, FLAGS_min_run_edges);
   if (length > 0.0)
     std::printf("| %d | %.4g | %.1f%% | %.3f | %.3f | %.4g |\n", sharp, length,
                 100.0 * within / length, sum / length, worst, quad_edge);
