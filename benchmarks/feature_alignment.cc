@@ -9,6 +9,10 @@
 // largest misalignment in quad edges, and the mean quad-edge length.
 //   feature_alignment --input=mesh.off --quads=out/quads.obj [--angle=30] [--tolerance=0.05]
 //   [--header] [--misaligned=FILE] [--min_run_edges=N]
+//   feature_alignment --input=mesh.off --dihedral_histogram
+// The second form reads only the input and prints the length of its interior edges by dihedral
+// angle in 10-degree bins from 10 degrees (creases show as a cluster apart from the smooth
+// surface's angles; a tessellated rounded part's lengths fall off steadily instead).
 // --min_run_edges=N leaves out the sharp edges in runs of fewer than N edges (a run: sharp edges
 // joined through vertices where exactly two sharp edges meet), as ipvf ignores sharp chains
 // shorter than --feature_min_chain_edges. Found here independently: a run is not split at
@@ -38,6 +42,8 @@ DEFINE_double(angle, 30.0,
 DEFINE_double(tolerance, 0.05,
               "Distance, in mean quad-edge lengths, that counts as on a quad edge.");
 DEFINE_bool(header, false, "Print the markdown header first.");
+DEFINE_bool(dihedral_histogram, false,
+            "Print the input's edge length by dihedral angle (10-degree bins) and exit.");
 DEFINE_int32(min_run_edges, 0,
              "Leave out sharp edges in runs of fewer edges (0: measure every sharp edge).");
 DEFINE_string(misaligned, "",
@@ -110,6 +116,25 @@ int main(int argc, char** argv) {
   if (!ipvf::ReadTriMesh(FLAGS_input, &mesh, &error)) {
     std::fprintf(stderr, "feature_alignment: %s\n", error.c_str());
     return 1;
+  }
+  if (FLAGS_dihedral_histogram) {
+    mesh.request_face_normals();
+    mesh.update_face_normals();
+    std::array<double, 18> bins{};  // [0, 10), [10, 20), ..., [170, 180] degrees
+    for (const auto& eh : mesh.edges()) {
+      if (eh.is_boundary()) continue;
+      const double c = OpenMesh::dot(mesh.normal(eh.h0().face()), mesh.normal(eh.h1().face()));
+      const double degrees = std::acos(std::clamp(c, -1.0, 1.0)) * 180.0 / M_PI;
+      const auto pa = mesh.point(eh.h0().from()), pb = mesh.point(eh.h0().to());
+      bins[std::min<size_t>(17, static_cast<size_t>(degrees / 10.0))] +=
+          (Vec(pb[0], pb[1], pb[2]) - Vec(pa[0], pa[1], pa[2])).norm();
+    }
+    std::printf("|");
+    for (int b = 1; b < 18; ++b) std::printf(" %d-%d |", 10 * b, 10 * b + 10);
+    std::printf("\n|");
+    for (int b = 1; b < 18; ++b) std::printf(" %.2f |", bins[b]);
+    std::printf("\n");
+    return 0;
   }
   std::vector<std::pair<Vec, Vec>> quad_edges;
   if (!ReadQuadEdges(FLAGS_quads, &quad_edges, &error)) {
