@@ -16,7 +16,8 @@
 // --min_run_edges=N leaves out the sharp edges in runs of fewer than N edges (a run: sharp edges
 // joined through vertices where exactly two sharp edges meet), as ipvf ignores sharp chains
 // shorter than --feature_min_chain_edges. Found here independently: a run is not split at
-// sharp turns, as ipvf's chains are, so it leaves out no more than ipvf ignores.
+// sharp turns, as ipvf's chains are, so it usually leaves out fewer edges than ipvf ignores
+// (rocker-arm at 30 degrees: 585 against 684).
 // --misaligned writes one line per sharp edge with a sample off by more than the tolerance:
 // its two vertex ids (0-based, the input's), the share of its samples off, its largest
 // misalignment in quad edges and its length; to find where the misses are.
