@@ -164,10 +164,11 @@ TEST(ProblemBuilderTest, PartialConstraintHoldsTheDirectionOrTheVector) {
   }
 }
 
-// The matched curl (cost_functions/matched_curl_term.h): 0 in the energy until it is switched on;
-// then w_m sum over edges of the smallest, over the four order-preserving shifts k, max-curl pair
+// The matched curl (cost_functions/matched_curl_term.h; not in the paper, README departure 11): 0
+// in the energy until it is switched on; then w_m sum over edges of the smallest, over the four
+// order-preserving shifts k, max-curl pair
 // (<alpha_f - V_g[k], e>, <beta_f - V_g[k+1], e>) squared, from 3-D vectors; 0 again when off.
-double PaperMatchedCurl(const NoisyTorusProblem& p, double w_m) {
+double MatchedCurlFrom3dVectors(const NoisyTorusProblem& p, double w_m) {
   const MeshGeometry& geo = p.geometry;
   double sum = 0.0;
   for (const InteriorEdge& e : geo.interior_edges) {
@@ -188,7 +189,7 @@ double PaperMatchedCurl(const NoisyTorusProblem& p, double w_m) {
   return w_m * sum;
 }
 
-TEST(ProblemBuilderTest, MatchedCurlIsZeroUntilSwitchedOnThenThePapersSum) {
+TEST(ProblemBuilderTest, MatchedCurlIsZeroUntilSwitchedOnThenTheSumFrom3dVectors) {
   NoisyTorusProblem p;
   SolverOptions options;
   options.w_matched_curl = 7.0;
@@ -200,7 +201,7 @@ TEST(ProblemBuilderTest, MatchedCurlIsZeroUntilSwitchedOnThenThePapersSum) {
   problem.SetMatchedCurl(true);
   EXPECT_TRUE(problem.matched_curl_on());
   ASSERT_TRUE(problem.EvaluateEnergies(&e));
-  const double expected = PaperMatchedCurl(p, 7.0);
+  const double expected = MatchedCurlFrom3dVectors(p, 7.0);
   ASSERT_GT(expected, 0.0);
   EXPECT_NEAR(Energy(e, Term::kMatchedCurl), expected, 1e-10 * expected);
   problem.SetMatchedCurl(false);

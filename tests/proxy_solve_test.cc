@@ -196,6 +196,7 @@ TEST(ProxySolveTest, NoProxyWithConstraints) {
   EXPECT_NE(flat.constraints.warnings[0].find("no edge has a dihedral angle above 100"),
             std::string::npos)
       << flat.constraints.warnings[0];
+  EXPECT_EQ(PrepareWarnings(flat), flat.constraints.warnings);  // what stderr and the report get
 }
 
 }  // namespace

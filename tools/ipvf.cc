@@ -419,9 +419,8 @@ int main(int argc, char** argv) {
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldRun run;
   if (!ipvf::PrepareField(inputs, &run, &error)) return Fail(error);
-  for (const auto* warnings :
-       {&run.input.warnings, &run.constraints.warnings, &run.initial.warnings})
-    for (const std::string& w : *warnings) std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
+  for (const std::string& w : ipvf::PrepareWarnings(run))
+    std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
 
   std::error_code ec;
   std::filesystem::create_directories(FLAGS_output_dir, ec);

@@ -356,6 +356,13 @@ bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error) 
          DesignInitialField(inputs, run->input, run->constraints, &run->initial, error);
 }
 
+std::vector<std::string> PrepareWarnings(const FieldRun& run) {
+  std::vector<std::string> warnings = run.input.warnings;
+  for (const auto* more : {&run.constraints.warnings, &run.initial.warnings})
+    warnings.insert(warnings.end(), more->begin(), more->end());
+  return warnings;
+}
+
 SolveDomain DomainOf(const MeshInput& input, const ConstraintSet& constraints,
                      const InitialFieldResult& initial) {
   const bool copy = initial.has_copy();

@@ -281,6 +281,9 @@ bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
                         std::string* error);
 // Stages 1-3 into run->input, run->constraints and run->initial.
 bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error);
+// The warnings of stages 1-3, in order: input repairs, features, the design (for stderr and
+// report.json).
+std::vector<std::string> PrepareWarnings(const FieldRun& run);
 
 // Diagnostics of a field of the solve (on the design copy when there is one).
 FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);

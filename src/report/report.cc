@@ -409,10 +409,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
                {"faces", run.input.mesh.n_faces()},
                {"interior_edges", run.input.geometry.interior_edges.size()},
                {"components", run.input.num_components}};
-  std::vector<std::string> warnings = run.input.warnings;
-  for (const auto* more : {&run.constraints.warnings, &run.initial.warnings})
-    warnings.insert(warnings.end(), more->begin(), more->end());
-  j["warnings"] = warnings;
+  j["warnings"] = PrepareWarnings(run);
   j["constraints"] = Constraints(run);
   if (run.constraints.features.sharp_edges + run.constraints.features.boundary_edges > 0)
     j["features"] = FeaturesJson(run);

@@ -27,6 +27,7 @@ constexpr int kMaxBlockParams = 8;
 }  // namespace
 
 struct GaussNewtonMinimizer::Impl {
+  static constexpr size_t kMaxLosses = 127;  // Block::loss is an int8_t
   // 24 bytes per residual block (koala: 650k blocks): the loss as an index into `losses`.
   struct Block {
     ceres::CostFunction* cost = nullptr;
@@ -131,8 +132,9 @@ bool GaussNewtonMinimizer::Impl::Build(std::string* error) {
         return false;
       }
       const auto known = std::find(losses.begin(), losses.end(), loss);
-      if (known == losses.end() && losses.size() == 127) {
-        *error = "gauss_newton: more than 127 distinct loss functions";
+      if (known == losses.end() && losses.size() == kMaxLosses) {
+        *error =
+            "gauss_newton: more than " + std::to_string(kMaxLosses) + " distinct loss functions";
         return false;
       }
       b.loss = static_cast<int8_t>(known - losses.begin());
@@ -248,7 +250,7 @@ bool GaussNewtonMinimizer::Impl::Evaluate(bool with_normal_equations, double* co
   // A block whose (scaled) loss weighs it 0 adds nothing to the cost, the gradient or J^T J, so
   // it is not evaluated at all (the matched curl before it is switched on; w_s = 0). The losses
   // are scaled ones (Build checks rho'' = 0): rho' is the same at every s.
-  bool loss_off[128];
+  bool loss_off[kMaxLosses];
   for (size_t i = 0; i < losses.size(); ++i) {
     double rho[3];
     losses[i]->Evaluate(1.0, rho);
