@@ -16,29 +16,23 @@ import argparse
 import math
 import sys
 
+from off_to_obj import read_off  # the same directory
+
 
 def load(path):
+    if path.endswith(".off"):
+        return read_off(path)
     points, faces = [], []
     try:
         text = open(path).read()
     except OSError as e:
         sys.exit(f"{path}: {e.strerror}")
-    if path.endswith(".off"):
-        rows = [l.split("#", 1)[0].split() for l in text.splitlines()]
-        rows = [r for r in rows if r]
-        if not rows or not rows[0][0].endswith("OFF"):
-            sys.exit(f"{path}: not an OFF file")
-        head, rest = (rows[0][1:4], rows[1:]) if len(rows[0]) > 1 else (rows[1][:3], rows[2:])
-        nv, nf = int(head[0]), int(head[1])
-        points = [tuple(float(x) for x in r[:3]) for r in rest[:nv]]
-        faces = [[int(x) for x in r[1:1 + int(r[0])]] for r in rest[nv:nv + nf]]
-    else:
-        for line in text.splitlines():
-            p = line.split()
-            if p and p[0] == "v":
-                points.append(tuple(float(x) for x in p[1:4]))
-            elif p and p[0] == "f":
-                faces.append([int(x.split("/")[0]) - 1 for x in p[1:]])
+    for line in text.splitlines():
+        p = line.split()
+        if p and p[0] == "v":
+            points.append(tuple(float(x) for x in p[1:4]))
+        elif p and p[0] == "f":
+            faces.append([int(x.split("/")[0]) - 1 for x in p[1:]])
     return points, faces
 
 
