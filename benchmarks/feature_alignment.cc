@@ -265,6 +265,7 @@ int main(int argc, char** argv) {
     std::printf("| %d | %.4g | %.1f%% | %.3f | %.3f | %.4g |\n", sharp, length,
                 100.0 * within / length, sum / length, worst, quad_edge);
   else  // nothing to follow: no share to report
-    std::printf("| 0 | 0 | no sharp edges | – | – | %.4g |\n", quad_edge);
+    std::printf("| 0 | 0 | %s | – | – | %.4g |\n",
+                left_out > 0 ? "no sharp edges in runs that long" : "no sharp edges", quad_edge);
   return 0;
 }
