@@ -6,9 +6,9 @@
 //            = 0            for x >= s.
 // phi_s is C^1 at s (b_s(s) = 1, b_s'(s) = 0). Where x <= 0 the residual is undefined and
 // Evaluate returns false, so Ceres rejects the step that got there (ceres/cost_function.h).
-// phi_s acts on the raw x = |alpha||beta| sin(theta), so s is measured in squared field length
-// (docs/paper_notes.md item 6); the initial field is normalized to unit mean length for that
-// reason.
+// phi_s acts on the raw x = |alpha||beta| sin(theta), as in the authors' code, so s is measured
+// in squared field length: in units of the constraints' mean length, or of the unit cross field
+// where there are none (docs/paper_notes.md item 6).
 #ifndef IPVF_COST_FUNCTIONS_BARRIER_TERM_H_
 #define IPVF_COST_FUNCTIONS_BARRIER_TERM_H_
 

@@ -50,6 +50,24 @@ TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
   EXPECT_EQ(integration["cut_mesh_euler_characteristic"].get<int>(), 1);
   EXPECT_EQ(integration["comb_mismatches"].get<int>(), 0);
   EXPECT_LT(report["result"]["iterations"].get<int>(), 100);  // stopped by the test, not the cap
+  // Each stage's singularities are the stage before's plus those born minus those gone; the
+  // first stage starts from the initial field's.
+  int born = 0, gone = 0, last = -1;
+  for (const auto& stage : report["stages"]) {
+    const auto& in = stage["integration"];
+    const int b = in["singularities_born"].get<int>(), g = in["singularities_gone"].get<int>();
+    EXPECT_GE(b, 0);
+    EXPECT_GE(g, 0);
+    if (last >= 0) EXPECT_EQ(in["singularities"].get<int>(), last + b - g);
+    last = in["singularities"].get<int>();
+    born += b;
+    gone += g;
+  }
+  EXPECT_EQ(report["result"]["singularities_born"].get<int>(), born);
+  EXPECT_EQ(report["result"]["singularities_gone"].get<int>(), gone);
+  // The constraints keep their given length (unit mean): the initial field meets them there.
+  EXPECT_NEAR(report["initial_field"]["diagnostics"]["length_constrained_mean"].get<double>(), 1.0,
+              1e-6);
 
   // param.obj: input vertices and faces in input order, one vt per cut-mesh vertex.
   std::ifstream obj(out + "/param.obj");
@@ -175,11 +193,14 @@ TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
   EXPECT_TRUE(result["ok"].get<bool>());
   EXPECT_EQ(result["iterations"].get<int>(), 100);
   EXPECT_EQ(result["diagnostics"]["reversed_faces"].get<int>(), 0);
-  // Largest order-preserving curl falls >= 100x on every edge (docs/paper_notes.md item 17: the
-  // constrained-pair floor is ~2.5e-3 of the field length).
-  const double before = report["initial_field"]["diagnostics"]["curl_max"].get<double>();
-  const double after = result["diagnostics"]["curl_max"].get<double>();
+  // Largest order-preserving curl falls >= 100x on every edge that does not join two
+  // constrained faces. Between constrained faces whose directions disagree no field is curl-free
+  // (docs/paper_notes.md item 17): there it stays at a floor of a few 1e-3 of the field length.
+  const auto& initial = report["initial_field"]["diagnostics"];
+  const double before = initial["curl_max_excluding_constrained_pairs"].get<double>();
+  const double after = result["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>();
   EXPECT_LT(after, before / 100.0) << before << " -> " << after;
+  EXPECT_LT(result["diagnostics"]["curl_max"].get<double>(), 1e-2);
   for (const auto& s : report["stages"])
     EXPECT_LT(s["energy_end"]["total"].get<double>(), s["energy_start"]["total"].get<double>());
 }

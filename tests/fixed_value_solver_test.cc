@@ -62,7 +62,8 @@ struct LSlabField {
     const int n = FaceComponents(mesh, &components);
     InitialFieldInfo info;
     std::vector<FaceConstraint> none;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, n, none, &field, &info, &error));
+    EXPECT_TRUE(ComputeInitialField(geometry, components, n, none, /*partial_holds_length=*/false,
+                                    &field, &info, &error));
   }
   TriMesh mesh;
   MeshGeometry geometry;

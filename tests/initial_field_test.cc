@@ -35,14 +35,14 @@ struct Fixture {
   std::vector<int> components;
   int num_components = 0;
 
-  // ComputeInitialField on this mesh (constraints rescaled in place); a failure fails the test.
-  FrameField Initial(std::vector<FaceConstraint>* constraints, InitialFieldInfo* info) const {
+  // ComputeInitialField on this mesh; a failure fails the test.
+  FrameField Initial(const std::vector<FaceConstraint>* constraints, InitialFieldInfo* info,
+                     bool partial_holds_length = false) const {
     FrameField field;
     std::string error;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, num_components, *constraints, &field,
-                                    info, &error))
+    EXPECT_TRUE(ComputeInitialField(geometry, components, num_components, *constraints,
+                                    partial_holds_length, &field, info, &error))
         << error;
-    ScaleConstraints(info->component_scale, components, constraints);
     return field;
   }
 };
@@ -82,27 +82,82 @@ TEST(InitialFieldTest, CrossFieldIsSmootherThanPerturbedOnesOnACurvedTorus) {
   }
 }
 
-TEST(InitialFieldTest, ConstraintsAreMetExactly) {
+TEST(InitialFieldTest, ConstraintsAreMetExactlyAtTheirOwnLength) {
   Fixture fx(
       test::MakeGridMesh(6, 6, [](double x, double y) { return 0.3 * std::sin(3 * x) * y; }));
   std::vector<FaceConstraint> c(3);
   c[0] = {0, true, Complex(1.0, 0.2), Complex(-0.1, 0.8)};
   c[1] = {40, false, Complex(0.5, 0.7), Complex()};
   c[2] = {71, true, Complex(0.0, 1.1), Complex(-0.9, 0.1)};
-  std::vector<FaceConstraint> scaled = c;
+  const std::vector<FaceConstraint> given = c;
   InitialFieldInfo info;
-  const FrameField field = fx.Initial(&scaled, &info);
+  const FrameField field = fx.Initial(&c, &info, /*partial_holds_length=*/true);
   EXPECT_EQ(info.constrained_components, 1);
-  EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
-  const double s = std::abs(scaled[0].alpha) / std::abs(c[0].alpha);  // one common factor
+  ASSERT_EQ(info.component_scale.size(), 1u);
+  EXPECT_EQ(info.component_scale[0], 1.0);  // the field is not rescaled away from them
   for (size_t k = 0; k < c.size(); ++k) {
-    EXPECT_NEAR(std::abs(scaled[k].alpha - s * c[k].alpha), 0.0, 1e-12);
-    EXPECT_NEAR(std::abs(field.alpha(c[k].face) - scaled[k].alpha), 0.0, 1e-12);
+    EXPECT_EQ(field.alpha(c[k].face), given[k].alpha);
     if (c[k].full) {
-      EXPECT_NEAR(std::abs(field.beta(c[k].face) - scaled[k].beta), 0.0, 1e-12);
+      EXPECT_EQ(field.beta(c[k].face), given[k].beta);
     }
   }
   for (int f = 0; f < field.num_faces(); ++f) EXPECT_GT(field.orientation(f), 0.0);
+  // The full constraints alone hold the scale as well: the same field.
+  InitialFieldInfo full_only;
+  const FrameField same = fx.Initial(&c, &full_only, /*partial_holds_length=*/false);
+  EXPECT_EQ(full_only.component_scale[0], 1.0);
+  EXPECT_EQ(same.data(), field.data());
+}
+
+// Direction-only partial constraints say nothing about length: the field is at unit mean
+// length, with the constrained direction kept.
+TEST(InitialFieldTest, DirectionOnlyPartialConstraintsLeaveTheFieldAtUnitMeanLength) {
+  Fixture fx(
+      test::MakeGridMesh(6, 6, [](double x, double y) { return 0.3 * std::sin(3 * x) * y; }));
+  const std::vector<FaceConstraint> c = {{3, false, Complex(0.5, 0.7), Complex()},
+                                         {50, false, Complex(-0.2, 0.9), Complex()}};
+  InitialFieldInfo info;
+  const FrameField field = fx.Initial(&c, &info, /*partial_holds_length=*/false);
+  EXPECT_NEAR(field.MeanLength(), 1.0, 1e-12);
+  for (const FaceConstraint& fc : c)
+    EXPECT_NEAR(std::arg(field.alpha(fc.face) / fc.alpha), 0.0, 1e-12);
+  // Held as vectors (Eq. 23), the same constraints are met at their length.
+  const FrameField vector = fx.Initial(&c, &info, /*partial_holds_length=*/true);
+  for (const FaceConstraint& fc : c) EXPECT_EQ(vector.alpha(fc.face), fc.alpha);
+}
+
+// A field from elsewhere (--init_field) is brought to the constraints' length on a component
+// with constraints, and to unit mean length on a component without.
+TEST(ScaleToConstraintsTest, ConstrainedComponentsTakeTheConstraintsLengthOthersUnitMean) {
+  const int n = 6;
+  FrameField field(n);
+  for (int f = 0; f < n; ++f) field.set(f, Complex(3.0 + f, 0.0), Complex(0.0, 2.0 + f));
+  const std::vector<int> component = {0, 0, 0, 1, 1, 1};
+  // Component 0: a full constraint on face 1 (lengths 1 and 2) and a partial one on face 2
+  // (length 3); component 1 has none.
+  const std::vector<FaceConstraint> c = {{1, true, Complex(1.0, 0.0), Complex(0.0, 2.0)},
+                                         {2, false, Complex(0.0, 3.0), Complex()}};
+  const FrameField before = field;
+  FrameField direction_only = field;
+  const std::vector<double> scale =
+      ScaleToConstraints(component, 2, c, /*partial_holds_length=*/true, &field);
+  ASSERT_EQ(scale.size(), 2u);
+  // Component 0: the constrained vectors have lengths 4 + 3 (face 1) and 5 (face 2's alpha).
+  EXPECT_NEAR(scale[0], (1.0 + 2.0 + 3.0) / (4.0 + 3.0 + 5.0), 1e-15);
+  // Component 1: mean length (6 + 5 + 7 + 6 + 8 + 7) / 6 = 6.5 becomes 1.
+  EXPECT_NEAR(scale[1], 1.0 / 6.5, 1e-15);
+  for (int f = 0; f < n; ++f) {
+    EXPECT_NEAR(std::abs(field.alpha(f) - scale[component[f]] * before.alpha(f)), 0.0, 1e-14);
+    EXPECT_NEAR(std::abs(field.beta(f) - scale[component[f]] * before.beta(f)), 0.0, 1e-14);
+  }
+  double mean = 0.0;
+  for (int f = 3; f < n; ++f) mean += std::abs(field.alpha(f)) + std::abs(field.beta(f));
+  EXPECT_NEAR(mean / 6.0, 1.0, 1e-14);
+  // With direction-only partial constraints only face 1's full constraint holds a length.
+  const std::vector<double> full_only =
+      ScaleToConstraints(component, 2, c, /*partial_holds_length=*/false, &direction_only);
+  EXPECT_NEAR(full_only[0], (1.0 + 2.0) / (4.0 + 3.0), 1e-15);
+  EXPECT_NEAR(full_only[1], scale[1], 1e-15);
 }
 
 TEST(InitialFieldTest, InterpolatesTheCoefficientsHarmonically) {

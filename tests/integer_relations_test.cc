@@ -32,7 +32,8 @@ void ExpectDeterminedOnesFollow(const TriMesh& mesh, double scale) {
   FrameField field;
   InitialFieldInfo info;
   std::vector<FaceConstraint> none;
-  ASSERT_TRUE(ComputeInitialField(geometry, components, n, none, &field, &info, &error));
+  ASSERT_TRUE(ComputeInitialField(geometry, components, n, none, /*partial_holds_length=*/false,
+                                  &field, &info, &error));
   const SeamlessSystem system(mesh, geometry, field);
   ASSERT_TRUE(system.ok()) << system.result().error;
   const Parameterization& p = system.result().param;

@@ -49,6 +49,28 @@ TEST(SingularitiesTest, SignOfTheIndexOnAFlatPatch) {
   }
 }
 
+// Births and cancellations between two sets of singularities, by vertex and index.
+TEST(SingularitiesTest, CompareCountsBirthsAndCancellationsByVertexAndIndex) {
+  Singularities before, after;
+  before.vertex = {3, 7, 10, 20};
+  before.index = {1, -1, 1, 2};
+  after.vertex = {3, 8, 10, 21, 30};
+  after.index = {1, -1, -1, 2, 1};
+  // 3 stays; 7 -> 8 moves (1 gone, 1 born); 10 changes sign (1 gone, 1 born); 20 -> 21 moves;
+  // 30 is new.
+  const SingularityChange change = CompareSingularities(before, after);
+  EXPECT_EQ(change.born, 4);
+  EXPECT_EQ(change.gone, 3);
+  // The counts always balance: |after| = |before| + born - gone.
+  EXPECT_EQ(after.vertex.size(), before.vertex.size() + change.born - change.gone);
+  const SingularityChange same = CompareSingularities(after, after);
+  EXPECT_EQ(same.born, 0);
+  EXPECT_EQ(same.gone, 0);
+  const SingularityChange none = CompareSingularities(Singularities(), after);
+  EXPECT_EQ(none.born, 5);
+  EXPECT_EQ(none.gone, 0);
+}
+
 // Poincare-Hopf: on a closed mesh the indices of any frame field sum to chi (4 chi quarter
 // turns). Checked on the smoothest cross field of closed meshes of genus 0 to 4.
 class PoincareHopfTest : public testing::TestWithParam<std::pair<const char*, int>> {};
@@ -65,7 +87,9 @@ TEST_P(PoincareHopfTest, IndexSumIsEulerCharacteristic) {
   std::vector<FaceConstraint> none;
   FrameField field;
   InitialFieldInfo info;
-  ASSERT_TRUE(ComputeInitialField(g, components, n, none, &field, &info, &error)) << error;
+  ASSERT_TRUE(ComputeInitialField(g, components, n, none, /*partial_holds_length=*/false, &field,
+                                  &info, &error))
+      << error;
   const Singularities s = ComputeSingularities(mesh, g, field, ComputeMatchings(mesh, g, field));
   const int genus = GetParam().second;
   const int chi = static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) +
@@ -99,7 +123,8 @@ TEST(SingularitiesTest, ProceduralTorusSumsToZero) {
   std::vector<FaceConstraint> none;
   FrameField field;
   InitialFieldInfo info;
-  ASSERT_TRUE(ComputeInitialField(g, components, n, none, &field, &info, &error));
+  ASSERT_TRUE(ComputeInitialField(g, components, n, none, /*partial_holds_length=*/false, &field,
+                                  &info, &error));
   const Singularities s = ComputeSingularities(mesh, g, field, ComputeMatchings(mesh, g, field));
   EXPECT_EQ(s.index_sum, 0);
 }

@@ -24,7 +24,8 @@ struct NoisyTorusProblem {
     const int n = FaceComponents(mesh, &components);
     InitialFieldInfo info;
     std::vector<FaceConstraint> none;
-    EXPECT_TRUE(ComputeInitialField(geometry, components, n, none, &field, &info, &error));
+    EXPECT_TRUE(ComputeInitialField(geometry, components, n, none, /*partial_holds_length=*/false,
+                                    &field, &info, &error));
     std::mt19937 rng(1);
     std::normal_distribution<double> noise(0.0, 0.1);
     for (int f = 0; f < field.num_faces(); ++f)

@@ -415,6 +415,7 @@ int main(int argc, char** argv) {
       gflags::SetCommandLineOption(flag, "0");
   ipvf::SolverOptions options;
   if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
+  inputs.partial_holds_length = options.partial_constraints == ipvf::PartialConstraint::kVector;
 
   ipvf::SetBlasThreads(FLAGS_blas_threads);
   ipvf::FieldRun run;

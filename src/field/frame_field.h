@@ -50,6 +50,15 @@ class FrameField {
   std::vector<double> z_;
 };
 
+// The lengths |alpha|, |beta| of a field: their mean over all faces, over the faces marked in
+// `constrained` (0 when none is; `constrained` may be empty), and their coefficient of variation
+// (standard deviation / mean) over all faces. The constrained faces' length against the mean says
+// how far the free faces have shrunk or grown from the constraints (docs/paper_notes.md item 6).
+struct LengthStats {
+  double mean = 0.0, constrained_mean = 0.0, cv = 0.0;
+};
+LengthStats FieldLengthStats(const FrameField& field, const std::vector<bool>& constrained);
+
 }  // namespace ipvf
 
 #endif  // IPVF_FIELD_FRAME_FIELD_H_

@@ -81,20 +81,38 @@ int RepairOrientation(FrameField* field) {
   return replaced;
 }
 
-std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_face,
-                                          int num_components, FrameField* field) {
-  std::vector<double> sum(num_components, 0.0);
-  std::vector<int> count(num_components, 0);
+std::vector<double> ScaleToConstraints(const std::vector<int>& component_of_face,
+                                       int num_components,
+                                       const std::vector<FaceConstraint>& constraints,
+                                       bool partial_holds_length, FrameField* field) {
+  // Per component: the summed length that the field's vectors should have (target) and have
+  // (have), over the vectors of the constraints that hold a length where there are any, else
+  // over all vectors.
+  std::vector<double> target(num_components, 0.0), have(num_components, 0.0);
+  std::vector<bool> constrained(num_components, false);
+  for (const FaceConstraint& c : constraints) {
+    if (!c.full && !partial_holds_length) continue;
+    const int k = component_of_face[c.face];
+    constrained[k] = true;
+    target[k] += std::abs(c.alpha);
+    have[k] += std::abs(field->alpha(c.face));
+    if (c.full) {
+      target[k] += std::abs(c.beta);
+      have[k] += std::abs(field->beta(c.face));
+    }
+  }
   for (int f = 0; f < field->num_faces(); ++f) {
-    sum[component_of_face[f]] += std::abs(field->alpha(f)) + std::abs(field->beta(f));
-    count[component_of_face[f]] += 2;
+    const int k = component_of_face[f];
+    if (constrained[k]) continue;
+    target[k] += 2.0;
+    have[k] += std::abs(field->alpha(f)) + std::abs(field->beta(f));
   }
   std::vector<double> scale(num_components, 1.0);
-  for (int c = 0; c < num_components; ++c)
-    if (sum[c] > 0.0) scale[c] = count[c] / sum[c];
+  for (int k = 0; k < num_components; ++k)
+    if (have[k] > 0.0) scale[k] = target[k] / have[k];
   for (int f = 0; f < field->num_faces(); ++f) {
     double* z = field->face(f);
-    for (int k = 0; k < 4; ++k) z[k] *= scale[component_of_face[f]];
+    for (int j = 0; j < 4; ++j) z[j] *= scale[component_of_face[f]];
   }
   return scale;
 }
@@ -327,7 +345,8 @@ bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& l
 
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                          int num_components, const std::vector<FaceConstraint>& constraints,
-                         FrameField* field, InitialFieldInfo* info, std::string* error) {
+                         bool partial_holds_length, FrameField* field, InitialFieldInfo* info,
+                         std::string* error) {
   const auto start = std::chrono::steady_clock::now();
   const int num_faces = geometry.num_faces();
   *info = InitialFieldInfo();
@@ -355,18 +374,10 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
       !SmoothestCrossField(geometry, layout, num_components, field, info, error))
     return false;
 
-  info->component_scale = NormalizePerComponent(component_of_face, num_components, field);
+  info->component_scale = ScaleToConstraints(component_of_face, num_components, constraints,
+                                             partial_holds_length, field);
   info->seconds = Seconds(start);
   return true;
-}
-
-void ScaleConstraints(const std::vector<double>& component_scale,
-                      const std::vector<int>& component_of_face,
-                      std::vector<FaceConstraint>* constraints) {
-  for (FaceConstraint& c : *constraints) {
-    c.alpha *= component_scale[component_of_face[c.face]];
-    c.beta *= component_scale[component_of_face[c.face]];
-  }
 }
 
 int PerturbField(double fraction, unsigned seed, const std::vector<bool>& keep, FrameField* field) {

@@ -15,8 +15,11 @@
 // factorization; per face alpha = (c/|c|)^(1/4) (unit length, the eigenvector's direction only)
 // and beta = i alpha.
 //
-// Finally each component is scaled to unit mean length (barrier scale, docs/paper_notes.md item 6),
-// and the constraints on it by the same factor, so that z^(0) still meets them exactly.
+// The constraints are never rescaled here: they keep the lengths PrepareConstraints gave them
+// (one global factor for the whole problem, relative lengths as the user gave them), and the
+// interpolated field meets them at that length. Components without a constraint that holds a
+// length are scaled to unit mean length (ScaleToConstraints: the one rule for a solve's length
+// scale, docs/paper_notes.md item 6).
 #ifndef IPVF_FIELD_INITIAL_FIELD_H_
 #define IPVF_FIELD_INITIAL_FIELD_H_
 
@@ -36,33 +39,40 @@ struct InitialFieldInfo {
   int power_iterations = 0;
   int nudged_faces = 0;     // degenerate roots replaced by a local cross
   int perturbed_faces = 0;  // PerturbField (--init_noise)
-  // Per component: the factor the field was scaled by so that its mean vector length is 1
-  // (NormalizePerComponent); the constraints must be scaled by it too (ScaleConstraints).
+  // Per component: the factor ScaleToConstraints multiplied the field by (1 on components with
+  // constraints that hold a length, which the interpolation meets at their own length).
   std::vector<double> component_scale;
   double seconds = 0.0;
 };
 
 // The initial field z^(0) (paper §5): the constrained components by linear least squares in
-// (C0, C2), the others as the smoothest cross field; normalized per component to mean length 1.
-// The constraints are read, not changed: scale them with info->component_scale.
+// (C0, C2), meeting the constraints at their given length; the others as the smoothest cross
+// field; then ScaleToConstraints (`partial_holds_length` is its argument).
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                          int num_components, const std::vector<FaceConstraint>& constraints,
-                         FrameField* field, InitialFieldInfo* info, std::string* error);
+                         bool partial_holds_length, FrameField* field, InitialFieldInfo* info,
+                         std::string* error);
 
-// Multiplies every constraint by its component's scale, so that the initial field meets it.
-void ScaleConstraints(const std::vector<double>& component_scale,
-                      const std::vector<int>& component_of_face,
-                      std::vector<FaceConstraint>* constraints);
+// The one rule for the length scale a solve starts at (docs/paper_notes.md item 6), applied to
+// every field a solve starts from (computed, read with --init_field, carried to a copy). The
+// constraints keep their lengths; each connected component of `field` is multiplied by one
+// factor, so that
+//  - on a component with constraints that hold a length (full ones; partial ones too when
+//    `partial_holds_length`, Eq. 23's vector form), the field's vectors there have those
+//    constraints' mean length (alpha and beta of a full one, alpha of a partial one); a field
+//    interpolated from them already does, and its factor is then exactly 1;
+//  - on any other component (no constraints, or only direction-only partial ones, which say
+//    nothing about length), the field has unit mean length (|alpha| + |beta|) / 2.
+// The barrier's s (Eq. 22) is a squared length in that unit. Returns the factors per component.
+std::vector<double> ScaleToConstraints(const std::vector<int>& component_of_face,
+                                       int num_components,
+                                       const std::vector<FaceConstraint>& constraints,
+                                       bool partial_holds_length, FrameField* field);
 
 // Roots of z^4 + C2 z^2 + C0 (Eq. 17) as a frame with Im(beta conj(alpha)) > 0; *nudged when
 // the roots are degenerate and replaced by a cross.
 void FrameFromCoefficients(std::complex<double> c0, std::complex<double> c2,
                            std::complex<double>* alpha, std::complex<double>* beta, bool* nudged);
-
-// Rescales each component of `field` to unit mean length (|alpha| + |beta|) / 2.
-// Returns the factors per component.
-std::vector<double> NormalizePerComponent(const std::vector<int>& component_of_face,
-                                          int num_components, FrameField* field);
 
 // Makes Im(beta conj(alpha)) > 0 on every face of a given field: flips beta where the order
 // is reversed; where alpha and beta are (nearly) parallel, replaces beta by i alpha |beta|/|alpha|.

@@ -68,4 +68,28 @@ Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geom
   return s;
 }
 
+SingularityChange CompareSingularities(const Singularities& before, const Singularities& after) {
+  // Both vertex lists are increasing: one merge.
+  SingularityChange change;
+  size_t i = 0, j = 0;
+  while (i < before.vertex.size() || j < after.vertex.size()) {
+    if (j == after.vertex.size() ||
+        (i < before.vertex.size() && before.vertex[i] < after.vertex[j])) {
+      ++change.gone;
+      ++i;
+    } else if (i == before.vertex.size() || after.vertex[j] < before.vertex[i]) {
+      ++change.born;
+      ++j;
+    } else {
+      if (before.index[i] != after.index[j]) {
+        ++change.gone;
+        ++change.born;
+      }
+      ++i;
+      ++j;
+    }
+  }
+  return change;
+}
+
 }  // namespace ipvf

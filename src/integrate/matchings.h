@@ -38,6 +38,15 @@ struct Singularities {
 Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
                                    const FrameField& field, const Matchings& matchings);
 
+// How the singularities changed from one field to the next (e.g. between two stages of a
+// solve): `born` vertices are singular in `after` but not singular with the same index in
+// `before`, `gone` the other way round. A singularity that moves to a neighbouring vertex counts
+// once in each; a +/- pair created counts 2 born.
+struct SingularityChange {
+  int born = 0, gone = 0;
+};
+SingularityChange CompareSingularities(const Singularities& before, const Singularities& after);
+
 // V_f[j] as a local complex number.
 inline std::complex<double> FrameVector(const FrameField& field, int f, int j) {
   const std::complex<double> v = (j & 1) ? field.beta(f) : field.alpha(f);

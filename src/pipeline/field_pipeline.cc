@@ -177,11 +177,11 @@ bool ReadFieldFile(const FieldInputs& inputs, const MeshGeometry& geometry, Fram
 }
 
 // The initial field on a design (the copy, or the mesh itself when design is null or has no
-// copy): the file's field carried there, or ComputeInitialField under `constraints`, which are
-// then scaled to the field.
+// copy): the file's field carried there, or ComputeInitialField under `constraints`. Either is
+// at the constraints' length scale (ScaleToConstraints); the constraints are not changed.
 bool InitialFieldOn(const FieldInputs& inputs, const MeshInput& input, const FrameField& file_field,
-                    const DesignMesh* design, FrameField* field, InitialFieldInfo* info,
-                    std::vector<FaceConstraint>* constraints, std::string* error) {
+                    const DesignMesh* design, const std::vector<FaceConstraint>& constraints,
+                    FrameField* field, InitialFieldInfo* info, std::string* error) {
   const bool copy = design != nullptr && design->t > 0.0;
   *info = InitialFieldInfo();
   if (!inputs.init_field_path.empty()) {
@@ -189,15 +189,13 @@ bool InitialFieldOn(const FieldInputs& inputs, const MeshInput& input, const Fra
                         .Gradients(file_field)
                   : file_field;
     info->nudged_faces = RepairOrientation(field);
-    NormalizePerComponent(input.component_of_face, input.num_components, field);
+    info->component_scale = ScaleToConstraints(input.component_of_face, input.num_components,
+                                               constraints, inputs.partial_holds_length, field);
     return true;
   }
-  if (!ComputeInitialField(copy ? design->geometry : input.geometry, input.component_of_face,
-                           input.num_components, *constraints, field, info, error))
-    return false;
-  // The solve's constraints at the field's scale, so that z^(0) meets them exactly.
-  ScaleConstraints(info->component_scale, input.component_of_face, constraints);
-  return true;
+  return ComputeInitialField(copy ? design->geometry : input.geometry, input.component_of_face,
+                             input.num_components, constraints, inputs.partial_holds_length, field,
+                             info, error);
 }
 
 // The quad-scale design: the smoothing factors to try (auto: the smallest of 0, 1/4, 1/2, 1
@@ -232,14 +230,8 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
     }
     FrameField field;
     InitialFieldInfo info;
-    if (!InitialFieldOn(inputs, input, file_field, &design, &field, &info, &on_design, error))
+    if (!InitialFieldOn(inputs, input, file_field, &design, on_design, &field, &info, error))
       return false;
-    // Without a copy the solve takes the constraints as given, not scaled to z^(0) as
-    // everywhere else: so it has since the quad-scale design came in, and the feature figures in
-    // benchmarks/README.md are measured so (scaled, fandisk --align_sharp_edges=30 at quad size 1
-    // follows 93.9% of its sharp length instead of 97.3%). Kept until it is measured on all of
-    // them.
-    if (!copy) on_design = constraints.constraints;
     const TriMesh& m = copy ? design.mesh : input.mesh;
     const MeshGeometry& g = copy ? design.geometry : input.geometry;
     if (inputs.cancel_pairs) {
@@ -279,9 +271,8 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
   } else {
     FrameField field;
     InitialFieldInfo info;
-    std::vector<FaceConstraint> on_mesh_constraints = constraints.constraints;
     std::string ignored;
-    if (InitialFieldOn(inputs, input, file_field, nullptr, &field, &info, &on_mesh_constraints,
+    if (InitialFieldOn(inputs, input, file_field, nullptr, constraints.constraints, &field, &info,
                        &ignored))
       result->design.singularities_on_mesh = CountSingularities(input.mesh, input.geometry, field);
   }
@@ -334,8 +325,8 @@ bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
   if (!quads || (inputs.design_smoothing == 0.0 && !inputs.cancel_pairs)) {
     // The field stage on the mesh itself, as without quads.
     result->solve_constraints = constraints.constraints;
-    if (!InitialFieldOn(inputs, input, file_field, nullptr, &result->field, &result->info,
-                        &result->solve_constraints, error))
+    if (!InitialFieldOn(inputs, input, file_field, nullptr, result->solve_constraints,
+                        &result->field, &result->info, error))
       return false;
   } else if (!DesignAtQuadScale(inputs, input, constraints, file_field, result, error)) {
     return false;
@@ -377,6 +368,7 @@ FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
   FieldDiagnostics d;
   d.curl = SummarizeCurl(geometry, OrderPreservingCurl(mesh, geometry, field), constrained);
   d.terms = ComputeTermMeasures(geometry, field);
+  d.length = FieldLengthStats(field, constrained);
   d.min_orientation = INFINITY;
   for (int f = 0; f < field.num_faces(); ++f) {
     d.min_orientation = std::min(d.min_orientation, field.orientation(f));
@@ -445,12 +437,25 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
   const bool matched_curl = options.w_matched_curl > 0.0 && stopping.enabled;
   int settled_stages = 0, last_singularities = -1;
   bool paper_test_met = false;
+  // The singularities of the stage before (of the starting field before the first stage), for
+  // the births and cancellations of each stage.
+  Singularities previous;
+  if (stopping.enabled)
+    previous = ComputeSingularities(domain.mesh, domain.geometry, first,
+                                    ComputeMatchings(domain.mesh, domain.geometry, first));
   auto observer = [&](const StageReport& s, const FrameField& field) {
     result.stage_diagnostics.push_back(Diagnose(domain, field));
     FieldDiagnostics& d = result.stage_diagnostics.back();
     bool met = false;
     if (stopping.enabled) {
       d.integration = IntegrateAndMeasure(domain, field, &result.integration, &result.measures);
+      if (d.integration.ok) {
+        const SingularityChange change =
+            CompareSingularities(previous, result.integration.singularities);
+        d.integration.singularities_born = change.born;
+        d.integration.singularities_gone = change.gone;
+        previous = result.integration.singularities;
+      }
       met = MeetsStoppingTest(d.integration, d.curl, stopping);
       const bool flip_free = d.integration.ok && d.integration.measures.flipped_faces == 0;
       paper_test_met = MeetsPaperTest(d.integration, stopping);
@@ -468,9 +473,10 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
                             s.stage, s.w_smooth, s.accepted_steps, s.total_accepted_steps,
                             s.start.Total(), s.end.Total(), d.curl.max, s.seconds);
       if (stopping.enabled && n > 0 && n < static_cast<int>(sizeof(line)))
-        std::snprintf(line + n, sizeof(line) - n, "  | flips %d  Poisson %.2e  sings %d",
+        std::snprintf(line + n, sizeof(line) - n, "  | flips %d  Poisson %.2e  sings %d (+%d -%d)",
                       d.integration.measures.flipped_faces, d.integration.measures.poisson_mean,
-                      d.integration.singularities);
+                      d.integration.singularities, d.integration.singularities_born,
+                      d.integration.singularities_gone);
       progress(line);
     }
     result.stopping_test_met = met;

@@ -68,6 +68,10 @@ struct FieldInputs {
   // fraction of each free face's vector lengths, seeded; 0 none.
   double init_noise = 0.0;
   unsigned init_noise_seed = 1;
+  // Whether a partial constraint holds a length, for the field's scale (ScaleToConstraints):
+  // true when the solve holds it as a vector (SolverOptions::partial_constraints == kVector, set
+  // from the same flag); false for the direction-only default.
+  bool partial_holds_length = false;
 };
 
 // Where the constraints came from (constraints issue): per source, how many faces it
@@ -93,6 +97,9 @@ struct StoppingTest {
 struct IntegrationSummary {
   bool ok = false;
   int singularities = 0, index_sum = 0;
+  // In a solve's stage: the singularities born and gone since the stage before (the starting
+  // field's before the first; CompareSingularities). -1 outside a solve.
+  int singularities_born = -1, singularities_gone = -1;
   ParamMeasures measures;
   double seconds = 0.0;  // IntegrateField; the split below, then the measures
   double topology_seconds = 0.0, elimination_seconds = 0.0, assembly_seconds = 0.0,
@@ -102,6 +109,7 @@ struct IntegrationSummary {
 struct FieldDiagnostics {
   CurlStats curl;
   TermMeasures terms;
+  LengthStats length;
   double min_orientation = 0.0;
   int reversed_faces = 0;          // Im(beta conj(alpha)) <= 0
   IntegrationSummary integration;  // when the stage was integrated
@@ -171,9 +179,9 @@ struct ConstraintSet {
 };
 
 // Stage 3: where the field stage runs (the design copy when there is one, else the mesh), the
-// constraints the solve takes there (at the initial field's scale, so that z^(0) meets them
-// exactly; as given in a quad-scale design without a copy, DesignAtQuadScale says why), and the
-// initial field.
+// constraints the solve takes there (at the length PrepareConstraints gave them, on the mesh or
+// carried to the copy; never rescaled), and the initial field at their length scale
+// (ScaleToConstraints).
 struct InitialFieldResult {
   DesignMesh design;
   std::vector<FaceConstraint> solve_constraints;

@@ -23,6 +23,8 @@ json Integration(const IntegrationSummary& i) {
               {"poisson_max", i.measures.poisson_max},
               {"seam_mismatch", i.measures.seam_mismatch},
               {"singularities", i.singularities},
+              {"singularities_born", i.singularities_born},
+              {"singularities_gone", i.singularities_gone},
               {"seconds", i.seconds},
               {"seconds_split",
                {{"topology", i.topology_seconds},
@@ -43,7 +45,10 @@ json Diagnostics(const FieldDiagnostics& d) {
               {"polyquotient_max", d.terms.polyquotient_max},
               {"polyquotient_mean", d.terms.polyquotient_mean},
               {"min_orientation", d.min_orientation},
-              {"reversed_faces", d.reversed_faces}};
+              {"reversed_faces", d.reversed_faces},
+              {"length_mean", d.length.mean},
+              {"length_constrained_mean", d.length.constrained_mean},
+              {"length_cv", d.length.cv}};
 }
 
 json Inputs(const FieldInputs& inputs) {
@@ -152,6 +157,12 @@ json Result(const FieldRun& run, double total_seconds) {
     lin += s.linear_solver_seconds;
     res += s.residual_seconds;
   }
+  // Singularities born and gone over all stages (the stopping test's integrations).
+  int born = 0, gone = 0;
+  for (const FieldDiagnostics& d : run.solve.stage_diagnostics) {
+    born += std::max(0, d.integration.singularities_born);
+    gone += std::max(0, d.integration.singularities_gone);
+  }
   const int steps = run.solve.report.total_accepted_steps;
   json r = {{"ok", run.solve.report.ok},
             {"error", run.solve.report.error},
@@ -167,6 +178,8 @@ json Result(const FieldRun& run, double total_seconds) {
             {"preprocessor_seconds", pre},
             {"seconds_per_iteration", steps > 0 ? run.solve.report.seconds / steps : 0.0},
             {"total_seconds", total_seconds},
+            {"singularities_born", born},
+            {"singularities_gone", gone},
             {"curl_max_reduction",
              final_d.curl.max > 0 ? run.initial.diagnostics.curl.max / final_d.curl.max : 0.0},
             {"diagnostics", Diagnostics(final_d)}};
