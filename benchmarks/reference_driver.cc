@@ -53,9 +53,10 @@ namespace {
 // by sqrt(weight), except PolyCurl: see w_curl.
 struct Options {
   std::string mesh, b_path, bc_path, out_path;
-  int max_iterations = 200;  // Gauss-Newton iterations in total (the field-quality measurements' cap)
-  int batch = 5;             // iterations per solve call (params.numIter; the tutorial's 5)
-  double stop_curl = 1e-3;   // stop when the largest relative curl is below this (<= 0: never)
+  // Gauss-Newton iterations in total (the cap of the field-quality measurements).
+  int max_iterations = 200;
+  int batch = 5;            // iterations per solve call (params.numIter; the tutorial's 5)
+  double stop_curl = 1e-3;  // stop when the largest relative curl is below this (<= 0: never)
   // Paper §5 "Parameters and smoothness dampening": w_s = 1, w_p = 10, w_q = 10, w_b = 0.001,
   // s = 0.5, w_r = 1e-3, w_cn = 10; w_s halved every 5 iterations.
   double w_smooth = 1.0;      // params.wSmooth (residual x sqrt(w): energy weight 1)

@@ -58,7 +58,9 @@ TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
     const int b = in["singularities_born"].get<int>(), g = in["singularities_gone"].get<int>();
     EXPECT_GE(b, 0);
     EXPECT_GE(g, 0);
-    if (last >= 0) EXPECT_EQ(in["singularities"].get<int>(), last + b - g);
+    if (last >= 0) {
+      EXPECT_EQ(in["singularities"].get<int>(), last + b - g);
+    }
     last = in["singularities"].get<int>();
     born += b;
     gone += g;
