@@ -92,7 +92,7 @@ TEST(EndToEndTest, BundledSampleMeetsTheStoppingTest) {
 }
 
 TEST(EndToEndTest, StopCurlRunsOnUntilEveryEdgeIsCurlFree) {
-  // The paper's test stops the sample at 65 iterations with a largest curl of 0.12 (measured);
+  // The paper's test stops the sample with a largest curl of several 1e-2 (0.074 measured);
   // with --stop_curl the run goes on until that is below the threshold too.
   const std::string out = testing::TempDir() + "/e2e_stop_curl";
   fs::remove_all(out);
@@ -114,7 +114,7 @@ TEST(EndToEndTest, StopCurlRunsOnUntilEveryEdgeIsCurlFree) {
 
 TEST(EndToEndTest, CeresMinimizersMeetTheStrictTestInTheSameIterations) {
   // Ceres' trust-region minimizers stay a first-class path (speed issue, item 4): on the sample
-  // both meet the paper's test and --stop_curl=1e-3 in the same 99 iterations as the default
+  // both meet the paper's test and --stop_curl=1e-3 in the same iterations as the default
   // Gauss-Newton (measured), with the same largest curl to 1e-6.
   const std::string base = testing::TempDir() + "/e2e_ceres_";
   std::string log;
