@@ -109,7 +109,7 @@ endfunction()
 # The shared vocabulary (face block size, per-edge constants and transport): headers only.
 ipvf_layer_root(common)
 ipvf_layer(util SOURCES src/util/atomic_file.cc src/util/blas_threads.cc src/util/ply_format.cc
-  src/util/text_reader.cc
+  src/util/text_reader.cc src/util/string_format.cc
   LINK ipvf_blas Eigen3::Eigen)
 # OpenMP for omp_set_max_active_levels (util/blas_threads.cc): private, so no other layer is
 # compiled with -fopenmp (Eigen would then parallelize its products); static-library consumers
@@ -145,10 +145,10 @@ ipvf_layer(integrate USES common util mesh field
   LINK ipvf_field)
 ipvf_layer(quad USES common util cost_functions mesh field integrate
   SOURCES src/quad/integer_grid_map.cc src/quad/integer_relations.cc src/quad/flip_repair.cc
-          src/quad/quad_extraction.cc src/quad/quad_relaxation.cc
+          src/quad/quad_extraction.cc src/quad/quad_relaxation.cc src/quad/quad_defects.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
-  SOURCES src/pipeline/field_pipeline.cc src/pipeline/proxy_solve.cc
+  SOURCES src/pipeline/field_pipeline.cc src/pipeline/proxy_solve.cc src/pipeline/run_pipeline.cc
   LINK ipvf_solve ipvf_quad)
 ipvf_layer(report USES common util cost_functions mesh field solve integrate quad pipeline
   SOURCES src/report/report.cc src/report/batch_summary.cc src/report/run_outputs.cc

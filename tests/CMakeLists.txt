@@ -39,6 +39,8 @@ add_executable(ipvf_tests
   integer_relations_test.cc
   flip_repair_test.cc
   quad_pipeline_test.cc
+  run_pipeline_test.cc
+  quad_defects_test.cc
   quad_extraction_test.cc
   quad_relaxation_test.cc
   mesh_smoothing_test.cc

@@ -77,10 +77,26 @@ TEST(BatchTest, AFailingMeshNeverStopsTheBatchAndResumeSkipsFinishedOnes) {
   std::stringstream ss;
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("| 3 | 2 |"), std::string::npos) << ss.str();  // 3 meshes, 2 ok
+  EXPECT_NE(ss.str().find("By status: "), std::string::npos) << ss.str();
+  EXPECT_NE(log.find("ok 2"), std::string::npos) << log;
+  EXPECT_NE(log.find("bad input 1"), std::string::npos) << log;
 
   ASSERT_EQ(RunBatch("--input_dir=" + in + " --output_dir=" + out + " --resume", &log), 0) << log;
   EXPECT_NE(log.find("0 meshes (3 already finished)"), std::string::npos) << log;
   EXPECT_EQ(Rows(out).size(), 3u);
+}
+
+// The quad outcomes (exit codes 4 and 5) come after the field's stopping test was met.
+TEST(BatchTest, StatusesCountPerWordAndTheQuadOutcomesMetTheStoppingTest) {
+  EXPECT_TRUE(MetStoppingTest("ok"));
+  EXPECT_TRUE(MetStoppingTest("time limit"));
+  EXPECT_TRUE(MetStoppingTest("quad defects"));
+  EXPECT_FALSE(MetStoppingTest("not converged"));
+  EXPECT_FALSE(MetStoppingTest("bad input"));
+  EXPECT_FALSE(MetStoppingTest("timeout"));
+  EXPECT_EQ(StatusCounts({"ok", "quad defects", "ok", "timeout"}),
+            "ok 2, quad defects 1, timeout 1");
+  EXPECT_EQ(StatusCounts({}), "none");
 }
 
 TEST(BatchTest, ShardsMergeIntoOneSummary) {

@@ -90,25 +90,14 @@ TEST(FieldResampleTest, ConstantFieldOnAPlaneIsKept) {
   }
 }
 
-// The pipeline as `ipvf --target_quads` runs it, with the proxy (faces_per_quad; 0: none).
+// The pipeline as `ipvf --target_quads=N --proxy_faces_per_quad=F --proxy_min_faces=100` runs
+// it (F = 0: no proxy); the test meshes are small, hence the smaller proxy floor.
 void RunWithProxy(const std::string& path, long target_quads, double faces_per_quad,
                   FieldRun* run) {
-  FieldInputs inputs;
-  inputs.mesh_path = path;
-  inputs.target_quads = target_quads;
-  std::string error;
-  ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
-  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
-  ProxyOptions proxy;
-  proxy.faces_per_quad = faces_per_quad;
-  proxy.min_faces = 100;
-  const SolverOptions options;
-  run->proxy =
-      SolveOnProxy(proxy, options, StoppingTest(), run->input, domain, run->initial, nullptr);
-  IntegerGridOptions grid;
-  grid.target_quads = target_quads;
-  test::SolveAndComputeQuads(OptionsOnMesh(run->proxy, options), grid,
-                             run->proxy.used ? &run->proxy.warm_start : nullptr, run);
+  test::RunAsTheTool(path, target_quads, run, [&](PipelineOptions* options) {
+    options->proxy.faces_per_quad = faces_per_quad;
+    options->proxy.min_faces = 100;
+  });
 }
 
 std::string WriteMesh(const TriMesh& mesh, const std::string& name) {

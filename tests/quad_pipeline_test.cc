@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "pipeline/field_pipeline.h"
+#include "pipeline/run_pipeline.h"
 #include "quad_test_util.h"
 #include "test_meshes.h"
 
@@ -25,18 +26,12 @@ std::string WriteMesh(const TriMesh& mesh, const std::string& name) {
   return path;
 }
 
-// The pipeline as `ipvf --target_quads` runs it.
+// The pipeline as `ipvf --target_quads=N --design_smoothing=F` runs it.
 void RunQuadPipeline(const std::string& path, long target_quads, double design_smoothing,
                      FieldRun* run) {
-  FieldInputs inputs;
-  inputs.mesh_path = path;
-  inputs.target_quads = target_quads;
-  inputs.design_smoothing = design_smoothing;
-  std::string error;
-  ASSERT_TRUE(PrepareField(inputs, run, &error)) << error;
-  IntegerGridOptions grid;
-  grid.target_quads = target_quads;
-  test::SolveAndComputeQuads(SolverOptions(), grid, nullptr, run);
+  test::RunAsTheTool(path, target_quads, run, [&](PipelineOptions* options) {
+    options->inputs.design_smoothing = design_smoothing;
+  });
 }
 
 using test::EulerCharacteristic;
@@ -157,26 +152,77 @@ std::string SampleArgs() {
          "/data/inspired_mesh.constraints --quiet";
 }
 
-TEST(QuadPipelineTest, TimeLimitStillWritesTheQuadMesh) {
+nlohmann::json ReadReport(const std::string& dir) {
+  std::ifstream in(dir + "/report.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(QuadPipelineTest, TimeLimitStillWritesTheQuadMeshAndSaysSo) {
   const std::string out = testing::TempDir() + "/quad_time_limit";
   fs::remove_all(out);
   std::string log;
   const int code = test::RunCommand(
       IPVF_BINARY, SampleArgs() + " --quad_size=2 --quad_time_limit_s=1e-9 --output_dir=" + out,
       &log);
-  EXPECT_TRUE(code == 0 || code == 3) << log;
+  EXPECT_EQ(code, static_cast<int>(ExitCode::kTimeLimit)) << log;
   ASSERT_TRUE(fs::exists(out + "/quads.obj")) << log;
-  std::ifstream in(out + "/report.json");
-  const nlohmann::json report = nlohmann::json::parse(in);
+  const nlohmann::json report = ReadReport(out);
   EXPECT_TRUE(report["integer_grid"]["time_limit_hit"].get<bool>());
+  EXPECT_TRUE(report["quads"]["time_limit_hit"].get<bool>());
+  EXPECT_EQ(report["outcome"]["exit_code"].get<int>(), code);
   EXPECT_NE(log.find("hit --quad_time_limit_s"), std::string::npos) << log;
   EXPECT_GT(report["quads"]["quads"].get<int>(), 0);
-  // Without the limit it is not hit.
+  // Without the limit it is not hit, and the run succeeds.
   const int again =
       test::RunCommand(IPVF_BINARY, SampleArgs() + " --quad_size=2 --output_dir=" + out, &log);
-  EXPECT_TRUE(again == 0 || again == 3) << log;
-  std::ifstream in2(out + "/report.json");
-  EXPECT_FALSE(nlohmann::json::parse(in2)["integer_grid"]["time_limit_hit"].get<bool>());
+  EXPECT_EQ(again, 0) << log;
+  const nlohmann::json uncapped = ReadReport(out);
+  EXPECT_FALSE(uncapped["quads"]["time_limit_hit"].get<bool>());
+  EXPECT_EQ(uncapped["outcome"]["exit_code"].get<int>(), 0);
+  EXPECT_EQ(uncapped["quads"]["defects"]["count"].get<int>(), 0);
+}
+
+// A tube thinner than a quad: at 30 quads the rounding collapses it and no face is left. The
+// run says so with exit code 5 (it used to write an empty quads.obj and exit 0).
+TEST(QuadPipelineTest, AQuadStageThatLeavesNoFaceExitsWithFive) {
+  const std::string path = WriteMesh(test::MakeTorusMesh(1.0, 0.05, 48, 12), "ipvf_thin_torus");
+  const std::string out = testing::TempDir() + "/quad_thin_torus";
+  fs::remove_all(out);
+  std::string log;
+  const int code = test::RunCommand(
+      IPVF_BINARY, "--mesh=" + path + " --target_quads=30 --quiet --output_dir=" + out, &log);
+  EXPECT_EQ(code, static_cast<int>(ExitCode::kQuadDefects)) << log;
+  const nlohmann::json report = ReadReport(out);
+  EXPECT_EQ(report["outcome"]["exit_code"].get<int>(), code);
+  EXPECT_TRUE(report["quads"]["defects"]["empty"].get<bool>());
+  EXPECT_NE(log.find("no face at all"), std::string::npos) << log;
+}
+
+// The same mesh and flags give the same bytes with one thread and with two.
+TEST(QuadPipelineTest, OneAndTwoThreadsWriteTheSameBytes) {
+  std::map<std::string, std::string> first;
+  for (int threads : {1, 2}) {
+    const std::string out = testing::TempDir() + "/quad_threads_" + std::to_string(threads);
+    fs::remove_all(out);
+    std::string log;
+    ASSERT_EQ(test::RunCommand(IPVF_BINARY,
+                               SampleArgs() + " --target_quads=400 --num_threads=" +
+                                   std::to_string(threads) + " --output_dir=" + out,
+                               &log),
+              0)
+        << log;
+    for (const char* name : {"field.rawfield", "param.obj", "igm.obj", "quads.obj"}) {
+      std::ifstream in(out + "/" + name, std::ios::binary);
+      std::stringstream bytes;
+      bytes << in.rdbuf();
+      ASSERT_FALSE(bytes.str().empty()) << name;
+      if (threads == 1) {
+        first[name] = bytes.str();
+      } else {
+        EXPECT_TRUE(bytes.str() == first[name]) << name << " differs with 2 threads";
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -5,28 +5,33 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <map>
+#include <string>
 #include <utility>
 
 #include "mesh/closest_point.h"
 #include "mesh/tri_mesh.h"
 #include "pipeline/field_pipeline.h"
+#include "pipeline/run_pipeline.h"
 #include "quad/quad_extraction.h"
 
 namespace ipvf::test {
 
-// After PrepareField, the stages as `ipvf --target_quads` runs them: the solve with `options`
-// (from `start` when given: the proxy's field), then the integer-grid map and the quads, and the
-// results on the mesh. Fails the test when the stopping test is not met or there is no map.
-inline void SolveAndComputeQuads(const SolverOptions& options, const IntegerGridOptions& grid,
-                                 const FrameField* start, FieldRun* run) {
-  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
-  run->solve = SolveField(options, StoppingTest(), domain, run->initial, nullptr, start);
+// The whole run as `ipvf --mesh=PATH --target_quads=N` runs it: RunPipeline with the tool's
+// defaults, after `change` (when given) has changed the options a test sets on purpose. Fails
+// the test when the stopping test is not met or there is no integer-grid map.
+inline void RunAsTheTool(const std::string& path, long target_quads, FieldRun* run,
+                         const std::function<void(PipelineOptions*)>& change = nullptr) {
+  PipelineOptions options;
+  options.inputs.mesh_path = path;
+  options.inputs.target_quads = target_quads;
+  if (change) change(&options);
+  std::string error;
+  ASSERT_TRUE(RunPipeline(options, PipelineHooks(), run, &error)) << error;
   ASSERT_TRUE(run->solve.stopping_test_met);
-  run->quad = ComputeQuads(grid, run->input, run->constraints.features, domain, run->solve.field);
   ASSERT_TRUE(run->quad.ok) << run->quad.error;
-  run->on_mesh = ResultsOnMesh(*run);
 }
 
 // V - E + F of a quad mesh.

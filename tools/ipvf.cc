@@ -1,13 +1,14 @@
 // ipvf: integrable frame field on a triangle mesh (Diamanti et al. 2015).
 //   ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC]
 //        [--init_field=F.rawfield] [--flagfile=configs/paper.flags]
-// Writes D/initial_field.rawfield, then the files of src/report/run_outputs.h (field.rawfield,
-// param.obj/.ply, singularities.sings, seams.txt, igm.obj and quads.obj/.ply with the quad flags,
-// constraints.txt, run.flags, report.json) and, with --render, the pictures.
-// Exit codes: 0 the stopping test was met (no flipped face, mean Poisson error below
-// --stop_poisson_error); 1 bad input or flags (nothing written); 2 numerical failure (the best
-// field so far is written and report.json says so); 3 the run ended (--max_iterations or
-// convergence) without meeting the stopping test (outputs written, report.json says so).
+// Flags -> PipelineOptions (each flag's default is the library's, src/pipeline/run_pipeline.h)
+// -> RunPipeline -> the files of src/report/run_outputs.h (initial_field.rawfield first, then
+// field.rawfield, param.obj/.ply, singularities.sings, seams.txt, igm.obj and quads.obj/.ply
+// with the quad flags, constraints.txt, run.flags, report.json) and, with --render, the
+// pictures -> the exit code (ExitCode in src/pipeline/run_pipeline.h; the README's table):
+// 0 success; 1 bad input or flags (nothing written); 2 the solve or integration failed
+// numerically (the field so far is written); 3 the stopping test not met; 4 the quad stage hit
+// --quad_time_limit_s; 5 the quad stage failed or its quad mesh has defects.
 #include <gflags/gflags.h>
 #include <glog/logging.h>
 
@@ -20,13 +21,19 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/field_pipeline.h"
-#include "pipeline/proxy_solve.h"
+#include "pipeline/run_pipeline.h"
 #include "render/render_results.h"
 #include "render/render_scene.h"
 #include "report/run_outputs.h"
 #include "solve/solver_options.h"
 #include "util/blas_threads.h"
+
+// Every flag's default is the library's (src/pipeline/run_pipeline.h): one place defines each.
+namespace {
+const ipvf::PipelineOptions kPipeline;
+const ipvf::FieldInputs& kInputs = kPipeline.inputs;
+const ipvf::SolverOptions& kSolver = kPipeline.solver;
+}  // namespace
 
 // ---- Inputs and outputs ----
 DEFINE_string(mesh, "", "Input triangle mesh (.obj, .off, .ply, .stl).");
@@ -37,12 +44,12 @@ DEFINE_string(constraints, "",
 DEFINE_string(constraints_dmat, "",
               "libigl DMAT pair 'B.dmat,BC.dmat' (#b x 1 face ids, #b x 6 vectors), or one "
               "#b x 7 DMAT [face id, a, b] (or #F x 7 [constrained 0/1, a, b]).");
-DEFINE_int32(constraints_dmat_level, 2,
+DEFINE_int32(constraints_dmat_level, kInputs.constraints_dmat_level,
              "2: a DMAT row constrains both vectors; 1: only the first (libigl tutorial 510).");
 DEFINE_string(init_field, "",
               "Field to start from instead of the computed initial field: a Directional .rawfield, "
               "or a Myles et al. 2014 benchmark .ffield.");
-DEFINE_string(init_field_convention, "gradient",
+DEFINE_string(init_field_convention, kInputs.init_field_convention,
               "gradient: --init_field holds gradient vectors (as ipvf writes them); isoline: it "
               "holds iso-line directions and is rotated by pi/2 like constraints.");
 DEFINE_bool(quiet, false, "No progress lines.");
@@ -50,11 +57,12 @@ DEFINE_bool(repair, false,
             "Repair a defective mesh instead of rejecting it: remove faces that repeat a vertex, "
             "zero-area and duplicate faces, split non-manifold vertices, drop components with "
             "fewer than --repair_min_component_faces faces; one warning line per repair.");
-DEFINE_int32(repair_min_component_faces, 10,
+DEFINE_int32(repair_min_component_faces, kInputs.repair.min_component_faces,
              "--repair: components with fewer faces are dropped (0: none).");
-DEFINE_double(quad_size, 0.0,
+DEFINE_double(quad_size, kInputs.quad_size,
               "Integer-grid map (igm.obj): quad edge length in mean edge lengths (0: none).");
-DEFINE_int64(target_quads, 0, "Integer-grid map (igm.obj) with about this many quads (0: none).");
+DEFINE_int64(target_quads, kInputs.target_quads,
+             "Integer-grid map (igm.obj) with about this many quads (0: none).");
 DEFINE_string(design_smoothing, "auto",
               "With --quad_size or --target_quads: design the field on a copy of the mesh "
               "smoothed for the quad edge length L (smoothing time c L^2, this c); auto: the "
@@ -63,40 +71,41 @@ DEFINE_string(design_smoothing, "auto",
 DEFINE_string(strokes, "",
               "Strokes drawn on the surface (text: 'p x y z' or 'b face u v' per point, 'stroke' "
               "between strokes): partial constraints along them on every face they cross.");
-DEFINE_double(init_noise, 0.0,
+DEFINE_double(init_noise, kInputs.init_noise,
               "Noise in the initial guess (paper Fig. 10): each free face's vectors move by this "
               "fraction of their length in a random direction; in [0, 1), 0 none.");
-DEFINE_uint32(init_noise_seed, 1, "Seed of --init_noise.");
-DEFINE_double(curvature_constraints, 0.0,
+DEFINE_uint32(init_noise_seed, kInputs.init_noise_seed, "Seed of --init_noise.");
+DEFINE_double(curvature_constraints, kInputs.curvature_fraction,
               "Full-frame constraints along the principal curvature directions on this fraction "
               "of the most anisotropic faces (paper Fig. 8; 0: none).");
-DEFINE_double(curvature_min_anisotropy, 0.5,
+DEFINE_double(curvature_min_anisotropy, kInputs.curvature_min_anisotropy,
               "--curvature_constraints: only faces with |k1 - k2| / (|k1| + |k2|) above this.");
-DEFINE_double(align_sharp_edges, 0.0,
+DEFINE_double(align_sharp_edges, kInputs.features.sharp_angle_deg,
               "Sharp edges (dihedral angle above this many degrees; 0: off) become iso-lines: "
               "constraints on the faces next to them, and with quads, quad edges along them.");
-DEFINE_bool(align_boundary, false,
+DEFINE_bool(align_boundary, kInputs.features.boundary,
             "Boundary edges become iso-lines (constraints on the boundary faces, and with quads, "
             "quad edges along the boundary).");
-DEFINE_int32(feature_min_chain_edges, 3,
+DEFINE_int32(feature_min_chain_edges, kInputs.features.min_chain_edges,
              "--align_sharp_edges: sharp chains with fewer edges are ignored (counted).");
-DEFINE_double(feature_corner_angle, 45.0,
+DEFINE_double(feature_corner_angle, kInputs.features.corner_angle_deg,
               "A feature curve turning by more than this many degrees at a vertex ends there "
               "(a corner).");
-DEFINE_bool(cancel_singularity_pairs, true,
+DEFINE_bool(cancel_singularity_pairs, kInputs.cancel_pairs,
             "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
             "edge in the field designed for the quad scale.");
-DEFINE_double(proxy_faces_per_quad, 3.0,
+DEFINE_double(proxy_faces_per_quad, kPipeline.proxy.faces_per_quad,
               "With --quad_size or --target_quads on a mesh with more than twice this many "
               "faces per quad: the field is first solved on a decimated copy with this many "
               "faces per quad, and the solve on the mesh starts from its field (0: off).");
-DEFINE_int64(proxy_min_faces, 8000,
+DEFINE_int64(proxy_min_faces, kPipeline.proxy.min_faces,
              "--proxy_faces_per_quad: the proxy has at least this many faces.");
-DEFINE_double(quad_time_limit_s, 300.0,
-              "Rounding budget in seconds: past it, what is left is rounded to the nearest "
-              "integers at once and the quads are extracted from that (<= 0: no limit).");
+DEFINE_double(quad_time_limit_s, kPipeline.quad_time_limit_s,
+              "Safety cap of the quad stage in seconds, not a budget (<= 0: none): when hit, "
+              "what is left of the rounding is rounded to the nearest integers at once, no "
+              "retry starts, and the run says so and exits with 4.");
 DEFINE_int32(
-    quad_relax_sweeps, 100,
+    quad_relax_sweeps, kPipeline.grid.relax.sweeps,
     "With the quad flags: at most this many sweeps of the relaxation that squares the quads' "
     "corners over the surface after extraction (0: the integer-grid map's positions).");
 DEFINE_bool(write_ply, true,
@@ -111,81 +120,88 @@ DEFINE_string(render_view, "",
               "bottom, or the direction x,y,z the camera looks along.");
 
 // ---- Energy weights (paper Eq. 16-23; defaults = paper §5) ----
-DEFINE_double(w_smooth, 1.0, "w_s, smoothness (Eq. 18), initial value.");
-DEFINE_double(w_polycurl, 10.0, "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
-DEFINE_double(w_polyquotient, 10.0, "w_q, PolyQuotient (Eq. 21).");
-DEFINE_double(w_barrier, 0.001, "w_b, geometric-order barrier (Eq. 22).");
-DEFINE_double(barrier_s, 0.5,
+DEFINE_double(w_smooth, kSolver.w_smooth, "w_s, smoothness (Eq. 18), initial value.");
+DEFINE_double(w_polycurl, kSolver.w_polycurl,
+              "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
+DEFINE_double(w_polyquotient, kSolver.w_polyquotient, "w_q, PolyQuotient (Eq. 21).");
+DEFINE_double(w_barrier, kSolver.w_barrier, "w_b, geometric-order barrier (Eq. 22).");
+DEFINE_double(barrier_s, kSolver.barrier_s,
               "s, where the barrier starts to act (Eq. 22); with --quad_size or --target_quads "
               "and not given: 0.7 (squarer quads, paper Fig. 11).");
-DEFINE_double(w_matched_curl, 10.0,
+DEFINE_double(w_matched_curl, kSolver.w_matched_curl,
               "w_m: the curl under the field's order-preserving matchings, switched on late in "
               "the run once the matchings have settled (a departure from the paper, which has "
               "no such term; needs the stopping test). 0 = off (configs/paper.flags). With "
               "--quad_size or --target_quads and not given: 0.");
-DEFINE_int32(matched_curl_settle, 2,
+DEFINE_int32(matched_curl_settle, kSolver.matched_curl_settle,
              "Stages in a row with no flipped face and an unchanged singularity count before "
              "the matched curl is switched on (or the paper's test holds).");
-DEFINE_bool(matched_curl_flip_free, true,
+DEFINE_bool(matched_curl_flip_free, kSolver.matched_curl_flip_free,
             "Only stages with no flipped face count as settled for the matched curl; false: "
             "earlier where flips stay long, sometimes with more singularities (benchmarks).");
-DEFINE_double(w_constraint, 10.0, "w_cn, constraint closeness (Eq. 23).");
-DEFINE_string(partial_constraints, "direction",
+DEFINE_double(w_constraint, kSolver.w_constraint, "w_cn, constraint closeness (Eq. 23).");
+DEFINE_string(partial_constraints, ipvf::Name(kSolver.partial_constraints),
               "What a partial constraint holds: vector (alpha pulled to the constraint vector, "
               "length included: Eq. 23 and the authors' code) or direction (alpha's direction "
               "only; its length regularized like a free face's).");
-DEFINE_double(w_regularization, 1e-3, "w_r, regularization of free faces (Eq. 23).");
+DEFINE_double(w_regularization, kSolver.w_regularization,
+              "w_r, regularization of free faces (Eq. 23).");
 DEFINE_double(
-    w_regularization_unconstrained, 1e-5,
+    w_regularization_unconstrained, kSolver.w_regularization_unconstrained,
     "w_r when no face is constrained (paper §5 uses 1; see solver_options.h for why 1e-5).");
 
 // ---- Schedule ----
-DEFINE_int32(iterations_per_stage, 5, "Accepted steps per stage (one Ceres Solve).");
-DEFINE_double(smoothness_decay, 0.5, "w_s is multiplied by this between stages (paper: 0.5).");
-DEFINE_int32(max_iterations, 500,
+DEFINE_int32(iterations_per_stage, kSolver.iterations_per_stage,
+             "Accepted steps per stage (one Ceres Solve).");
+DEFINE_double(smoothness_decay, kSolver.smoothness_decay,
+              "w_s is multiplied by this between stages (paper: 0.5).");
+DEFINE_int32(max_iterations, kSolver.max_iterations,
              "Accepted steps in total (the stopping test usually ends a run sooner).");
-DEFINE_bool(stopping_test, true,
+DEFINE_bool(stopping_test, kPipeline.stopping.enabled,
             "Integrate after every stage and stop when no face is flipped and the mean Poisson "
             "error is below --stop_poisson_error (paper §5).");
 // DEPARTURE FROM THE PAPER (§5 "Implementation details": stop when nothing is flipped and the
 // mean Poisson error is below 1e-3): by default the largest curl must be below 1e-3 too, with
 // the matched curl (README departure 11; benchmarks/README.md, "The matched curl and the strict
 // test by default").
-DEFINE_double(stop_curl, 1e-3,
+DEFINE_double(stop_curl, kPipeline.stopping.curl_max,
               "Strict stopping test: also the largest relative order-preserving curl (edges "
               "between two constrained faces left out) below this; 0: the paper's test alone "
               "(configs/paper.flags). With --quad_size or --target_quads and not given: 0.");
-DEFINE_double(stop_poisson_error, 1e-3,
+DEFINE_double(stop_poisson_error, kPipeline.stopping.poisson_error,
               "Mean Poisson error threshold of the stopping test (paper: 1e-3; 5e-3 = no visible "
               "misalignment).");
 
 // ---- Ceres ----
-DEFINE_string(minimizer, "gauss_newton",
+DEFINE_string(minimizer, ipvf::Name(kSolver.minimizer),
               "dogleg or levenberg_marquardt (Ceres' trust region), or gauss_newton (the paper's "
               "Gauss-Newton with backtracking line search, on CHOLMOD with one symbolic analysis "
               "per run).");
-DEFINE_string(linear_solver, "sparse_normal_cholesky",
+DEFINE_string(linear_solver, ipvf::Name(kSolver.linear_solver),
               "sparse_normal_cholesky, cgnr, dense_qr or dense_normal_cholesky (tiny meshes).");
-DEFINE_string(sparse_linear_algebra_library, "suite_sparse",
+DEFINE_string(sparse_linear_algebra_library, ipvf::Name(kSolver.sparse_linear_algebra_library),
               "suite_sparse, eigen_sparse or cx_sparse.");
-DEFINE_string(ordering, "amd",
+DEFINE_string(ordering, ipvf::Name(kSolver.ordering),
               "Fill-reducing order for sparse Cholesky: amd (Ceres' default) or metis (nested "
               "dissection of the face graph, one ordering group per face).");
-DEFINE_double(initial_trust_region_radius, 1e8, "Large: Gauss-Newton steps.");
-DEFINE_int32(num_threads, 0, "Threads for Jacobian evaluation (0 = all cores).");
-DEFINE_bool(hand_coded_jacobians, true, "false: autodiff Jacobians (slower, same values).");
-DEFINE_double(function_tolerance, 1e-10, "Ceres' relative cost-change convergence test.");
-DEFINE_bool(reuse_factorization, true,
+DEFINE_double(initial_trust_region_radius, kSolver.initial_trust_region_radius,
+              "Large: Gauss-Newton steps.");
+DEFINE_int32(num_threads, kSolver.num_threads, "Threads for Jacobian evaluation (0 = all cores).");
+DEFINE_bool(hand_coded_jacobians, kSolver.hand_coded_jacobians,
+            "false: autodiff Jacobians (slower, same values).");
+DEFINE_double(function_tolerance, kSolver.function_tolerance,
+              "Ceres' relative cost-change convergence test.");
+DEFINE_bool(reuse_factorization, kSolver.reuse_factorization,
             "--minimizer=gauss_newton: seek each step by CG preconditioned with the last "
             "Cholesky factor; refactorize only when CG needs more than --max_cg_iterations.");
-DEFINE_int32(max_cg_iterations, 10,
+DEFINE_int32(max_cg_iterations, kSolver.max_cg_iterations,
              "--minimizer=gauss_newton: CG iterations before refactorizing.");
-DEFINE_double(cg_tolerance, 1e-2,
+DEFINE_double(cg_tolerance, kSolver.cg_tolerance,
               "--minimizer=gauss_newton: CG stops at |N d + g| <= cg_tolerance |g|.");
-DEFINE_double(max_step_growth, 1.0,
+DEFINE_double(max_step_growth, kSolver.max_step_growth,
               "--minimizer=gauss_newton: after a full step accepted at once, try 2x, 4x, ... up "
               "to this factor while the cost falls (1 = off).");
-DEFINE_bool(release_factor_between_stages, false,
+DEFINE_bool(release_factor_between_stages, kSolver.release_factor_between_stages,
             "--minimizer=gauss_newton: free the factor of J^T J during each stage's integration "
             "(lower peak memory; each stage then starts with an exact step, a new "
             "factorization).");
@@ -195,8 +211,6 @@ DEFINE_int32(blas_threads, 1,
              "benchmarks/README.md.");
 
 namespace {
-
-constexpr char kQuadModeBarrierS[] = "0.7";
 
 // False with the message of the first flag that is not one of its choices.
 bool OptionsFromFlags(ipvf::SolverOptions* options, std::string* error) {
@@ -352,23 +366,44 @@ bool InputsFromFlags(ipvf::FieldInputs* inputs, std::string* error) {
   return true;
 }
 
-// The lines printed before the solve: the mesh and initial field, and the quad-scale design.
-void PrintStart(const ipvf::FieldRun& run) {
-  if (FLAGS_quiet) return;
-  const ipvf::InitialFieldResult& initial = run.initial;
-  std::printf(
-      "ipvf: %s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e\n",
-      FLAGS_mesh.c_str(), run.input.mesh.n_faces(), run.constraints.constraints.size(),
-      initial.source.c_str(), initial.info.seconds, initial.diagnostics.curl.max);
-  const ipvf::DesignMesh& design = initial.design;
-  if (design.active)
-    std::printf(
-        "ipvf: field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
-        "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
-        "cancelled)\n",
-        design.length, initial.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
-        design.factor, design.ladder.size(), design.singularities_on_mesh,
-        design.singularities_on_copy, design.pairs.cancelled, design.pairs.close_pairs);
+// Flags -> the pipeline's options; false with one line naming the flag.
+bool PipelineOptionsFromFlags(ipvf::PipelineOptions* options, std::string* error) {
+  if (!CheckRunFlags(error) || !InputsFromFlags(&options->inputs, error)) return false;
+  if (!OptionsFromFlags(&options->solver, error)) {
+    *error = "--" + *error;
+    return false;
+  }
+  options->stopping.enabled = FLAGS_stopping_test;
+  options->stopping.poisson_error = FLAGS_stop_poisson_error;
+  options->stopping.curl_max = FLAGS_stop_curl;
+  options->proxy.faces_per_quad = FLAGS_proxy_faces_per_quad;
+  options->proxy.min_faces = FLAGS_proxy_min_faces;
+  options->grid.relax.sweeps = FLAGS_quad_relax_sweeps;
+  options->quad_time_limit_s = FLAGS_quad_time_limit_s;
+  // Given on the command line or in a flag file: quad mode leaves them as they are.
+  auto given = [](const char* flag) {
+    return !gflags::GetCommandLineFlagInfoOrDie(flag).is_default;
+  };
+  options->given.barrier_s = given("barrier_s");
+  options->given.stop_curl = given("stop_curl");
+  options->given.w_matched_curl = given("w_matched_curl");
+  return true;
+}
+
+// The flags of this file with the values the run used (quad mode's defaults applied), for
+// run.flags and report.json: rerunning with --flagfile=run.flags gives the same run.
+std::map<std::string, std::string> RunFlags(const ipvf::PipelineOptions& options) {
+  const ipvf::PipelineOptions used = ipvf::EffectiveOptions(options);
+  std::map<std::string, std::string> flags = EffectiveFlags();
+  auto number = [](double v) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.17g", v);
+    return std::string(text);
+  };
+  flags["barrier_s"] = number(used.solver.barrier_s);
+  flags["stop_curl"] = number(used.stopping.curl_max);
+  flags["w_matched_curl"] = number(used.solver.w_matched_curl);
+  return flags;
 }
 
 }  // namespace
@@ -391,95 +426,40 @@ int main(int argc, char** argv) {
 
   std::string error;
   ipvf::RenderOptions render;
-  ipvf::FieldInputs inputs;
-  if (!CheckRunFlags(&error) || !InputsFromFlags(&inputs, &error) ||
+  ipvf::PipelineOptions options;
+  if (!PipelineOptionsFromFlags(&options, &error) ||
       !ipvf::MakeRenderOptions(FLAGS_render_size, FLAGS_render_view, &render, &error))
     return Fail(error);
-  const bool integer_grid = FLAGS_quad_size > 0.0 || FLAGS_target_quads > 0;
-  ipvf::IntegerGridOptions grid;
-  grid.quad_size = FLAGS_quad_size;
-  grid.target_quads = FLAGS_target_quads;
-  grid.time_limit_s = FLAGS_quad_time_limit_s;
-  grid.relax.sweeps = FLAGS_quad_relax_sweeps;
-  // Quad-mode default (quad issue, item 4; paper Fig. 11: "s close to 1 ... particularly useful
-  // for quadrangulation"): s = 0.7 unless --barrier_s was given (on the command line or in a
-  // flag file); run.flags and report.json show the value used. Measured on six closed shared
-  // meshes at 3000 quads (benchmarks/README.md).
-  if (integer_grid && gflags::GetCommandLineFlagInfoOrDie("barrier_s").is_default)
-    gflags::SetCommandLineOption("barrier_s", kQuadModeBarrierS);
-  // Quad mode keeps the paper's test and no matched curl unless given: the quad figures
-  // (benchmarks/README.md, against QuadriFlow) were measured so, before the strict test and
-  // the matched curl became the field-only default.
-  for (const char* flag : {"stop_curl", "w_matched_curl"})
-    if (integer_grid && gflags::GetCommandLineFlagInfoOrDie(flag).is_default)
-      gflags::SetCommandLineOption(flag, "0");
-  ipvf::SolverOptions options;
-  if (!OptionsFromFlags(&options, &error) || !options.IsValid(&error)) return Fail("--" + error);
-  inputs.partial_holds_length = options.partial_constraints == ipvf::PartialConstraint::kVector;
-
   ipvf::SetBlasThreads(FLAGS_blas_threads);
-  ipvf::FieldRun run;
-  if (!ipvf::PrepareField(inputs, &run, &error)) return Fail(error);
-  for (const std::string& w : ipvf::PrepareWarnings(run))
-    std::fprintf(stderr, "ipvf: warning: %s\n", w.c_str());
 
-  std::error_code ec;
-  std::filesystem::create_directories(FLAGS_output_dir, ec);
-  if (ec)
-    return Fail(FLAGS_output_dir + ": cannot create the output folder (" + ec.message() + ")");
   const std::string dir = FLAGS_output_dir;
-  if (!ipvf::WriteInitialField(run.input, run.initial, dir, &error)) return Fail(error);
-
-  auto progress = [](const std::string& line) {
+  ipvf::PipelineHooks hooks;
+  hooks.progress = [](const std::string& line) {
     if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
   };
-  PrintStart(run);
-  ipvf::StoppingTest stopping;
-  stopping.enabled = FLAGS_stopping_test;
-  stopping.poisson_error = FLAGS_stop_poisson_error;
-  stopping.curl_max = FLAGS_stop_curl;
-  const ipvf::SolveDomain domain = ipvf::DomainOf(run.input, run.constraints, run.initial);
-  if (integer_grid) {
-    ipvf::ProxyOptions proxy;
-    proxy.faces_per_quad = FLAGS_proxy_faces_per_quad;
-    proxy.min_faces = FLAGS_proxy_min_faces;
-    run.proxy =
-        ipvf::SolveOnProxy(proxy, options, stopping, run.input, domain, run.initial, progress);
-    if (!run.proxy.skipped.empty() && !FLAGS_quiet)
-      std::printf("ipvf: no proxy: %s\n", run.proxy.skipped.c_str());
-  }
-  if (run.proxy.used) {
-    if (!FLAGS_quiet)
-      std::printf(
-          "ipvf: proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities "
-          "(initial field %d, start on the mesh %d); the mesh's solve starts at w_s %.3g\n",
-          run.proxy.mesh.n_faces(), run.proxy.decimation_seconds,
-          run.proxy.solve.report.total_accepted_steps, run.proxy.seconds,
-          run.proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
-          run.proxy.singularities_proxy, run.proxy.singularities_initial,
-          run.proxy.singularities_warm_start, run.proxy.w_smooth_next);
-    run.solve = ipvf::SolveField(ipvf::OptionsOnMesh(run.proxy, options), stopping, domain,
-                                 run.initial, progress, &run.proxy.warm_start);
-  } else {
-    run.solve = ipvf::SolveField(options, stopping, domain, run.initial, progress);
-  }
-  if (integer_grid && run.solve.integration.ok) {
-    // Retries at nearby scales (ComputeQuads) only within three quarters of the field solve's
-    // time, so that the quad stage (with the relaxation) stays shorter than the solve.
-    grid.retry_seconds = 0.75 * (run.proxy.seconds + run.solve.report.seconds);
-    if (grid.time_limit_s > 0.0)
-      grid.retry_seconds = std::min(grid.retry_seconds, grid.time_limit_s);
-    run.quad =
-        ipvf::ComputeQuads(grid, run.input, run.constraints.features, domain, run.solve.field);
-    if (!run.quad.ok) std::fprintf(stderr, "ipvf: %s\n", run.quad.error.c_str());
-  }
-  run.on_mesh = ipvf::ResultsOnMesh(run);
+  hooks.warning = [](const std::string& line) {
+    std::fprintf(stderr, "ipvf: warning: %s\n", line.c_str());
+  };
+  // The output folder and the first file once the inputs are known to be good.
+  hooks.prepared = [&](const ipvf::FieldRun& run, std::string* message) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      *message = dir + ": cannot create the output folder (" + ec.message() + ")";
+      return false;
+    }
+    return ipvf::WriteInitialField(run.input, run.initial, dir, message);
+  };
+  ipvf::FieldRun run;
+  if (!ipvf::RunPipeline(options, hooks, &run, &error)) return Fail(error);
+
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ipvf::OutputOptions output;
   output.write_ply = FLAGS_write_ply;
   std::vector<std::string> files;
-  if (!ipvf::WriteRunOutputs(inputs, run, output, EffectiveFlags(), seconds, dir, &files, &error))
+  if (!ipvf::WriteRunOutputs(ipvf::EffectiveOptions(options).inputs, run, output, RunFlags(options),
+                             seconds, dir, &files, &error))
     return Fail(error);
   if (FLAGS_render) {
     const auto render_start = std::chrono::steady_clock::now();
@@ -498,11 +478,9 @@ int main(int argc, char** argv) {
   for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
   std::printf("ipvf: results in %s (%s)\n",
               std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
-  const ipvf::SolveResult& solve = run.solve;
-  if (!solve.report.ok || !solve.integration.ok) {
-    if (!solve.report.ok) std::fprintf(stderr, "ipvf: %s\n", solve.report.error.c_str());
-    return 2;
-  }
-  if (!solve.stopping_test_met) return 3;
-  return 0;
+  const ipvf::RunOutcome outcome = ipvf::Outcome(run);
+  if (outcome.code != ipvf::ExitCode::kSuccess)
+    std::fprintf(stderr, "ipvf: %s (exit code %d)\n", outcome.reason.c_str(),
+                 static_cast<int>(outcome.code));
+  return static_cast<int>(outcome.code);
 }

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/run_pipeline.h"
 #include "render/render_results.h"
 #include "report/batch_summary.h"
 #include "util/atomic_file.h"
@@ -162,10 +163,7 @@ ipvf::BatchStatus StatusOf(int status, const struct rusage& usage, double second
   s.peak_memory_mb = usage.ru_maxrss / 1024.0;
   if (WIFEXITED(status)) {
     s.exit_code = WEXITSTATUS(status);
-    s.status = s.exit_code == 0   ? "ok"
-               : s.exit_code == 3 ? "not converged"
-               : s.exit_code == 1 ? "bad input"
-                                  : "failed";
+    s.status = ipvf::ExitCodeName(s.exit_code);
   } else {
     const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     const bool timed_out =
@@ -313,9 +311,13 @@ int main(int argc, char** argv) {
   std::string error;
   if (!ipvf::WriteBatchSummary(FLAGS_output_dir, rows, &error)) return Fail(error);
   int ok = 0;
-  for (const auto& r : rows) ok += r.status == "ok";
-  std::printf("ipvf_batch: %d of %zu meshes met the stopping test; summary in %s\n", ok,
-              rows.size(),
+  std::vector<std::string> statuses;
+  for (const auto& r : rows) {
+    ok += ipvf::MetStoppingTest(r.status);
+    statuses.push_back(r.status);
+  }
+  std::printf("ipvf_batch: %d of %zu meshes met the stopping test (%s); summary in %s\n", ok,
+              rows.size(), ipvf::StatusCounts(statuses).c_str(),
               (fs::absolute(FLAGS_output_dir) / "summary.md").lexically_normal().c_str());
   return 0;
 }

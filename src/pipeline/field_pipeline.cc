@@ -517,12 +517,14 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 
 QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
-                        const FrameField& field) {
+                        const FrameField& field,
+                        const std::function<void(const std::string&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   QuadResult result;
+  result.ran = true;
   // Rounded where the field was solved; the quad size is in the mesh's lengths, and the quads
   // are traced on the mesh (same faces, same UVs).
   IntegerGridOptions options = grid_options;
@@ -530,15 +532,29 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   for (const FeatureChain& chain : features.chains) options.aligned_chains.push_back(chain.edges);
   options.surface_area = 0.0;
   for (double a : input.geometry.face_area) options.surface_area += a;
-  // One rounding and its quad mesh; the kept one is the first with the fewest defects.
+  // One rounding and its quad mesh; the kept one is the first with the fewest defects. Each
+  // rounding gets what is left of the safety cap as its own.
   int solves = 0, roundings = 0;
   auto attempt = [&](const IntegerGridOptions& o) {
-    IntegerGridMap grid = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, o);
+    IntegerGridOptions capped = o;
+    if (o.time_limit_s > 0.0) capped.time_limit_s = std::max(o.time_limit_s - elapsed(), 1e-9);
+    IntegerGridMap grid = ComputeIntegerGridMap(domain.mesh, domain.geometry, field, capped);
     solves += grid.solves;
     ++roundings;
+    result.time_limit_hit |= grid.time_limit_hit;
     if (!grid.ok) return grid.error;
     QuadMesh quads;
     const QuadExtractionReport report = ExtractQuads(input.mesh, grid.rounded.param, &quads);
+    if (progress) {
+      char line[256];
+      std::snprintf(line, sizeof(line),
+                    "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects (%d away from "
+                    "the boundary), %.2fs",
+                    roundings, o.avoid_flips ? "flip check" : "nearest", o.scale_factor,
+                    report.quads, report.Defects(), report.Defects(/*interior_only=*/true),
+                    elapsed());
+      progress(line);
+    }
     // Fewest defects away from the boundary first (a coarser scale has fewer boundary
     // polygons on an open mesh, which is no reason to take it), then in all.
     const auto key = [](const QuadExtractionReport& r) {
@@ -554,41 +570,44 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   };
   result.error = attempt(options);
   if (!result.ok) return result;
-  // The flip check is greedy too: on some meshes it ends with more defects than rounding to
-  // the nearest integer (3holes at quad size 4: 60 non-quad faces with it at commit 7cbfde8,
-  // 13 without it at af3b03b). When the quad mesh has defects away from the boundary, round
-  // again without it and keep the quad mesh with fewer defects; the seconds count both. Like
-  // the retries below, only while one more rounding (taken as long as the first) fits in
-  // options.retry_seconds: 129110__sf at 1000 quads spent 7.0 s on the two against a field solve
-  // of 7.0 s.
-  if (options.avoid_flips && result.report.Defects(/*interior_only=*/true) > 0 &&
-      2.0 * elapsed() <= options.retry_seconds) {
+  // While the quad mesh has defects away from the boundary, round again, at most
+  // options.max_retries times (a count, never a clock: the same quads on every machine):
+  //  - first to the nearest integers, without the flip check, which is greedy too and on some
+  //    meshes ends with more defects than the nearest rounding (benchmarks/README.md);
+  //  - then at a scale 2% or 4% off the one asked for (at most 8% more or fewer quads; the
+  //    count is approximate anyway), which rounds every quantity from another fraction and
+  //    often folds less (ours: the paper, §6 "Integer rounding", applies Bommes et al. 2009's
+  //    rounding once), in the order of the distance from the asked scale.
+  // The safety cap (options.time_limit_s, from the quad stage's start) stops the retries too,
+  // and says so (time_limit_hit).
+  std::vector<IntegerGridOptions> retries;
+  if (options.avoid_flips) {
     IntegerGridOptions nearest = options;
     nearest.avoid_flips = false;
-    attempt(nearest);
+    retries.push_back(nearest);
   }
-  // Still defects away from the boundary: the rounding at a scale 2% or 4% off the one asked
-  // for (at most 8% more or fewer quads; the count is approximate anyway) rounds every quantity
-  // from another fraction, and often folds less (ours: the paper, §6 "Integer rounding",
-  // applies Bommes et al. 2009's rounding once). Tried in the order of the distance from the asked
-  // scale, while one more rounding fits in options.retry_seconds (taken as long as the longest
-  // retry so far, and before the first as long as the roundings above together).
-  double longest = elapsed();
   for (double factor : {1.02, 0.98, 1.04, 0.96}) {
-    if (result.report.Defects(/*interior_only=*/true) == 0 ||
-        elapsed() + longest > options.retry_seconds)
-      break;
-    const double before = elapsed();
     IntegerGridOptions other = options;
     other.scale_factor = factor;
-    attempt(other);
-    longest = std::max(longest, elapsed() - before);
+    retries.push_back(other);
+  }
+  for (size_t k = 0; k < retries.size() && static_cast<int>(k) < options.max_retries; ++k) {
+    if (result.report.Defects(/*interior_only=*/true) == 0) break;
+    if (options.time_limit_s > 0.0 && elapsed() >= options.time_limit_s) {
+      result.time_limit_hit = true;
+      break;
+    }
+    attempt(retries[k]);
   }
   // Every rounding and extraction but the kept extraction (QuadExtractionReport::seconds).
   result.grid.seconds = elapsed() - result.report.seconds;
   result.grid.solves = solves;
   result.grid.roundings = roundings;
   result.relax = RelaxQuads(input.mesh, features.feature_edge, options.relax, &result.quads);
+  const TriMesh& mesh = input.mesh;
+  result.defects = MeasureQuadDefects(result.quads, static_cast<int>(mesh.n_vertices()) -
+                                                        static_cast<int>(mesh.n_edges()) +
+                                                        static_cast<int>(mesh.n_faces()));
   return result;
 }
 

@@ -27,6 +27,7 @@
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "quad/integer_grid_map.h"
+#include "quad/quad_defects.h"
 #include "quad/quad_extraction.h"
 #include "solve/problem_builder.h"
 #include "solve/staged_solver.h"
@@ -51,7 +52,7 @@ struct FieldInputs {
   // exactly as without quads).
   double quad_size = 0.0;
   long target_quads = 0;
-  double design_smoothing = 0.0;
+  double design_smoothing = -1.0;
   // On the design copy, cancel +/- singularity pairs closer than a quad edge in the initial
   // field and between solver stages (src/integrate/singularity_pairs.h).
   bool cancel_pairs = true;
@@ -88,10 +89,11 @@ struct ConstraintSources {
 struct StoppingTest {
   bool enabled = true;
   double poisson_error = 1e-3;  // the paper's; it also reports 5e-3 as "no visible misalignment"
-  // Strict test (speed issue, item 1): also the largest relative order-preserving curl, edges
-  // between two constrained faces left out (report: curl_max_excluding_constrained_pairs),
-  // below this; 0: off (the paper's test alone).
-  double curl_max = 0.0;
+  // Strict test (DEPARTURE FROM THE PAPER, the default; README departure 11): also the largest
+  // relative order-preserving curl, edges between two constrained faces left out (report:
+  // curl_max_excluding_constrained_pairs), below this; 0: off (the paper's test alone,
+  // configs/paper.flags and quad mode, QuadModeDefaults).
+  double curl_max = 1e-3;
 };
 
 struct IntegrationSummary {
@@ -226,7 +228,7 @@ struct ProxyOptions {
   // Faces of the proxy per quad asked for (0: no proxy), and at least this many: the proxy
   // must carry the shape as well as the quads (fertility_tri at 1000 quads on a proxy of 4,000
   // faces: holes in the quad mesh, 6 boundary edges; on 6,000: none).
-  double faces_per_quad = 0.0;
+  double faces_per_quad = 3.0;
   long min_faces = 8000;
 };
 
@@ -250,12 +252,15 @@ struct ProxyResult {
 // Stage 5: the integer-grid map of the returned field and the quad mesh extracted from it (on
 // the mesh: same faces, same UVs), relaxed.
 struct QuadResult {
-  bool ok = false;  // the map exists (grid.ok); else error says why
+  bool ran = false;  // the quad stage was run (quads asked for, and a parameterization to round)
+  bool ok = false;   // the map exists (grid.ok); else error says why
   std::string error;
   IntegerGridMap grid;
   QuadMesh quads;
   QuadExtractionReport report;
   QuadRelaxReport relax;
+  QuadDefects defects;          // of the written quads (after the relaxation)
+  bool time_limit_hit = false;  // the safety cap cut a rounding or the retries short
 };
 
 // Stage 6: the returned field, the integration and the integer-grid map in the mesh's frames and
@@ -309,14 +314,16 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
                        const FrameField* start = nullptr);
 
 // Stage 5: the integer-grid map of `field` (where it was solved) and the quad mesh extracted
-// from it on input.mesh. With options.avoid_flips, a quad mesh with defects away from the
-// boundary makes it round a second time to the nearest integers, then at scales 2% and 4% off
-// the one asked for (each while it fits in options.retry_seconds), and keep the first quad mesh
-// with the fewest defects (away from the boundary, then in all) (IntegerGridMap::roundings,
-// avoid_flips, scale_factor say which).
+// from it on input.mesh. While the quad mesh has defects away from the boundary it rounds again,
+// at most options.max_retries times: to the nearest integers (with options.avoid_flips), then at
+// scales 2% and 4% off the one asked for; it keeps the first quad mesh with the fewest defects
+// (away from the boundary, then in all) (IntegerGridMap::roundings, avoid_flips, scale_factor
+// say which). options.time_limit_s caps the whole stage (time_limit_hit). `progress` (may be
+// empty) gets a line per rounding.
 QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
-                        const FrameField& field);
+                        const FrameField& field,
+                        const std::function<void(const std::string&)>& progress = nullptr);
 
 // The initial field in the mesh's frames.
 FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& initial);

@@ -46,17 +46,18 @@ struct IntegerGridOptions {
   // Multiplies the scale chosen from quad_size or target_quads (1: as asked; the pipeline's
   // retries at a nearby scale, ComputeQuads).
   double scale_factor = 1.0;
-  // The pipeline's budget (seconds) for rounding again, to the nearest integers and then at
-  // nearby scales, when the quad mesh has defects away from the boundary (ComputeQuads); 0:
-  // none.
-  double retry_seconds = 0.0;
+  // How many times the pipeline may round again, to the nearest integers and then at nearby
+  // scales, while the quad mesh has defects away from the boundary (ComputeQuads; at most 5
+  // are defined); 0: none. A count, so that every machine gives the same quads.
+  int max_retries = 5;
   double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
   // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its
   // four integer neighbours that adds no flip; false: always the nearest (Bommes et al.).
   bool avoid_flips = true;
-  // Wall-clock budget of the rounding (seconds, <= 0: none): past it, the quantities not yet
-  // rounded are rounded to the nearest integers in one batch, without the flip check or
-  // further passes, and time_limit_hit says so.
+  // Safety cap of the rounding (seconds, <= 0: none; the pipeline's --quad_time_limit_s): past
+  // it, the quantities not yet rounded are rounded to the nearest integers in one batch,
+  // without the flip check or further passes, and time_limit_hit says so. A run that hits it
+  // is reported as cut short (src/pipeline/run_pipeline.h), never taken as a normal result.
   double time_limit_s = 0.0;
   // The lengths quad_size refers to, when not the rounded mesh's own (the pipeline rounds on
   // the quad-scale design copy, but the quad size is in the input mesh's mean edge lengths):

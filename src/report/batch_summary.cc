@@ -85,6 +85,7 @@ bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, s
       "\n|---|---:|---|---|---:|---:|---:|---:|---:|---:|---:|" + (pictures ? "---|" : "") + "\n";
   std::vector<double> times;
   int ok = 0;
+  std::vector<std::string> statuses;
   for (const BatchRow& r : rows) {
     const std::string faces = r.has_report ? std::to_string(r.faces) : "";
     const std::string it = r.has_report ? std::to_string(r.iterations) : "";
@@ -110,7 +111,8 @@ bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, s
     }
     md += "\n";
     times.push_back(r.seconds);
-    ok += r.status == "ok";
+    ok += MetStoppingTest(r.status);
+    statuses.push_back(r.status);
   }
   std::sort(times.begin(), times.end());
   double mean = 0.0;
@@ -126,9 +128,31 @@ bool WriteBatchSummary(const std::string& out_dir, std::vector<BatchRow> rows, s
       "|---:|---:|---:|---:|---:|---:|\n| " +
       std::to_string(n) + " | " + std::to_string(ok) + " | " + Number(mean, "%.1f") + " | " +
       Number(median, "%.1f") + " | " + Number(n ? times.back() : 0.0, "%.1f") + " | " +
-      (n ? Number(100.0 * under4 / n, "%.0f") : std::string("0")) + "% |\n";
+      (n ? Number(100.0 * under4 / n, "%.0f") : std::string("0")) +
+      "% |\n\nBy status: " + StatusCounts(statuses) + ".\n";
   return WriteFileAtomically((fs::path(out_dir) / "summary.csv").string(), csv, error) &&
          WriteFileAtomically((fs::path(out_dir) / "summary.md").string(), md, error);
+}
+
+bool MetStoppingTest(const std::string& status) {
+  return status == "ok" || status == "time limit" || status == "quad defects";
+}
+
+std::string StatusCounts(const std::vector<std::string>& statuses) {
+  std::vector<std::pair<std::string, int>> counts;
+  for (const std::string& s : statuses) {
+    auto it =
+        std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == s; });
+    if (it == counts.end()) {
+      counts.push_back({s, 1});
+    } else {
+      ++it->second;
+    }
+  }
+  std::string text;
+  for (const auto& [status, count] : counts)
+    text += (text.empty() ? "" : ", ") + status + " " + std::to_string(count);
+  return text.empty() ? "none" : text;
 }
 
 }  // namespace ipvf

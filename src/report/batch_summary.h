@@ -17,8 +17,10 @@ struct BatchMesh {
 };
 
 struct BatchStatus {
-  std::string status;  // ok, not converged, bad input, failed, timeout, crashed (signal ...)
-  int exit_code = 0;   // ipvf's, or -signal
+  // ExitCodeName of ipvf's exit code (ok, bad input, solver fault, not converged, time limit,
+  // quad defects, failed), or timeout, crashed (signal ...)
+  std::string status;
+  int exit_code = 0;  // ipvf's, or -signal
   double seconds = 0.0;
   double peak_memory_mb = 0.0;  // the process's maximum resident set size
 };
@@ -35,6 +37,12 @@ struct BatchRow {
   double poisson_mean = -1.0, poisson_max = -1.0;
   std::string thumbnail;  // mesh_dir/thumbnail.png when ipvf ran with --render, else ""
 };
+
+// Whether a mesh with this status met the field's stopping test: ok, and the quad outcomes
+// that come after it (time limit, quad defects: ExitCode in src/pipeline/run_pipeline.h).
+bool MetStoppingTest(const std::string& status);
+// "ok 18, quad defects 2": how many meshes have each status, in the order first seen.
+std::string StatusCounts(const std::vector<std::string>& statuses);
 
 // Reads mesh_dir/batch_status.json and, when present, mesh_dir/report.json.
 BatchRow ReadBatchRow(const std::string& mesh_dir);

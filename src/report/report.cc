@@ -4,6 +4,8 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "pipeline/run_pipeline.h"
+
 namespace ipvf {
 namespace {
 
@@ -280,7 +282,29 @@ json QuadsJson(const FieldRun& run) {
       }
     singular_valence_mismatch += !found;
   }
-  return {{"pure_quad_mesh", q.IsPureQuadMesh()},
+  const QuadDefects& d = run.quad.defects;
+  json where = json::array();
+  for (const QuadDefect& w : d.where) {
+    json one = {{"kind", Name(w.kind)},
+                {"position", {w.position.x(), w.position.y(), w.position.z()}}};
+    if (w.kind == QuadDefect::Kind::kInvertedQuad) one["scaled_jacobian"] = w.scaled_jacobian;
+    where.push_back(one);
+  }
+  return {{"ok", true},
+          {"time_limit_hit", run.quad.time_limit_hit},
+          {"defects",
+           {{"count", d.Count()},
+            {"hole_edges", d.hole_edges},
+            {"interior_polygons", d.interior_polygons},
+            {"boundary_polygons", d.boundary_polygons},
+            {"non_manifold_edges", d.non_manifold_edges},
+            {"inverted_quads", d.inverted_quads},
+            {"min_scaled_jacobian", d.min_scaled_jacobian},
+            {"empty", d.empty},
+            {"euler_characteristic", d.euler_characteristic},
+            {"input_euler_characteristic", d.input_euler_characteristic},
+            {"where", where}}},
+          {"pure_quad_mesh", q.IsPureQuadMesh()},
           {"vertices", q.vertices},
           {"quads", q.quads},
           {"non_quad_faces", q.non_quad_faces},
@@ -434,6 +458,9 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
   if (run.quad.ok) {
     j["integer_grid"] = IntegerGrid(run.on_mesh.grid);
     j["quads"] = QuadsJson(run);
+  } else if (run.quad.ran) {
+    j["quads"] = {
+        {"ok", false}, {"error", run.quad.error}, {"time_limit_hit", run.quad.time_limit_hit}};
   }
   if (run.proxy.used || !run.proxy.skipped.empty()) j["proxy"] = ProxyJson(run);
   if (run.initial.design.active) {
@@ -444,6 +471,8 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
       run.on_mesh.measures.face_poisson_error.size() == run.input.component_of_face.size())
     j["components"] = Components(run);
   j["stopping_test"] = StoppingTestJson(run);
+  const RunOutcome outcome = Outcome(run);
+  j["outcome"] = {{"exit_code", static_cast<int>(outcome.code)}, {"reason", outcome.reason}};
   return j.dump(2) + "\n";
 }
 

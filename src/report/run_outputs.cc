@@ -1,6 +1,5 @@
 #include "report/run_outputs.h"
 
-#include <cstdarg>
 #include <cstdio>
 
 #include "field/constraints.h"
@@ -9,19 +8,10 @@
 #include "quad/quad_extraction.h"
 #include "report/report.h"
 #include "util/atomic_file.h"
+#include "util/string_format.h"
 
 namespace ipvf {
 namespace {
-
-std::string Format(const char* format, ...) __attribute__((format(printf, 1, 2)));
-std::string Format(const char* format, ...) {
-  char buffer[1024];
-  va_list args;
-  va_start(args, format);
-  std::vsnprintf(buffer, sizeof(buffer), format, args);
-  va_end(args);
-  return buffer;
-}
 
 // ", rounded 3 times, the nearest one at 1.04 x the scale kept", or nothing after one rounding.
 std::string KeptRounding(const IntegerGridMap& g) {
@@ -111,11 +101,12 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
              g.not_integer, KeptRounding(g).c_str(), g.corner_change_mean, g.corner_change_max,
              g.seamless_measures.flipped_faces, g.rounded_measures.flipped_faces,
              g.flip_repair.flips_before));
-  if (g.time_limit_hit)
-    out(
-        Format("the rounding hit --quad_time_limit_s=%g: what was left was rounded to the nearest "
-               "integers at once, and the quads come from that map",
-               quad_time_limit_s));
+  if (run.quad.time_limit_hit)
+    lines.push_back(
+        {true, Format("the quad stage hit --quad_time_limit_s=%g and was cut short (what was "
+                      "left of the rounding was rounded to the nearest integers at once, or the "
+                      "retries stopped): not the quads an uncapped run gives",
+                      quad_time_limit_s)});
   const QuadExtractionReport& q = run.quad.report;
   out(
       Format("quads: %d quads, %d vertices (%d irregular interior, %d on the boundary), %d "
@@ -138,6 +129,29 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
                r.sweeps, r.free_vertices, r.fixed_vertices, r.angle_deviation_before,
                r.angle_deviation_after, r.min_scaled_jacobian_before, r.min_scaled_jacobian_after,
                r.seconds));
+  const QuadDefects& defects = run.quad.defects;
+  if (defects.Count() > 0) {
+    // The first few places, so that a user can look; report.json has them all.
+    std::string at;
+    for (size_t k = 0; k < defects.where.size() && k < 3; ++k)
+      at += Format("%s %s at (%.4g, %.4g, %.4g)", k ? "," : "", Name(defects.where[k].kind),
+                   defects.where[k].position.x(), defects.where[k].position.y(),
+                   defects.where[k].position.z());
+    const std::string topology =
+        defects.empty ? "no face at all; "
+        : defects.TopologyMatches()
+            ? ""
+            : Format("Euler characteristic %d against the input's %d; ",
+                     defects.euler_characteristic, defects.input_euler_characteristic);
+    lines.push_back(
+        {true, Format("the quad mesh has defects: %s%d hole edges, %d non-quad faces away from "
+                      "the boundary, %d non-manifold edges, %d inverted quads (smallest scaled "
+                      "Jacobian %.3f)%s%s%s",
+                      topology.c_str(), defects.hole_edges, defects.interior_polygons,
+                      defects.non_manifold_edges, defects.inverted_quads,
+                      defects.min_scaled_jacobian, at.empty() ? "" : ":", at.c_str(),
+                      defects.where.size() > 3 ? ", ... (report.json quads.defects)" : "")});
+  }
   return lines;
 }
 

@@ -66,7 +66,8 @@ struct SolverOptions {
   // kVector: Eq. 23 as printed (configs/paper.flags). Measured in benchmarks/README.md.
   PartialConstraint partial_constraints = PartialConstraint::kDirection;
   // w_m of the matched curl (cost_functions/matched_curl_term.h; a departure from the paper,
-  // 0 = not in the problem at all; the ipvf tool's default is 10, with --stop_curl=1e-3). It is 0
+  // 0 = not in the problem at all: configs/paper.flags and quad mode; with the strict test,
+  // StoppingTest::curl_max). It is 0
   // in the energy until the pipeline switches it on (src/pipeline/field_pipeline.h, SolveField):
   // with the stopping test on, once a stage ends with no flipped face and the singularity count has
   // not changed over the last `matched_curl_settle` stages, or the paper's test holds and only
@@ -74,7 +75,7 @@ struct SolverOptions {
   // towards the settling too: the term comes on earlier where flips stay long (koala with 20
   // curvature frames: 70 iterations and 78 singularities against 110 and 177), but on some meshes
   // with more singularities (horsers 48 against 44; benchmarks/README.md).
-  double w_matched_curl = 0.0;
+  double w_matched_curl = 10.0;
   int matched_curl_settle = 2;
   bool matched_curl_flip_free = true;
 

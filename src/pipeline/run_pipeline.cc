@@ -1,0 +1,139 @@
+#include "pipeline/run_pipeline.h"
+
+#include "pipeline/proxy_solve.h"
+#include "util/string_format.h"
+
+namespace ipvf {
+namespace {
+
+// The lines before the solve: the mesh and the initial field, and the quad-scale design.
+void ReportStart(const FieldRun& run, const PipelineOptions& options, const PipelineHooks& hooks) {
+  if (!hooks.progress) return;
+  const InitialFieldResult& initial = run.initial;
+  hooks.progress(
+      Format("%s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e",
+             options.inputs.mesh_path.c_str(), run.input.mesh.n_faces(),
+             run.constraints.constraints.size(), initial.source.c_str(), initial.info.seconds,
+             initial.diagnostics.curl.max));
+  const DesignMesh& design = initial.design;
+  if (design.active)
+    hooks.progress(Format(
+        "field designed for quad edge %.3g on %s (smoothing factor %g, %zu tried): %d "
+        "singularities of the initial field on the mesh, %d designed (%d of %d close +/- pairs "
+        "cancelled)",
+        design.length, initial.has_copy() ? "a smoothed copy of the mesh" : "the mesh itself",
+        design.factor, design.ladder.size(), design.singularities_on_mesh,
+        design.singularities_on_copy, design.pairs.cancelled, design.pairs.close_pairs));
+}
+
+// The proxy stage (with quads), then the solve on the mesh from its field or from the initial
+// field.
+void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun* run) {
+  const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
+  if (options.quads()) {
+    run->proxy = SolveOnProxy(options.proxy, options.solver, options.stopping, run->input, domain,
+                              run->initial, hooks.progress);
+    if (!run->proxy.skipped.empty() && hooks.progress)
+      hooks.progress("no proxy: " + run->proxy.skipped);
+  }
+  if (!run->proxy.used) {
+    run->solve = SolveField(options.solver, options.stopping, domain, run->initial, hooks.progress);
+    return;
+  }
+  const ProxyResult& proxy = run->proxy;
+  if (hooks.progress)
+    hooks.progress(Format(
+        "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities (initial field "
+        "%d, start on the mesh %d); the mesh's solve starts at w_s %.3g",
+        proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
+        proxy.seconds,
+        proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
+        proxy.singularities_proxy, proxy.singularities_initial, proxy.singularities_warm_start,
+        proxy.w_smooth_next));
+  run->solve = SolveField(OptionsOnMesh(proxy, options.solver), options.stopping, domain,
+                          run->initial, hooks.progress, &run->proxy.warm_start);
+}
+
+}  // namespace
+
+PipelineOptions EffectiveOptions(const PipelineOptions& options) {
+  PipelineOptions o = options;
+  if (o.quads()) {
+    if (!o.given.barrier_s) o.solver.barrier_s = o.quad_mode.barrier_s;
+    if (!o.given.stop_curl) o.stopping.curl_max = o.quad_mode.stop_curl;
+    if (!o.given.w_matched_curl) o.solver.w_matched_curl = o.quad_mode.w_matched_curl;
+  }
+  o.grid.quad_size = o.inputs.quad_size;
+  o.grid.target_quads = o.inputs.target_quads;
+  o.grid.time_limit_s = o.quad_time_limit_s;
+  o.inputs.partial_holds_length = o.solver.partial_constraints == PartialConstraint::kVector;
+  return o;
+}
+
+bool RunPipeline(const PipelineOptions& given, const PipelineHooks& hooks, FieldRun* run,
+                 std::string* error) {
+  const PipelineOptions options = EffectiveOptions(given);
+  if (!options.solver.IsValid(error)) {
+    *error = "--" + *error;
+    return false;
+  }
+  if (!PrepareField(options.inputs, run, error)) return false;
+  if (hooks.warning)
+    for (const std::string& w : PrepareWarnings(*run)) hooks.warning(w);
+  if (hooks.prepared && !hooks.prepared(*run, error)) return false;
+  ReportStart(*run, options, hooks);
+  Solve(options, hooks, run);
+  if (options.quads() && run->solve.integration.ok) {
+    run->quad = ComputeQuads(options.grid, run->input, run->constraints.features,
+                             DomainOf(run->input, run->constraints, run->initial), run->solve.field,
+                             hooks.progress);
+    if (!run->quad.ok && hooks.warning) hooks.warning(run->quad.error);
+    if (run->quad.time_limit_hit && hooks.warning)
+      hooks.warning(
+          Format("the quad stage hit --quad_time_limit_s=%g and was cut short: the "
+                 "quads are not what an uncapped run gives",
+                 options.quad_time_limit_s));
+  }
+  run->on_mesh = ResultsOnMesh(*run);
+  return true;
+}
+
+const char* ExitCodeName(int code) {
+  switch (static_cast<ExitCode>(code)) {
+    case ExitCode::kSuccess:
+      return "ok";
+    case ExitCode::kBadInput:
+      return "bad input";
+    case ExitCode::kSolverFault:
+      return "solver fault";
+    case ExitCode::kStoppingTestNotMet:
+      return "not converged";
+    case ExitCode::kTimeLimit:
+      return "time limit";
+    case ExitCode::kQuadDefects:
+      return "quad defects";
+  }
+  return "failed";
+}
+
+RunOutcome Outcome(const FieldRun& run) {
+  const SolveResult& solve = run.solve;
+  if (!solve.report.ok) return {ExitCode::kSolverFault, solve.report.error};
+  if (!solve.integration.ok)
+    return {ExitCode::kSolverFault, "the integration failed: " + solve.integration.error};
+  if (!solve.stopping_test_met)
+    return {ExitCode::kStoppingTestNotMet, "the stopping test was not met"};
+  const QuadResult& quad = run.quad;
+  if (!quad.ran) return {};
+  if (quad.time_limit_hit)
+    return {ExitCode::kTimeLimit, "the quad stage hit --quad_time_limit_s and was cut short"};
+  if (!quad.ok) return {ExitCode::kQuadDefects, "no quads: " + quad.error};
+  const QuadDefects& d = quad.defects;
+  if (d.Count() > 0)
+    return {ExitCode::kQuadDefects, Format("the quad mesh has %d defects (report.json "
+                                           "quads.defects)",
+                                           d.Count())};
+  return {};
+}
+
+}  // namespace ipvf
