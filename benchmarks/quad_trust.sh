@@ -7,6 +7,8 @@
 #   benchmarks/quad_trust.sh [MESH...]          default: ../shared/meshes/*.obj *.off
 # IPVF=path for another binary; JOBS=1 for one run at a time (default 2); OUT=folder to keep the
 # runs (default: a temporary folder, removed at the end); IPVF_FLAGS="..." for more flags.
+# The command of the inner bash (single-quoted) expands its own variables.
+# shellcheck disable=SC2016
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ipvf=${IPVF:-build/ipvf}
@@ -24,7 +26,6 @@ for mesh in "$@"; do
   for size in target_quads=1000 target_quads=3000 quad_size=1; do
     echo "$mesh $size"
   done
-# shellcheck disable=SC2016 # expanded by the inner bash
 done | xargs -P "$jobs" -L 1 bash -c '
   name=$(basename "${0%.*}")_${1/=/}
   # shellcheck disable=SC2086
