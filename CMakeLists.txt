@@ -146,6 +146,7 @@ ipvf_layer(integrate USES common util mesh field
 ipvf_layer(quad USES common util cost_functions mesh field integrate
   SOURCES src/quad/integer_grid_map.cc src/quad/integer_relations.cc src/quad/flip_repair.cc
           src/quad/quad_extraction.cc src/quad/quad_relaxation.cc src/quad/quad_defects.cc
+          src/quad/quad_projection.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
   SOURCES src/pipeline/field_pipeline.cc src/pipeline/proxy_solve.cc src/pipeline/run_pipeline.cc

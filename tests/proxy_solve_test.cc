@@ -90,13 +90,15 @@ TEST(FieldResampleTest, ConstantFieldOnAPlaneIsKept) {
   }
 }
 
-// The pipeline as `ipvf --target_quads=N --proxy_faces_per_quad=F --proxy_min_faces=100` runs
-// it (F = 0: no proxy); the test meshes are small, hence the smaller proxy floor.
-void RunWithProxy(const std::string& path, long target_quads, double faces_per_quad,
-                  FieldRun* run) {
+// The pipeline as `ipvf --target_quads=N --proxy_faces_per_quad=F --proxy_min_faces=100
+// [--quads_on_proxy=false]` runs it (F = 0: no proxy); the test meshes are small, hence the
+// smaller proxy floor.
+void RunWithProxy(const std::string& path, long target_quads, double faces_per_quad, FieldRun* run,
+                  bool quads_on_proxy = true) {
   test::RunAsTheTool(path, target_quads, run, [&](PipelineOptions* options) {
     options->proxy.faces_per_quad = faces_per_quad;
     options->proxy.min_faces = 100;
+    options->quads_on_proxy = quads_on_proxy;
   });
 }
 
@@ -106,17 +108,42 @@ std::string WriteMesh(const TriMesh& mesh, const std::string& name) {
   return path;
 }
 
-TEST(ProxySolveTest, FineMeshStartsFromTheProxyAndEndsCurlFreeOnTheMesh) {
-  // A bumpy sphere of 5120 faces asked for 100 quads: 51 faces a quad, so a proxy of about 400.
+// A bumpy sphere of 5120 faces asked for 100 quads: 51 faces a quad, so a proxy of about 400.
+TEST(ProxySolveTest, QuadsAreMadeOnTheProxyAndPlacedOnTheMesh) {
   const std::string path =
       WriteMesh(test::MakeBumpySphereMesh(4, 0.08, 20.0), "ipvf_proxy_bumpy_sphere");
   FieldRun run;
   ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 4.0, &run));
   const ProxyResult& p = run.proxy;
   ASSERT_TRUE(p.used) << p.skipped;
+  EXPECT_TRUE(run.quads_on_proxy);
   EXPECT_NEAR(static_cast<double>(p.mesh.n_faces()), static_cast<double>(p.target_faces), 4.0);
   EXPECT_NEAR(static_cast<double>(p.target_faces), 400.0, 60.0);
   EXPECT_TRUE(p.solve.stopping_test_met);
+  // No solve on the mesh: the run's field and map are the proxy's.
+  EXPECT_EQ(run.solve.report.total_accepted_steps, p.solve.report.total_accepted_steps);
+  EXPECT_EQ(&ResultsMesh(run), &run.proxy.mesh);
+  EXPECT_EQ(run.on_mesh.field.num_faces(), static_cast<int>(p.mesh.n_faces()));
+  EXPECT_EQ(run.on_mesh.integration.singularities.index_sum, 8);  // Poincare-Hopf on a sphere
+  EXPECT_EQ(run.on_mesh.measures.flipped_faces, 0);
+  // The quads: about as many as asked, closed, and every vertex on the input's surface.
+  EXPECT_TRUE(run.quad.report.IsPureQuadMesh());
+  EXPECT_EQ(run.quad.defects.Count(), 0);
+  EXPECT_EQ(test::EulerCharacteristic(run.quad.quads), 2);
+  EXPECT_NEAR(run.quad.report.quads, 100, 30);
+  for (const Eigen::Vector3d& q : run.quad.quads.vertices)
+    EXPECT_LT((test::NearestPointOnMesh(run.input.mesh, q) - q).norm(), 1e-9);
+  EXPECT_EQ(run.quad.projection.vertices, static_cast<int>(run.quad.quads.vertices.size()));
+}
+
+TEST(ProxySolveTest, WithTheQuadsOnTheMeshItsSolveStartsFromTheProxyAndEndsCurlFree) {
+  const std::string path =
+      WriteMesh(test::MakeBumpySphereMesh(4, 0.08, 20.0), "ipvf_proxy_bumpy_sphere_mesh");
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 4.0, &run, /*quads_on_proxy=*/false));
+  const ProxyResult& p = run.proxy;
+  ASSERT_TRUE(p.used) << p.skipped;
+  EXPECT_FALSE(run.quads_on_proxy);
   EXPECT_EQ(p.solve.integration.singularities.index_sum, 8);
   EXPECT_LT(p.w_smooth_next, SolverOptions().w_smooth);
   // The mesh's own test, on the mesh: no flip, Poisson error below the paper's threshold, and
@@ -128,7 +155,7 @@ TEST(ProxySolveTest, FineMeshStartsFromTheProxyAndEndsCurlFreeOnTheMesh) {
   EXPECT_NEAR(run.quad.report.quads, 100, 30);
   // The proxy saves iterations on the mesh: the same run without it needs more.
   FieldRun direct;
-  ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 0.0, &direct));
+  ASSERT_NO_FATAL_FAILURE(RunWithProxy(path, 100, 0.0, &direct, /*quads_on_proxy=*/false));
   EXPECT_FALSE(direct.proxy.used);
   EXPECT_TRUE(direct.proxy.skipped.empty());
   std::printf("bumpy sphere: %d iterations on the mesh after %d on the proxy, %d without it\n",

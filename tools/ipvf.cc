@@ -98,6 +98,10 @@ DEFINE_double(proxy_faces_per_quad, kPipeline.proxy.faces_per_quad,
               "With --quad_size or --target_quads on a mesh with more than twice this many "
               "faces per quad: the field is first solved on a decimated copy with this many "
               "faces per quad, and the solve on the mesh starts from its field (0: off).");
+DEFINE_bool(quads_on_proxy, kPipeline.quads_on_proxy,
+            "With a proxy: make the integer-grid map and the quads on the proxy and place the "
+            "quads on the mesh (param.obj, igm.obj and field.rawfield are then the proxy's); "
+            "false: solve on the mesh from the proxy's field and make them on the mesh.");
 DEFINE_int64(proxy_min_faces, kPipeline.proxy.min_faces,
              "--proxy_faces_per_quad: the proxy has at least this many faces.");
 DEFINE_double(quad_time_limit_s, kPipeline.quad_time_limit_s,
@@ -378,6 +382,7 @@ bool PipelineOptionsFromFlags(ipvf::PipelineOptions* options, std::string* error
   options->stopping.curl_max = FLAGS_stop_curl;
   options->proxy.faces_per_quad = FLAGS_proxy_faces_per_quad;
   options->proxy.min_faces = FLAGS_proxy_min_faces;
+  options->quads_on_proxy = FLAGS_quads_on_proxy;
   options->grid.relax.sweeps = FLAGS_quad_relax_sweeps;
   options->quad_time_limit_s = FLAGS_quad_time_limit_s;
   // Given on the command line or in a flag file: quad mode leaves them as they are.

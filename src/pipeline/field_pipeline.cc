@@ -518,7 +518,8 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
                         const FrameField& field,
-                        const std::function<void(const std::string&)>& progress) {
+                        const std::function<void(const std::string&)>& progress,
+                        const QuadPlacement& placement) {
   const auto start = std::chrono::steady_clock::now();
   auto elapsed = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -528,10 +529,10 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   // Rounded where the field was solved; the quad size is in the mesh's lengths, and the quads
   // are traced on the mesh (same faces, same UVs).
   IntegerGridOptions options = grid_options;
-  options.mean_edge_length = input.geometry.mean_edge_length;
+  if (!(options.mean_edge_length > 0.0)) options.mean_edge_length = input.geometry.mean_edge_length;
   for (const FeatureChain& chain : features.chains) options.aligned_chains.push_back(chain.edges);
-  options.surface_area = 0.0;
-  for (double a : input.geometry.face_area) options.surface_area += a;
+  if (!(options.surface_area > 0.0))
+    for (double a : input.geometry.face_area) options.surface_area += a;
   // One rounding and its quad mesh; the kept one is the first with the fewest defects. Each
   // rounding gets what is left of the safety cap as its own.
   int solves = 0, roundings = 0;
@@ -603,8 +604,11 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   result.grid.seconds = elapsed() - result.report.seconds;
   result.grid.solves = solves;
   result.grid.roundings = roundings;
-  result.relax = RelaxQuads(input.mesh, features.feature_edge, options.relax, &result.quads);
-  const TriMesh& mesh = input.mesh;
+  const bool placed = placement.design != nullptr && placement.surface != nullptr;
+  if (placed)
+    result.projection = ProjectQuadsOnto(*placement.design, *placement.surface, &result.quads);
+  const TriMesh& mesh = placed ? *placement.surface : input.mesh;
+  result.relax = RelaxQuads(mesh, features.feature_edge, options.relax, &result.quads);
   result.defects = MeasureQuadDefects(result.quads, static_cast<int>(mesh.n_vertices()) -
                                                         static_cast<int>(mesh.n_edges()) +
                                                         static_cast<int>(mesh.n_faces()));
@@ -617,9 +621,26 @@ FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& 
       .Gradients(initial.field);
 }
 
+const TriMesh& ResultsMesh(const FieldRun& run) {
+  return run.quads_on_proxy ? run.proxy.mesh : run.input.mesh;
+}
+
+const MeshGeometry& ResultsGeometry(const FieldRun& run) {
+  return run.quads_on_proxy ? run.proxy.geometry : run.input.geometry;
+}
+
 MeshResults ResultsOnMesh(const FieldRun& run) {
   const MeshInput& input = run.input;
   MeshResults r;
+  if (run.quads_on_proxy) {
+    r.on_proxy = true;
+    r.field = run.solve.field;
+    r.integration = run.solve.integration;
+    r.measures = run.solve.measures;
+    if (run.quad.ok) r.grid = run.quad.grid;
+    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, {}, r.field);
+    return r;
+  }
   r.field = run.solve.field;
   r.integration = run.solve.integration;
   r.measures = run.solve.measures;

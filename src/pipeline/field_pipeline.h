@@ -29,6 +29,7 @@
 #include "quad/integer_grid_map.h"
 #include "quad/quad_defects.h"
 #include "quad/quad_extraction.h"
+#include "quad/quad_projection.h"
 #include "solve/problem_builder.h"
 #include "solve/staged_solver.h"
 
@@ -259,14 +260,18 @@ struct QuadResult {
   QuadMesh quads;
   QuadExtractionReport report;
   QuadRelaxReport relax;
-  QuadDefects defects;          // of the written quads (after the relaxation)
-  bool time_limit_hit = false;  // the safety cap cut a rounding or the retries short
+  QuadProjectionReport projection;  // with quads made on the proxy: onto the input
+  QuadDefects defects;              // of the written quads (after the relaxation)
+  bool time_limit_hit = false;      // the safety cap cut a rounding or the retries short
 };
 
 // Stage 6: the returned field, the integration and the integer-grid map in the mesh's frames and
 // measured on the mesh (the UVs are the same; the fields go by the gradient transfer); a copy
 // of the stage results when the field stage ran on the mesh itself.
 struct MeshResults {
+  // The quads were made on the proxy (FieldRun::quads_on_proxy): every result below is the
+  // proxy's, on its faces (ResultsMesh), and only the quads are on the input.
+  bool on_proxy = false;
   FrameField field;
   IntegrationResult integration;
   ParamMeasures measures;
@@ -276,6 +281,10 @@ struct MeshResults {
 
 // Every stage's result: what the report, the output files and the pictures read.
 struct FieldRun {
+  // With a proxy, the field, the integer-grid map and the quads were made on the proxy, and the
+  // quads put on the input's surface (PipelineOptions::quads_on_proxy): `solve` is then the
+  // proxy's own solve, and there was no solve on the mesh.
+  bool quads_on_proxy = false;
   MeshInput input;
   ConstraintSet constraints;
   InitialFieldResult initial;
@@ -319,17 +328,31 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 // scales 2% and 4% off the one asked for; it keeps the first quad mesh with the fewest defects
 // (away from the boundary, then in all) (IntegerGridMap::roundings, avoid_flips, scale_factor
 // say which). options.time_limit_s caps the whole stage (time_limit_hit). `progress` (may be
-// empty) gets a line per rounding.
+// empty) gets a line per rounding. The quad size is in options.mean_edge_length and area
+// options.surface_area when set, else input's. With a `placement` (quads made on the proxy),
+// the quads are traced on input.mesh and then placed on placement.surface through
+// placement.design (ProjectQuadsOnto), where they are relaxed and checked; without, all of it on
+// input.mesh.
+struct QuadPlacement {
+  const TriMesh* design = nullptr;   // the mesh the proxy was decimated from
+  const TriMesh* surface = nullptr;  // the input (same faces as `design`)
+};
 QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,
                         const FrameField& field,
-                        const std::function<void(const std::string&)>& progress = nullptr);
+                        const std::function<void(const std::string&)>& progress = nullptr,
+                        const QuadPlacement& placement = QuadPlacement());
 
 // The initial field in the mesh's frames.
 FrameField InitialFieldOnMesh(const MeshInput& input, const InitialFieldResult& initial);
 
 // Stage 6 (run->quad may be empty).
 MeshResults ResultsOnMesh(const FieldRun& run);
+
+// The mesh and geometry that run.on_mesh's field, parameterization and integer-grid map are on:
+// the input's, or the proxy's when the quads were made there.
+const TriMesh& ResultsMesh(const FieldRun& run);
+const MeshGeometry& ResultsGeometry(const FieldRun& run);
 
 }  // namespace ipvf
 

@@ -41,6 +41,20 @@ void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun*
     return;
   }
   const ProxyResult& proxy = run->proxy;
+  if (options.quads_on_proxy) {
+    // The proxy's field is the run's: no solve on the mesh.
+    run->quads_on_proxy = true;
+    run->solve = proxy.solve;
+    if (hooks.progress)
+      hooks.progress(Format(
+          "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities; the quads "
+          "are made on it and placed on the mesh",
+          proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
+          proxy.seconds,
+          proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
+          proxy.singularities_proxy));
+    return;
+  }
   if (hooks.progress)
     hooks.progress(Format(
         "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities (initial field "
@@ -84,9 +98,28 @@ bool RunPipeline(const PipelineOptions& given, const PipelineHooks& hooks, Field
   ReportStart(*run, options, hooks);
   Solve(options, hooks, run);
   if (options.quads() && run->solve.integration.ok) {
-    run->quad = ComputeQuads(options.grid, run->input, run->constraints.features,
-                             DomainOf(run->input, run->constraints, run->initial), run->solve.field,
-                             hooks.progress);
+    // The quad size is in the input's mean edge lengths, and the quads are counted on its area,
+    // wherever the map is made.
+    IntegerGridOptions grid = options.grid;
+    grid.mean_edge_length = run->input.geometry.mean_edge_length;
+    grid.surface_area = 0.0;
+    for (double a : run->input.geometry.face_area) grid.surface_area += a;
+    if (run->quads_on_proxy) {
+      MeshInput proxy;
+      proxy.mesh = run->proxy.mesh;
+      proxy.geometry = run->proxy.geometry;
+      proxy.num_components = FaceComponents(proxy.mesh, &proxy.component_of_face);
+      const std::vector<FaceConstraint> no_constraints;
+      const std::vector<bool> free_faces(proxy.geometry.num_faces(), false);
+      const SolveDomain on_proxy{proxy.mesh, proxy.geometry, no_constraints, free_faces};
+      const SolveDomain design = DomainOf(run->input, run->constraints, run->initial);
+      run->quad = ComputeQuads(grid, proxy, Features(), on_proxy, run->solve.field, hooks.progress,
+                               {&design.mesh, &run->input.mesh});
+    } else {
+      run->quad = ComputeQuads(grid, run->input, run->constraints.features,
+                               DomainOf(run->input, run->constraints, run->initial),
+                               run->solve.field, hooks.progress);
+    }
     if (!run->quad.ok && hooks.warning) hooks.warning(run->quad.error);
     if (run->quad.time_limit_hit && hooks.warning)
       hooks.warning(

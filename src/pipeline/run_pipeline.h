@@ -48,6 +48,12 @@ struct PipelineOptions {
   // Safety cap of the quad stage (rounding, retries), seconds; <= 0: none. Not a budget: when
   // it fires, the run is reported as cut short (ExitCode::kTimeLimit).
   double quad_time_limit_s = 300.0;
+  // With a proxy (ProxyOptions): the integer-grid map and the quads are made on the proxy from
+  // its own solved field, and the quad vertices are placed on the input's surface
+  // (ProjectQuadsOnto) and relaxed there; param.obj, igm.obj and field.rawfield are then the
+  // proxy's (report.json "results_mesh"). false: the proxy's field starts a solve on the mesh,
+  // and the map and the quads are the mesh's (speed issue, item 1; benchmarks/README.md).
+  bool quads_on_proxy = true;
 
   bool quads() const { return inputs.quad_size > 0.0 || inputs.target_quads > 0; }
 };

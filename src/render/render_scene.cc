@@ -40,12 +40,12 @@ RenderScene SceneFromMesh(const TriMesh& mesh) {
 }
 
 RenderScene SceneFromRun(const FieldRun& run) {
-  const TriMesh& mesh = run.input.mesh;
+  const TriMesh& mesh = ResultsMesh(run);
   RenderScene scene = SceneFromMesh(mesh);
   const FrameField& field = run.on_mesh.field;
   for (int f = 0; f < field.num_faces(); ++f)
-    scene.frame.push_back({run.input.geometry.ToWorld(f, field.alpha(f)),
-                           run.input.geometry.ToWorld(f, field.beta(f))});
+    scene.frame.push_back({ResultsGeometry(run).ToWorld(f, field.alpha(f)),
+                           ResultsGeometry(run).ToWorld(f, field.beta(f))});
   const IntegrationResult& integration = run.on_mesh.integration;
   if (integration.ok) {
     const Singularities& s = integration.singularities;

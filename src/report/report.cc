@@ -166,25 +166,27 @@ json Result(const FieldRun& run, double total_seconds) {
     gone += std::max(0, d.integration.singularities_gone);
   }
   const int steps = run.solve.report.total_accepted_steps;
-  json r = {{"ok", run.solve.report.ok},
-            {"error", run.solve.report.error},
-            {"termination", run.solve.report.termination},
-            {"iterations", steps},
-            {"stages", run.solve.report.stages.size()},
-            {"solve_seconds", run.solve.report.seconds},
-            // The whole field solve: the proxy's (everything it does) and the mesh's.
-            {"field_seconds", run.proxy.seconds + run.solve.report.seconds},
-            {"jacobian_seconds", jac},
-            {"residual_seconds", res},
-            {"linear_solver_seconds", lin},
-            {"preprocessor_seconds", pre},
-            {"seconds_per_iteration", steps > 0 ? run.solve.report.seconds / steps : 0.0},
-            {"total_seconds", total_seconds},
-            {"singularities_born", born},
-            {"singularities_gone", gone},
-            {"curl_max_reduction",
-             final_d.curl.max > 0 ? run.initial.diagnostics.curl.max / final_d.curl.max : 0.0},
-            {"diagnostics", Diagnostics(final_d)}};
+  json r = {
+      {"ok", run.solve.report.ok},
+      {"error", run.solve.report.error},
+      {"termination", run.solve.report.termination},
+      {"iterations", steps},
+      {"stages", run.solve.report.stages.size()},
+      {"solve_seconds", run.solve.report.seconds},
+      // The whole field solve: the proxy's (everything it does) and the mesh's.
+      // (With the quads made on the proxy, `solve` is the proxy's own: counted once.)
+      {"field_seconds", run.proxy.seconds + (run.quads_on_proxy ? 0.0 : run.solve.report.seconds)},
+      {"jacobian_seconds", jac},
+      {"residual_seconds", res},
+      {"linear_solver_seconds", lin},
+      {"preprocessor_seconds", pre},
+      {"seconds_per_iteration", steps > 0 ? run.solve.report.seconds / steps : 0.0},
+      {"total_seconds", total_seconds},
+      {"singularities_born", born},
+      {"singularities_gone", gone},
+      {"curl_max_reduction",
+       final_d.curl.max > 0 ? run.initial.diagnostics.curl.max / final_d.curl.max : 0.0},
+      {"diagnostics", Diagnostics(final_d)}};
   if (counted) {
     r["factorizations"] = factorizations;
     r["cg_iterations"] = cg_iterations;
@@ -290,8 +292,17 @@ json QuadsJson(const FieldRun& run) {
     if (w.kind == QuadDefect::Kind::kInvertedQuad) one["scaled_jacobian"] = w.scaled_jacobian;
     where.push_back(one);
   }
+  const QuadProjectionReport& p = run.quad.projection;
   return {{"ok", true},
           {"time_limit_hit", run.quad.time_limit_hit},
+          {"made_on", run.quads_on_proxy ? "proxy" : "input"},
+          {"projection",
+           {{"vertices", p.vertices},
+            {"boundary_vertices", p.boundary_vertices},
+            {"max_distance", p.max_distance},
+            {"mean_distance", p.mean_distance},
+            {"inverted_by_projection", p.inverted_by_projection},
+            {"seconds", p.seconds}}},
           {"defects",
            {{"count", d.Count()},
             {"hole_edges", d.hole_edges},
@@ -467,10 +478,16 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
     j["quad_scale_design"] = QuadScaleDesign(run);
     j["result_on_mesh"] = Diagnostics(run.on_mesh.diagnostics);
   }
-  if (run.on_mesh.integration.ok &&
+  if (run.on_mesh.integration.ok && !run.quads_on_proxy &&
       run.on_mesh.measures.face_poisson_error.size() == run.input.component_of_face.size())
     j["components"] = Components(run);
   j["stopping_test"] = StoppingTestJson(run);
+  // The mesh that field.rawfield, param.obj, igm.obj, singularities.sings, seams.txt and the
+  // integration and integer_grid sections refer to.
+  const TriMesh& results = ResultsMesh(run);
+  j["results_mesh"] = {{"mesh", run.quads_on_proxy ? "proxy" : "input"},
+                       {"vertices", results.n_vertices()},
+                       {"faces", results.n_faces()}};
   const RunOutcome outcome = Outcome(run);
   j["outcome"] = {{"exit_code", static_cast<int>(outcome.code)}, {"reason", outcome.reason}};
   return j.dump(2) + "\n";

@@ -41,16 +41,17 @@ bool WriteRunOutputs(const FieldInputs& inputs, const FieldRun& run, const Outpu
     return true;
   };
   const FrameField& result = run.on_mesh.field;
-  if (!write("field.rawfield", FormatRawField(result, run.input.geometry))) return false;
+  if (!write("field.rawfield", FormatRawField(result, ResultsGeometry(run)))) return false;
   const IntegrationResult& integration = run.on_mesh.integration;
-  if (integration.ok && !(write("param.obj", FormatParamObj(run.input.mesh, integration.param)) &&
-                          (!options.write_ply ||
-                           write("param.ply", FormatParamPly(run.input.mesh, integration.param))) &&
-                          write("singularities.sings", FormatSings(integration.singularities)) &&
-                          write("seams.txt", FormatSeams(run.input.mesh, integration.cut))))
+  if (integration.ok &&
+      !(write("param.obj", FormatParamObj(ResultsMesh(run), integration.param)) &&
+        (!options.write_ply ||
+         write("param.ply", FormatParamPly(ResultsMesh(run), integration.param))) &&
+        write("singularities.sings", FormatSings(integration.singularities)) &&
+        write("seams.txt", FormatSeams(ResultsMesh(run), integration.cut))))
     return false;
   if (run.quad.ok &&
-      !(write("igm.obj", FormatParamObj(run.input.mesh, run.on_mesh.grid.rounded.param)) &&
+      !(write("igm.obj", FormatParamObj(ResultsMesh(run), run.on_mesh.grid.rounded.param)) &&
         write("quads.obj", FormatQuadObj(run.quad.quads)) &&
         (!options.write_ply || write("quads.ply", FormatQuadPly(run.quad.quads)))))
     return false;
@@ -73,8 +74,10 @@ std::vector<SummaryLine> RunSummaryLines(const FieldRun& run, double seconds,
   const ParamMeasures& m = run.on_mesh.measures;
   const IntegrationResult& integration = run.on_mesh.integration;
   const std::string on_proxy =
-      run.proxy.used ? Format(" (and %d on the proxy)", run.proxy.solve.report.total_accepted_steps)
-                     : std::string();
+      run.quads_on_proxy ? std::string(" on the proxy")
+      : run.proxy.used
+          ? Format(" (and %d on the proxy)", run.proxy.solve.report.total_accepted_steps)
+          : std::string();
   out(Format("%s after %d iterations%s in %.2fs (%s)",
              !run.solve.report.ok          ? "FAILED"
              : run.solve.stopping_test_met ? "done"
