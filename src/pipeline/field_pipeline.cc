@@ -609,6 +609,14 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     result.projection = ProjectQuadsOnto(*placement.design, *placement.surface, &result.quads);
   const TriMesh& mesh = placed ? *placement.surface : input.mesh;
   result.relax = RelaxQuads(mesh, features.feature_edge, options.relax, &result.quads);
+  if (progress) {
+    char line[256];
+    std::snprintf(line, sizeof(line),
+                  "quads: %s%d relaxation sweeps (%.2fs), mean corner-angle deviation %.2f deg",
+                  placed ? "placed on the mesh, " : "", result.relax.sweeps, result.relax.seconds,
+                  result.relax.angle_deviation_after);
+    progress(line);
+  }
   result.defects = MeasureQuadDefects(result.quads, static_cast<int>(mesh.n_vertices()) -
                                                         static_cast<int>(mesh.n_edges()) +
                                                         static_cast<int>(mesh.n_faces()));

@@ -1,5 +1,7 @@
 #include "pipeline/run_pipeline.h"
 
+#include <chrono>
+
 #include "pipeline/proxy_solve.h"
 #include "util/string_format.h"
 
@@ -7,14 +9,12 @@ namespace ipvf {
 namespace {
 
 // The lines before the solve: the mesh and the initial field, and the quad-scale design.
-void ReportStart(const FieldRun& run, const PipelineOptions& options, const PipelineHooks& hooks) {
+void ReportStart(const FieldRun& run, const PipelineHooks& hooks) {
   if (!hooks.progress) return;
   const InitialFieldResult& initial = run.initial;
-  hooks.progress(
-      Format("%s: %zu faces, %zu constraints, initial field from %s (%.2fs), max curl %.2e",
-             options.inputs.mesh_path.c_str(), run.input.mesh.n_faces(),
-             run.constraints.constraints.size(), initial.source.c_str(), initial.info.seconds,
-             initial.diagnostics.curl.max));
+  hooks.progress(Format("%zu constraints, initial field from %s (%.2fs), max curl %.2e",
+                        run.constraints.constraints.size(), initial.source.c_str(),
+                        initial.info.seconds, initial.diagnostics.curl.max));
   const DesignMesh& design = initial.design;
   if (design.active)
     hooks.progress(Format(
@@ -41,29 +41,22 @@ void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun*
     return;
   }
   const ProxyResult& proxy = run->proxy;
+  // The proxy's line, then what comes after it.
+  const std::string line = Format(
+      "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities (initial field %d)",
+      proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
+      proxy.seconds, proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
+      proxy.singularities_proxy, proxy.singularities_initial);
   if (options.quads_on_proxy) {
     // The proxy's field is the run's: no solve on the mesh.
     run->quads_on_proxy = true;
     run->solve = proxy.solve;
-    if (hooks.progress)
-      hooks.progress(Format(
-          "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities; the quads "
-          "are made on it and placed on the mesh",
-          proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
-          proxy.seconds,
-          proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
-          proxy.singularities_proxy));
+    if (hooks.progress) hooks.progress(line + "; the quads are made on it and placed on the mesh");
     return;
   }
   if (hooks.progress)
-    hooks.progress(Format(
-        "proxy: %zu faces (%.2fs), %d iterations in %.2fs, %s; %d singularities (initial field "
-        "%d, start on the mesh %d); the mesh's solve starts at w_s %.3g",
-        proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
-        proxy.seconds,
-        proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
-        proxy.singularities_proxy, proxy.singularities_initial, proxy.singularities_warm_start,
-        proxy.w_smooth_next));
+    hooks.progress(line + Format("; the mesh's solve starts at w_s %.3g with %d singularities",
+                                 proxy.w_smooth_next, proxy.singularities_warm_start));
   run->solve = SolveField(OptionsOnMesh(proxy, options.solver), options.stopping, domain,
                           run->initial, hooks.progress, &run->proxy.warm_start);
 }
@@ -84,18 +77,37 @@ PipelineOptions EffectiveOptions(const PipelineOptions& options) {
   return o;
 }
 
-bool RunPipeline(const PipelineOptions& given, const PipelineHooks& hooks, FieldRun* run,
+bool RunPipeline(const PipelineOptions& given, const PipelineHooks& caller_hooks, FieldRun* run,
                  std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  // Every progress line starts with the time since the start of the run, so that a long run
+  // shows where it is (the clock is only printed, never used to decide anything).
+  PipelineHooks hooks = caller_hooks;
+  if (caller_hooks.progress)
+    hooks.progress = [&](const std::string& line) {
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      caller_hooks.progress(Format("[%.1fs] ", seconds) + line);
+    };
   const PipelineOptions options = EffectiveOptions(given);
   if (!options.solver.IsValid(error)) {
     *error = "--" + *error;
     return false;
   }
-  if (!PrepareField(options.inputs, run, error)) return false;
+  // Stages 1-3 (PrepareField), with a line after reading the mesh: on a large mesh reading and
+  // checking it takes seconds.
+  if (!ReadMeshInput(options.inputs, &run->input, error)) return false;
+  if (hooks.progress)
+    hooks.progress(Format("read %s: %zu vertices, %zu faces, %d component(s)",
+                          options.inputs.mesh_path.c_str(), run->input.mesh.n_vertices(),
+                          run->input.mesh.n_faces(), run->input.num_components));
+  if (!GatherConstraints(options.inputs, run->input, &run->constraints, error) ||
+      !DesignInitialField(options.inputs, run->input, run->constraints, &run->initial, error))
+    return false;
   if (hooks.warning)
     for (const std::string& w : PrepareWarnings(*run)) hooks.warning(w);
   if (hooks.prepared && !hooks.prepared(*run, error)) return false;
-  ReportStart(*run, options, hooks);
+  ReportStart(*run, hooks);
   Solve(options, hooks, run);
   if (options.quads() && run->solve.integration.ok) {
     // The quad size is in the input's mean edge lengths, and the quads are counted on its area,
