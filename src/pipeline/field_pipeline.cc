@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "field/curvature_constraints.h"
 #include "field/field_io.h"
@@ -536,6 +537,19 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   // One rounding and its quad mesh; the kept one is the first with the fewest defects. Each
   // rounding gets what is left of the safety cap as its own.
   int solves = 0, roundings = 0;
+  // The defects of a traced quad mesh that its positions cannot change: holes, non-quad faces
+  // away from the boundary, non-manifold edges, another Euler characteristic (QuadDefects
+  // without the inverted quads, which the relaxation may still unfold). What the retries
+  // minimize: the extraction's own counts (QuadExtractionReport::Defects) include what its
+  // clean-up already removed from the written mesh (dangling lines, pillows, digons).
+  const TriMesh& traced = input.mesh;
+  const int input_euler = static_cast<int>(traced.n_vertices()) -
+                          static_cast<int>(traced.n_edges()) + static_cast<int>(traced.n_faces());
+  auto written_defects = [&](const QuadMesh& q) {
+    const QuadDefects d = MeasureQuadDefects(q, input_euler);
+    return d.Count() - d.inverted_quads;
+  };
+  int kept_defects = 0;
   auto attempt = [&](const IntegerGridOptions& o) {
     IntegerGridOptions capped = o;
     if (o.time_limit_s > 0.0) capped.time_limit_s = std::max(o.time_limit_s - elapsed(), 1e-9);
@@ -546,32 +560,35 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     if (!grid.ok) return grid.error;
     QuadMesh quads;
     const QuadExtractionReport report = ExtractQuads(input.mesh, grid.rounded.param, &quads);
+    const int defects = written_defects(quads);
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof(line),
-                    "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects (%d away from "
-                    "the boundary), %.2fs",
+                    "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects in the mesh (%d "
+                    "in the tracing, %d away from the boundary), %.2fs",
                     roundings, o.avoid_flips ? "flip check" : "nearest", o.scale_factor,
-                    report.quads, report.Defects(), report.Defects(/*interior_only=*/true),
+                    report.quads, defects, report.Defects(), report.Defects(/*interior_only=*/true),
                     elapsed());
       progress(line);
     }
-    // Fewest defects away from the boundary first (a coarser scale has fewer boundary
-    // polygons on an open mesh, which is no reason to take it), then in all.
-    const auto key = [](const QuadExtractionReport& r) {
-      return std::make_pair(r.Defects(/*interior_only=*/true), r.Defects());
+    // Fewest defects in the written mesh first, then in the tracing away from the boundary (a
+    // coarser scale has fewer boundary polygons on an open mesh, which is no reason to take
+    // it), then in all.
+    const auto key = [](int written, const QuadExtractionReport& r) {
+      return std::make_tuple(written, r.Defects(/*interior_only=*/true), r.Defects());
     };
-    if (!result.ok || key(report) < key(result.report)) {
+    if (!result.ok || key(defects, report) < key(kept_defects, result.report)) {
       result.ok = true;
       result.grid = std::move(grid);
       result.quads = std::move(quads);
       result.report = report;
+      kept_defects = defects;
     }
     return std::string();
   };
   result.error = attempt(options);
   if (!result.ok) return result;
-  // While the quad mesh has defects away from the boundary, round again, at most
+  // While the written quad mesh has defects (written_defects), round again, at most
   // options.max_retries times (a count, never a clock: the same quads on every machine):
   //  - first to the nearest integers, without the flip check, which is greedy too and on some
   //    meshes ends with more defects than the nearest rounding (benchmarks/README.md);
@@ -593,7 +610,7 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     retries.push_back(other);
   }
   for (size_t k = 0; k < retries.size() && static_cast<int>(k) < options.max_retries; ++k) {
-    if (result.report.Defects(/*interior_only=*/true) == 0) break;
+    if (kept_defects == 0) break;
     if (options.time_limit_s > 0.0 && elapsed() >= options.time_limit_s) {
       result.time_limit_hit = true;
       break;
