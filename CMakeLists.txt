@@ -180,17 +180,22 @@ get_filename_component(ipvf_osmesa_library "${ipvf_osmesa_library}" REALPATH)
 set_source_files_properties(src/render/gl_api.cc PROPERTIES
   COMPILE_DEFINITIONS "IPVF_OSMESA_LIBRARY=\"${ipvf_osmesa_library}\"")
 
+# --help in groups for the tools (tools/flag_help.h).
+add_library(ipvf_flag_help STATIC tools/flag_help.cc)
+target_include_directories(ipvf_flag_help PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ipvf_flag_help PUBLIC gflags)
+ipvf_warnings(ipvf_flag_help)
 add_executable(ipvf tools/ipvf.cc)
-target_link_libraries(ipvf PRIVATE ipvf_core ipvf_render gflags)
+target_link_libraries(ipvf PRIVATE ipvf_core ipvf_render ipvf_flag_help gflags)
 ipvf_warnings(ipvf)
 
 add_executable(ipvf_render_tool tools/ipvf_render.cc)
 set_target_properties(ipvf_render_tool PROPERTIES OUTPUT_NAME ipvf_render)
-target_link_libraries(ipvf_render_tool PRIVATE ipvf_core ipvf_render gflags)
+target_link_libraries(ipvf_render_tool PRIVATE ipvf_core ipvf_render ipvf_flag_help gflags)
 ipvf_warnings(ipvf_render_tool)
 
 add_executable(ipvf_batch tools/ipvf_batch.cc)
-target_link_libraries(ipvf_batch PRIVATE ipvf_core ipvf_render gflags)
+target_link_libraries(ipvf_batch PRIVATE ipvf_core ipvf_render ipvf_flag_help gflags)
 add_dependencies(ipvf_batch ipvf)
 ipvf_warnings(ipvf_batch)
 

@@ -263,6 +263,23 @@ TEST(EndToEndTest, UnmetStoppingTestExitsWithThreeAndSaysSo) {
   EXPECT_TRUE(fs::exists(out + "/param.obj"));
 }
 
+// --help: ipvf's own flags first, in groups, with their defaults; glog's only under --helpfull.
+TEST(EndToEndTest, HelpListsTheToolsFlagsInGroupsAndNotGlogs) {
+  std::string help, full;
+  ASSERT_EQ(RunIpvf("--help", &help), 0) << help;
+  EXPECT_EQ(help.rfind("ipvf: integrable frame fields", 0), 0u) << help.substr(0, 200);
+  for (const char* group :
+       {"Input:", "Field", "Solve", "Integration", "Quads:", "Output:", "Runtime:"})
+    EXPECT_NE(help.find(std::string("\n") + group), std::string::npos) << group;
+  for (const char* flag : {"--mesh=", "--w_smooth=1", "--barrier_s=0.5", "--stop_curl=0.001",
+                           "--target_quads=0", "--quads_on_proxy=true", "--num_threads=0"})
+    EXPECT_NE(help.find(flag), std::string::npos) << flag;
+  EXPECT_EQ(help.find("\nOther:"), std::string::npos) << "a flag of tools/ipvf.cc in no group";
+  EXPECT_EQ(help.find("logtostderr"), std::string::npos);
+  RunIpvf("--helpfull", &full);
+  EXPECT_NE(full.find("logtostderr"), std::string::npos);
+}
+
 TEST(EndToEndTest, BadInputGivesOneLineAndNoOutput) {
   const std::string out = testing::TempDir() + "/e2e_bad";
   fs::remove_all(out);

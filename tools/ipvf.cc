@@ -26,6 +26,7 @@
 #include "render/render_scene.h"
 #include "report/run_outputs.h"
 #include "solve/solver_options.h"
+#include "tools/flag_help.h"
 #include "util/blas_threads.h"
 
 // Every flag's default is the library's (src/pipeline/run_pipeline.h): one place defines each.
@@ -370,6 +371,31 @@ bool InputsFromFlags(ipvf::FieldInputs* inputs, std::string* error) {
   return true;
 }
 
+// --help's groups (tools/flag_help.h); a flag of this file in none is listed under "Other".
+const std::vector<ipvf::FlagGroup> kHelpGroups = {
+    {"Input",
+     {"mesh", "constraints", "constraints_dmat", "constraints_dmat_level", "strokes",
+      "curvature_constraints", "curvature_min_anisotropy", "align_sharp_edges", "align_boundary",
+      "feature_min_chain_edges", "feature_corner_angle", "init_field", "init_field_convention",
+      "init_noise", "init_noise_seed", "repair", "repair_min_component_faces"}},
+    {"Field (the energy of paper Eq. 16-23)",
+     {"w_smooth", "w_polycurl", "w_polyquotient", "w_barrier", "barrier_s", "w_constraint",
+      "partial_constraints", "w_regularization", "w_regularization_unconstrained", "w_matched_curl",
+      "matched_curl_settle", "matched_curl_flip_free"}},
+    {"Solve (schedule and minimizer)",
+     {"iterations_per_stage", "smoothness_decay", "max_iterations", "minimizer", "linear_solver",
+      "sparse_linear_algebra_library", "ordering", "initial_trust_region_radius",
+      "hand_coded_jacobians", "function_tolerance", "reuse_factorization", "max_cg_iterations",
+      "cg_tolerance", "max_step_growth", "release_factor_between_stages"}},
+    {"Integration and the stopping test", {"stopping_test", "stop_curl", "stop_poisson_error"}},
+    {"Quads",
+     {"target_quads", "quad_size", "design_smoothing", "cancel_singularity_pairs",
+      "proxy_faces_per_quad", "proxy_min_faces", "quads_on_proxy", "quad_relax_sweeps",
+      "quad_time_limit_s"}},
+    {"Output", {"output_dir", "write_ply", "render", "render_size", "render_view", "quiet"}},
+    {"Runtime", {"num_threads", "blas_threads"}},
+};
+
 // Flags -> the pipeline's options; false with one line naming the flag.
 bool PipelineOptionsFromFlags(ipvf::PipelineOptions* options, std::string* error) {
   if (!CheckRunFlags(error) || !InputsFromFlags(&options->inputs, error)) return false;
@@ -415,15 +441,17 @@ std::map<std::string, std::string> RunFlags(const ipvf::PipelineOptions& options
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
-  gflags::SetUsageMessage(
-      "integrable frame fields on triangle meshes\n"
+  const std::string usage =
+      "ipvf: integrable frame fields on triangle meshes, their seamless parameterization and "
+      "quads\n"
       "  ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC] "
-      "[--flagfile=configs/paper.flags]");
+      "[--target_quads=N | --quad_size=S] [--flagfile=configs/paper.flags]";
+  gflags::SetUsageMessage(usage);
   // Ceres logs a 20-line dump of the residual block at WARNING when an evaluation gives NaN;
   // ipvf reports the fault itself in one line, so only glog ERRORs are shown unless the user
   // passes --minloglevel=0.
   FLAGS_minloglevel = google::GLOG_ERROR;
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  if (ipvf::ParseFlagsWithHelp(&argc, &argv, "tools/ipvf.cc", usage, kHelpGroups)) return 0;
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
   if (argc > 1)

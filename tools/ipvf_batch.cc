@@ -28,6 +28,7 @@
 #include "pipeline/run_pipeline.h"
 #include "render/render_results.h"
 #include "report/batch_summary.h"
+#include "tools/flag_help.h"
 #include "util/atomic_file.h"
 
 DEFINE_string(input_dir, "", "Folder of meshes (.obj, .off, .ply, .stl) with optional sidecars.");
@@ -244,12 +245,18 @@ int main(int argc, char** argv) {
   }
   int kept_argc = static_cast<int>(kept.size());
   char** kept_argv = kept.data();
-  gflags::SetUsageMessage(
-      "ipvf over a folder of meshes\n"
+  const std::string usage =
+      "ipvf_batch: ipvf over a folder of meshes\n"
       "  ipvf_batch --input_dir=DIR --output_dir=OUT [--flagfile=F] [--jobs=N] [--resume]\n"
       "             [--per_mesh_timeout_s=S] [--shard=K/N]\n"
-      "  ipvf_batch --merge=OUT1,OUT2,... --output_dir=OUT");
-  gflags::ParseCommandLineFlags(&kept_argc, &kept_argv, true);
+      "  ipvf_batch --merge=OUT1,OUT2,... --output_dir=OUT";
+  gflags::SetUsageMessage(usage);
+  if (ipvf::ParseFlagsWithHelp(&kept_argc, &kept_argv, "tools/ipvf_batch.cc", usage,
+                               {{"Batch",
+                                 {"input_dir", "output_dir", "jobs", "resume", "per_mesh_timeout_s",
+                                  "shard", "merge", "ipvf"}},
+                                {"Pictures", {"render", "render_size"}}}))
+    return 0;
   if (kept_argc > 1) return Fail(std::string("unexpected argument '") + kept_argv[1] + "'");
   if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
   std::error_code ec;

@@ -14,6 +14,7 @@
 
 #include "render/render_results.h"
 #include "render/render_scene.h"
+#include "tools/flag_help.h"
 
 DEFINE_string(result_dir, "", "An ipvf result folder (param.obj, field.rawfield, ...).");
 DEFINE_string(mesh, "", "The input mesh, when the folder has no param.obj.");
@@ -36,8 +37,14 @@ int Fail(const std::string& message) {
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
-  gflags::SetUsageMessage("pictures of an ipvf result folder\n  ipvf_render --result_dir=D");
-  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  const std::string usage =
+      "ipvf_render: pictures of an ipvf result folder\n  ipvf_render --result_dir=D";
+  gflags::SetUsageMessage(usage);
+  if (ipvf::ParseFlagsWithHelp(
+          &argc, &argv, "tools/ipvf_render.cc", usage,
+          {{"Pictures",
+            {"result_dir", "mesh", "output_dir", "render_size", "render_view", "thumbnail_size"}}}))
+    return 0;
   if (argc > 1)
     return Fail(std::string("unexpected argument '") + argv[1] + "' (flags are --name=value)");
   if (FLAGS_result_dir.empty()) return Fail("--result_dir is required");
