@@ -534,22 +534,19 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
   for (const FeatureChain& chain : features.chains) options.aligned_chains.push_back(chain.edges);
   if (!(options.surface_area > 0.0))
     for (double a : input.geometry.face_area) options.surface_area += a;
-  // One rounding and its quad mesh; the kept one is the first with the fewest defects. Each
-  // rounding gets what is left of the safety cap as its own.
+  // Where the quads end: on input.mesh, or placed on placement.surface.
+  const bool placed = placement.design != nullptr && placement.surface != nullptr;
+  const TriMesh& mesh = placed ? *placement.surface : input.mesh;
+  const int input_euler = static_cast<int>(mesh.n_vertices()) - static_cast<int>(mesh.n_edges()) +
+                          static_cast<int>(mesh.n_faces());
+  // One rounding and the quad mesh it gives, finished as it would be written: traced, placed,
+  // relaxed and checked (QuadDefects). The kept one is the first with the fewest defects in
+  // the written mesh, then in the tracing away from the boundary (a coarser scale has fewer
+  // boundary polygons on an open mesh, which is no reason to take it), then in all: the
+  // tracing's own count (QuadExtractionReport::Defects) includes what its clean-up removed
+  // before writing (dangling lines, pillows, digons). Each rounding gets what is left of the
+  // safety cap as its own.
   int solves = 0, roundings = 0;
-  // The defects of a traced quad mesh that its positions cannot change: holes, non-quad faces
-  // away from the boundary, non-manifold edges, another Euler characteristic (QuadDefects
-  // without the inverted quads, which the relaxation may still unfold). What the retries
-  // minimize: the extraction's own counts (QuadExtractionReport::Defects) include what its
-  // clean-up already removed from the written mesh (dangling lines, pillows, digons).
-  const TriMesh& traced = input.mesh;
-  const int input_euler = static_cast<int>(traced.n_vertices()) -
-                          static_cast<int>(traced.n_edges()) + static_cast<int>(traced.n_faces());
-  auto written_defects = [&](const QuadMesh& q) {
-    const QuadDefects d = MeasureQuadDefects(q, input_euler);
-    return d.Count() - d.inverted_quads;
-  };
-  int kept_defects = 0;
   auto attempt = [&](const IntegerGridOptions& o) {
     IntegerGridOptions capped = o;
     if (o.time_limit_s > 0.0) capped.time_limit_s = std::max(o.time_limit_s - elapsed(), 1e-9);
@@ -560,36 +557,38 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     if (!grid.ok) return grid.error;
     QuadMesh quads;
     const QuadExtractionReport report = ExtractQuads(input.mesh, grid.rounded.param, &quads);
-    const int defects = written_defects(quads);
+    QuadProjectionReport projection;
+    if (placed) projection = ProjectQuadsOnto(*placement.design, *placement.surface, &quads);
+    const QuadRelaxReport relax = RelaxQuads(mesh, features.feature_edge, options.relax, &quads);
+    const QuadDefects defects = MeasureQuadDefects(quads, input_euler);
     if (progress) {
       char line[256];
       std::snprintf(line, sizeof(line),
-                    "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects in the mesh (%d "
-                    "in the tracing, %d away from the boundary), %.2fs",
+                    "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects in the written "
+                    "mesh (%d in the tracing, %d away from the boundary), %.2fs",
                     roundings, o.avoid_flips ? "flip check" : "nearest", o.scale_factor,
-                    report.quads, defects, report.Defects(), report.Defects(/*interior_only=*/true),
-                    elapsed());
+                    report.quads, defects.Count(), report.Defects(),
+                    report.Defects(/*interior_only=*/true), elapsed());
       progress(line);
     }
-    // Fewest defects in the written mesh first, then in the tracing away from the boundary (a
-    // coarser scale has fewer boundary polygons on an open mesh, which is no reason to take
-    // it), then in all.
-    const auto key = [](int written, const QuadExtractionReport& r) {
-      return std::make_tuple(written, r.Defects(/*interior_only=*/true), r.Defects());
+    const auto key = [](const QuadDefects& d, const QuadExtractionReport& r) {
+      return std::make_tuple(d.Count(), r.Defects(/*interior_only=*/true), r.Defects());
     };
-    if (!result.ok || key(defects, report) < key(kept_defects, result.report)) {
+    if (!result.ok || key(defects, report) < key(result.defects, result.report)) {
       result.ok = true;
       result.grid = std::move(grid);
       result.quads = std::move(quads);
       result.report = report;
-      kept_defects = defects;
+      result.projection = projection;
+      result.relax = relax;
+      result.defects = defects;
     }
     return std::string();
   };
   result.error = attempt(options);
   if (!result.ok) return result;
-  // While the written quad mesh has defects (written_defects), round again, at most
-  // options.max_retries times (a count, never a clock: the same quads on every machine):
+  // While the written quad mesh has defects, round again, at most options.max_retries times (a
+  // count, never a clock: the same quads on every machine):
   //  - first to the nearest integers, without the flip check, which is greedy too and on some
   //    meshes ends with more defects than the nearest rounding (benchmarks/README.md);
   //  - then at a scale 2% or 4% off the one asked for (at most 8% more or fewer quads; the
@@ -610,22 +609,18 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
     retries.push_back(other);
   }
   for (size_t k = 0; k < retries.size() && static_cast<int>(k) < options.max_retries; ++k) {
-    if (kept_defects == 0) break;
+    if (result.defects.Count() == 0) break;
     if (options.time_limit_s > 0.0 && elapsed() >= options.time_limit_s) {
       result.time_limit_hit = true;
       break;
     }
     attempt(retries[k]);
   }
-  // Every rounding and extraction but the kept extraction (QuadExtractionReport::seconds).
-  result.grid.seconds = elapsed() - result.report.seconds;
+  // Everything of the stage but the kept tracing and relaxation (QuadExtractionReport::seconds,
+  // QuadRelaxReport::seconds), which report.json gives apart.
+  result.grid.seconds = elapsed() - result.report.seconds - result.relax.seconds;
   result.grid.solves = solves;
   result.grid.roundings = roundings;
-  const bool placed = placement.design != nullptr && placement.surface != nullptr;
-  if (placed)
-    result.projection = ProjectQuadsOnto(*placement.design, *placement.surface, &result.quads);
-  const TriMesh& mesh = placed ? *placement.surface : input.mesh;
-  result.relax = RelaxQuads(mesh, features.feature_edge, options.relax, &result.quads);
   if (progress) {
     char line[256];
     std::snprintf(line, sizeof(line),
@@ -634,9 +629,6 @@ QuadResult ComputeQuads(const IntegerGridOptions& grid_options, const MeshInput&
                   result.relax.angle_deviation_after);
     progress(line);
   }
-  result.defects = MeasureQuadDefects(result.quads, static_cast<int>(mesh.n_vertices()) -
-                                                        static_cast<int>(mesh.n_edges()) +
-                                                        static_cast<int>(mesh.n_faces()));
   return result;
 }
 

@@ -323,17 +323,16 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
                        const FrameField* start = nullptr);
 
 // Stage 5: the integer-grid map of `field` (where it was solved) and the quad mesh extracted
-// from it on input.mesh. While the traced quad mesh has defects that its positions cannot
-// change (holes, non-quad faces away from the boundary, non-manifold edges, another Euler
-// characteristic) it rounds again, at most options.max_retries times: to the nearest integers
-// (with options.avoid_flips), then at scales 2% and 4% off the one asked for; it keeps the first
-// quad mesh with the fewest such defects, then the fewest in the tracing away from the boundary,
-// then in all (IntegerGridMap::roundings, avoid_flips, scale_factor say which).
-// options.time_limit_s caps the whole stage (time_limit_hit). `progress` (may be empty) gets a line
-// per rounding. The quad size is in options.mean_edge_length and area options.surface_area when
-// set, else input's. With a `placement` (quads made on the proxy), the quads are traced on
-// input.mesh and then placed on placement.surface through placement.design (ProjectQuadsOnto),
-// where they are relaxed and checked; without, all of it on input.mesh.
+// from it on input.mesh, placed (with a `placement`), relaxed and checked. While the written
+// quad mesh has defects (QuadDefects) it rounds again, at most options.max_retries times: to
+// the nearest integers (with options.avoid_flips), then at scales 2% and 4% off the one asked
+// for; it keeps the first quad mesh with the fewest defects, then the fewest in the tracing away
+// from the boundary, then in all (IntegerGridMap::roundings, avoid_flips, scale_factor say
+// which). options.time_limit_s caps the whole stage (time_limit_hit). `progress` (may be empty)
+// gets a line per rounding. The quad size is in options.mean_edge_length and area
+// options.surface_area when set, else input's. With a `placement` (quads made on the proxy),
+// the quads are traced on input.mesh and placed on placement.surface through placement.design
+// (ProjectQuadsOnto), where they are relaxed and checked.
 struct QuadPlacement {
   const TriMesh* design = nullptr;   // the mesh the proxy was decimated from
   const TriMesh* surface = nullptr;  // the input (same faces as `design`)
