@@ -56,7 +56,7 @@ add_executable(ipvf_tests
 target_link_libraries(ipvf_tests PRIVATE ipvf_core ipvf_render GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(ipvf_tests PRIVATE
   IPVF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IPVF_SHARED_MESHES_DIR="${PROJECT_SOURCE_DIR}/../shared/meshes"
+  IPVF_TEST_MESHES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/meshes"
   IPVF_BINARY="$<TARGET_FILE:ipvf>"
   IPVF_BATCH_BINARY="$<TARGET_FILE:ipvf_batch>"
   IPVF_RENDER_BINARY="$<TARGET_FILE:ipvf_render_tool>")

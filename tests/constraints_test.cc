@@ -95,8 +95,8 @@ TEST_F(ConstraintsTest, ErrorsNameFileLineAndProblem) {
 }
 
 TEST(ConstraintsDmatTest, TutorialPairReadsAtBothLevels) {
-  IPVF_REQUIRE_SHARED_MESH(b, "inspired_mesh_510_b.dmat");
-  IPVF_REQUIRE_SHARED_MESH(bc, "inspired_mesh_510_bc.dmat");
+  IPVF_TEST_MESH(b, "inspired_mesh_510_b.dmat");
+  IPVF_TEST_MESH(bc, "inspired_mesh_510_bc.dmat");
   std::vector<RawConstraint> raw;
   std::string error;
   ASSERT_TRUE(ReadConstraintsDmat(b, bc, 2, &raw, &error)) << error;
@@ -134,7 +134,7 @@ TEST(ConstraintsDmatTableTest, IdTableAndPerFaceFlags) {
 }
 
 TEST(ConstraintsDmatTableTest, SharedPerFaceTable) {
-  IPVF_REQUIRE_SHARED_MESH(path, "inspired_mesh.dmat");
+  IPVF_TEST_MESH(path, "inspired_mesh.dmat");
   std::vector<RawConstraint> raw;
   std::string error;
   ASSERT_TRUE(ReadConstraintsDmatTable(path, 4288, 2, &raw, &error)) << error;

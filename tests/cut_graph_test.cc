@@ -51,10 +51,10 @@ TEST(CutGraphTest, InteriorSingularityOfADiskIsJoinedToTheBoundary) {
   EXPECT_EQ(CutMeshEuler(mesh, cut), 1);
 }
 
-TEST(CutGraphTest, SharedMeshesWithHandlesAndHoles) {
-  for (const char* name : {"3holes.off", "plane_holes.obj", "fertility_tri.obj"}) {
-    const std::string path = test::SharedMesh(name);
-    if (path.empty()) GTEST_SKIP() << name << " absent";
+TEST(CutGraphTest, RealMeshesWithHandlesAndHoles) {
+  for (const char* name :
+       {"3holes.off", "plane_holes.obj", "fertility_tri.obj", "demosthenes-low-res.obj"}) {
+    IPVF_TEST_MESH(path, name);
     TriMesh mesh;
     std::string error;
     ASSERT_TRUE(ReadTriMesh(path, &mesh, &error)) << error;

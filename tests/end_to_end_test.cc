@@ -295,8 +295,8 @@ TEST(EndToEndTest, BadInputGivesOneLineAndNoOutput) {
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(EndToEndTest, SharedMeshWithoutConstraints) {
-  IPVF_REQUIRE_SHARED_MESH(mesh, "bumpy.off");
+TEST(EndToEndTest, RealMeshWithoutConstraints) {
+  IPVF_TEST_MESH(mesh, "bumpy.off");
   const std::string out = testing::TempDir() + "/e2e_bumpy";
   std::string log;
   ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --quiet --output_dir=" + out, &log), 0) << log;

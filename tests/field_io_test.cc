@@ -170,7 +170,7 @@ TEST(DmatTest, TruncatedAndBadHeader) {
 }
 
 TEST(DmatTest, ReadsTheAuthorsTutorialConstraints) {
-  IPVF_REQUIRE_SHARED_MESH(b, "inspired_mesh_510_b.dmat");
+  IPVF_TEST_MESH(b, "inspired_mesh_510_b.dmat");
   Eigen::MatrixXd m;
   std::string error;
   ASSERT_TRUE(ReadDmat(b, &m, &error)) << error;

@@ -184,7 +184,7 @@ TEST(IntegerGridMapTest, RoundingAvoidsFlipsWhereItCan) {
   // without a flip. One OpenBLAS thread, as ipvf runs by default (--blas_threads=1): the field
   // depends on the BLAS thread count in its last bits, and which roundings flip with it (at
   // quad size 1 the nearest rounding flipped 4 faces with two threads and none with one).
-  IPVF_REQUIRE_SHARED_MESH(path, "horsers.off");
+  IPVF_TEST_MESH(path, "horsers.off");
   SetBlasThreads(1);
   FieldInputs inputs;
   inputs.mesh_path = path;

@@ -76,7 +76,7 @@ TEST(SingularitiesTest, CompareCountsBirthsAndCancellationsByVertexAndIndex) {
 class PoincareHopfTest : public testing::TestWithParam<std::pair<const char*, int>> {};
 
 TEST_P(PoincareHopfTest, IndexSumIsEulerCharacteristic) {
-  IPVF_REQUIRE_SHARED_MESH(path, GetParam().first);
+  IPVF_TEST_MESH(path, GetParam().first);
   TriMesh mesh;
   std::string error;
   ASSERT_TRUE(ReadTriMesh(path, &mesh, &error)) << error;
@@ -100,11 +100,11 @@ TEST_P(PoincareHopfTest, IndexSumIsEulerCharacteristic) {
   EXPECT_FALSE(s.vertex.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedMeshes, PoincareHopfTest,
+INSTANTIATE_TEST_SUITE_P(RealMeshes, PoincareHopfTest,
                          testing::Values(std::make_pair("bumpy.off", 0),
                                          std::make_pair("torus.obj", 1),
-                                         std::make_pair("joint.obj", 2),
                                          std::make_pair("3holes.off", 3),
+                                         std::make_pair("deckel_input.off", 4),
                                          std::make_pair("fertility_tri.obj", 4)),
                          [](const auto& info) {
                            std::string name = info.param.first;

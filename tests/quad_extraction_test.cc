@@ -278,7 +278,7 @@ TEST(QuadExtractionTest, DefectsAreCountedAndOnlySimplePolygonsWritten) {
 TEST(QuadExtractionTest, Genus0IrregularVerticesAreExactlyTheSingularities) {
   // bumpy.off (closed, genus 0): its integer-grid map at quad size 4 has no flip and every
   // rounded quantity integer (benchmarks/README.md).
-  IPVF_REQUIRE_SHARED_MESH(path, "bumpy.off");
+  IPVF_TEST_MESH(path, "bumpy.off");
   IntegerGridOptions grid;
   grid.quad_size = 4.0;
   FieldRun run;

@@ -135,15 +135,33 @@ TEST(QuadPipelineTest, EveryCountedFaceIsWrittenOrCountedAsNotWritten) {
   ExpectFacesAccountedFor(r, defective, true);
 }
 
-TEST(QuadPipelineTest, SharedMeshFacesAreAccountedFor) {
-  // 129110__sf (genus 24, eight singularities around each screw hole) at 1000 quads: holes
-  // smaller than a quad cannot become quads; its defects must all be counted.
-  IPVF_REQUIRE_SHARED_MESH(path, "129110__sf.obj");
+TEST(QuadPipelineTest, RealMeshFacesAreAccountedFor) {
+  // plane_holes (27 windows, some smaller than a quad) at 1000 quads: the polygons along the
+  // windows and every defect must all be counted.
+  IPVF_TEST_MESH(path, "plane_holes.obj");
   FieldRun run;
   ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 1000, 0.25, &run));
   EXPECT_EQ(run.on_mesh.grid.not_integer, 0);
   EXPECT_EQ(run.on_mesh.grid.unresolved_relations, 0);
+  ExpectFacesAccountedFor(run.quad.report, run.quad.quads, false);
+  EXPECT_GT(run.quad.defects.boundary_polygons, 0);
+}
+
+TEST(QuadPipelineTest, HandlesSmallerThanAQuadAreCounted) {
+  // A closed genus-2 slab whose two square holes are smaller than the quads asked for (a unit
+  // hole, quads of about 1.4): the quad mesh cannot be pure there (docs/quads.md section 7, not
+  // fixed yet), and the run says so with its defects and exit code 5.
+  const std::string path = WriteMesh(test::MakeTwoHoledSlabMesh(4), "ipvf_two_holed_slab");
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(RunQuadPipeline(path, 20, 0.0, &run));
   ExpectFacesAccountedFor(run.quad.report, run.quad.quads, true);
+  const QuadDefects& d = run.quad.defects;
+  EXPECT_EQ(d.input_euler_characteristic, -2);
+  std::printf("two-holed slab at 20 quads: %d quads, Euler characteristic %d, %d defects\n",
+              run.quad.report.quads, d.euler_characteristic, d.Count());
+  EXPECT_GT(d.Count(), 0);
+  EXPECT_EQ(static_cast<int>(d.where.size()) + (d.TopologyMatches() ? 0 : 1), d.Count());
+  EXPECT_EQ(Outcome(run).code, ExitCode::kQuadDefects);
 }
 
 std::string SampleArgs() {

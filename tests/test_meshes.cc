@@ -267,8 +267,8 @@ int RunCommand(const std::string& binary, const std::string& args, std::string* 
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string SharedMesh(const std::string& name) {
-  const std::string path = std::string(IPVF_SHARED_MESHES_DIR) + "/" + name;
+std::string TestMesh(const std::string& name) {
+  const std::string path = std::string(IPVF_TEST_MESHES_DIR) + "/" + name;
   return std::filesystem::exists(path) ? path : std::string();
 }
 

@@ -68,14 +68,16 @@ std::vector<NamedMesh> CurvedMeshes();
 // per test (ctest runs tests in parallel). Returns the exit code, or -1 if it did not exit.
 int RunCommand(const std::string& binary, const std::string& args, std::string* output);
 
-// Path of a shared mesh, or "" when ../shared/meshes is absent.
-std::string SharedMesh(const std::string& name);
+// Path of a file of tests/data/meshes, or "" when it is not there.
+std::string TestMesh(const std::string& name);
 
 }  // namespace ipvf::test
 
 // Skips the current test when the shared mesh is absent.
-#define IPVF_REQUIRE_SHARED_MESH(var, name)               \
-  const std::string var = ::ipvf::test::SharedMesh(name); \
-  if (var.empty()) GTEST_SKIP() << "../shared/meshes/" << name << " absent"
+// The path of a file of tests/data/meshes (real meshes, with their provenance in its README); the
+// test fails when it is missing, so every test runs in any clone.
+#define IPVF_TEST_MESH(var, name)                       \
+  const std::string var = ::ipvf::test::TestMesh(name); \
+  ASSERT_FALSE(var.empty()) << "tests/data/meshes/" << name << " missing"
 
 #endif  // IPVF_TESTS_TEST_MESHES_H_
