@@ -1,4 +1,4 @@
-// The flip repair of the integer-grid map (quad issue, item 3), one residual block per face:
+// The flip repair of the integer-grid map, one residual block per face:
 // the integration's Poisson residual
 //   sqrt(A_f) (grad u - alpha~_f, grad v - beta~_f)                        (4 residuals)
 // (the same least-squares energy the seamless integration minimizes, paper §3.2), and a fold

@@ -1,4 +1,4 @@
-// Atomic outputs (issue 5): a file is written under a temporary name and renamed, so a reader
+// Atomic outputs: a file is written under a temporary name and renamed, so a reader
 // (or a killed run) sees the whole file or none.
 #include "util/atomic_file.h"
 

@@ -113,7 +113,7 @@ TEST(EndToEndTest, StopCurlRunsOnUntilEveryEdgeIsCurlFree) {
 }
 
 TEST(EndToEndTest, CeresMinimizersMeetTheStrictTestInTheSameIterations) {
-  // Ceres' trust-region minimizers stay a first-class path (speed issue, item 4): on the sample
+  // Ceres' trust-region minimizers stay a first-class path: on the sample
   // both meet the paper's test and --stop_curl=1e-3 in the same iterations as the default
   // Gauss-Newton (measured), with the same largest curl to 1e-6.
   const std::string base = testing::TempDir() + "/e2e_ceres_";
@@ -185,7 +185,7 @@ TEST(EndToEndTest, MatchedCurlMeetsTheStrictTestSoonerWithEitherMinimizer) {
 }
 
 TEST(EndToEndTest, FieldSolverAcceptanceOnTheSample) {
-  // The core issue's figures, with the stopping test off and 100 iterations.
+  // The solver's acceptance figures, with the stopping test off and 100 iterations.
   const std::string out = testing::TempDir() + "/e2e_solver";
   fs::remove_all(out);
   std::string log;

@@ -1,4 +1,4 @@
-// The reusable integration (quad issue, item 2): fixed values solved against the kept factor
+// The reusable integration: fixed values solved against the kept factor
 // of a SeamlessSystem must give the map a from-scratch IntegrateField gives with the same
 // fixed values, and dependent values must be recognized as implied or contradicting.
 #include "integrate/fixed_value_solver.h"

@@ -1,4 +1,4 @@
-// The flip repair after rounding (quad issue, item 3): folded faces are unfolded by moving the
+// The flip repair after rounding: folded faces are unfolded by moving the
 // free vertices around them; fixed (singular) vertices and seam transitions stay.
 #include "quad/flip_repair.h"
 

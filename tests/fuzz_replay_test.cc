@@ -1,4 +1,4 @@
-// The fuzz smoke run of the test suite (issue 5), built without libFuzzer:
+// The fuzz smoke run of the test suite, built without libFuzzer:
 // - every file of the committed corpus (tests/fuzz/corpus/<target>/: seeds, and every crash the
 //   fuzzers found, as regressions) goes through its target;
 // - a short mutation run: a fixed-seed random mutator (byte flips, inserted tokens such as

@@ -1,4 +1,4 @@
-// The integer-grid map (quad issue, item 1): seam translations and singular vertices become
+// The integer-grid map: seam translations and singular vertices become
 // integer, checked from the written UVs (not from the rounding's own bookkeeping).
 #include "quad/integer_grid_map.h"
 
@@ -137,7 +137,7 @@ TEST(IntegerGridMapTest, SingularVerticesLandOnIntegerPoints) {
   EXPECT_LT(igm.rounded_measures.seam_mismatch, 1e-9);
 }
 
-// Feature alignment (constraints issue, item 3): the closed boundary of a square followed as one
+// Feature alignment: the closed boundary of a square followed as one
 // chain without corners has its aligned coordinate change along it (v, u, v, u, as the field
 // turns at the square's corners), and every piece's iso-value is rounded, not only the first's:
 // all four sides end on integer iso-lines, checked from the written UVs.

@@ -1,4 +1,4 @@
-// Which rounding quantities are free and which follow (quad issue): fixing the free ones to any
+// Which rounding quantities are free and which follow: fixing the free ones to any
 // integers must make every other translation and singular copy an integer, checked on the
 // map itself (not on the elimination's bookkeeping).
 #include "quad/integer_relations.h"

@@ -1,4 +1,4 @@
-// Mesh input validation (issue 5): every defective file in tests/data/bad gets one line naming
+// Mesh input validation: every defective file in tests/data/bad gets one line naming
 // the file, the problem, a count and a first example; safe repairs are made with a warning.
 #include "mesh/mesh_validation.h"
 

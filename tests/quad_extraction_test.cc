@@ -1,4 +1,4 @@
-// Quad extraction (quad issue, item 2): pure quad meshes from integer-grid maps, checked by
+// Quad extraction: pure quad meshes from integer-grid maps, checked by
 // counting (quads, valences against singularity indices, Euler characteristic).
 #include "quad/quad_extraction.h"
 

@@ -1,6 +1,6 @@
-// Quads at the size the user asks for (quad issue, items 1-3 and 6, and the quads.obj face
-// accounting): the field designed at the quad scale on a mesh with finer detail, the rounding
-// time limit, and every counted face either written or counted as not written.
+// Quads at the size the user asks for, and the quads.obj face accounting: the field designed at the
+// quad scale on a mesh with finer detail, the rounding time limit, and every counted face either
+// written or counted as not written.
 #include <gtest/gtest.h>
 
 #include <cmath>

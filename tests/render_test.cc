@@ -1,4 +1,4 @@
-// Pictures (issue 6): image size, not blank, red pixels if and only if the parameterization has
+// Pictures: image size, not blank, red pixels if and only if the parameterization has
 // flipped faces, the same pictures from memory (ipvf --render) and from a result folder
 // (ipvf_render), and clear errors.
 #include <gtest/gtest.h>

@@ -149,7 +149,7 @@ TEST(StagedSolverTest, StopsWhenNothingIsLeftToGain) {
 
 // A numerical fault in the middle of the energy (a NaN edge transport, as a corrupted geometry
 // would give) must stop every minimizer with a message, keep the field it started from and
-// never abort (issue 5, item 4).
+// never abort.
 class NumericalFaultTest : public ::testing::TestWithParam<Minimizer> {};
 
 TEST_P(NumericalFaultTest, StopsWithAMessageAndKeepsTheField) {

@@ -1,4 +1,4 @@
-// The one text reader every format goes through (codebase issue, item 3): lines with their
+// The one text reader every format goes through: lines with their
 // numbers, comments, tokens across lines, numbers, and the one message form "path:line: what".
 #include "util/text_reader.h"
 

@@ -1,4 +1,4 @@
-// ipvf_render: the pictures of an ipvf result folder, headless (issue 6).
+// ipvf_render: the pictures of an ipvf result folder, headless.
 //   ipvf_render --result_dir=D [--mesh=M] [--output_dir=D] [--render_size=800]
 //               [--render_view=front|back|left|right|top|bottom|x,y,z]
 // Reads D/param.obj (the mesh and the parameterization; or --mesh when there is none) and,

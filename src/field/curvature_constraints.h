@@ -1,4 +1,4 @@
-// Curvature constraints (paper §6 "Robustness to input mesh quality", Fig. 8; issue 14 item 4):
+// Curvature constraints (paper §6 "Robustness to input mesh quality", Fig. 8):
 // full-frame constraints along the principal curvature directions on the most anisotropic faces.
 //
 // Per face, the principal curvatures k1 >= k2 and directions d1, d2 come from

@@ -1,4 +1,4 @@
-// Constraints from feature curves (constraints issue, items 1-2): every face next to a kept
+// Constraints from feature curves: every face next to a kept
 // feature edge (a sharp edge: the faces on both sides; a boundary edge: its face) gets the
 // edge's direction as an iso-line constraint, so that the edge becomes an iso-line of u or v;
 // with Features::window > 0 (quads), an edge shorter than the window takes the chain's direction

@@ -1,5 +1,5 @@
 // Fields between two meshes with the same connectivity (the quad-scale design: a smoothed copy
-// of the mesh; quad issue, item 1). Face f of one is face f of the other, with its own plane
+// of the mesh). Face f of one is face f of the other, with its own plane
 // and shape; T_f is the linear map that takes f's edge vectors on one mesh to those on the
 // other.
 //  - Tangent vectors (iso-line directions, constraints as users give them) go by T_f.

@@ -1,4 +1,4 @@
-// Fixed values on top of a built SeamlessSystem (quad issue, "rounding in bounded time"): the
+// Fixed values on top of a built SeamlessSystem (rounding in bounded time): the
 // integer-grid map fixes seam translations and singular copies to integers batch by batch,
 // and every batch needs the least-squares map under all values fixed so far. Instead of a
 // new integration per batch (topology, elimination, assembly, factorization: 0.07 s per solve

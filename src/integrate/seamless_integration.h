@@ -85,7 +85,7 @@ IntegrationResult IntegrateField(const TriMesh& mesh, const MeshGeometry& geomet
                                  const FrameField& field,
                                  const IntegrationOptions& options = IntegrationOptions());
 
-// The integration as a reusable system (quad issue "rounding in bounded time"): the cut mesh,
+// The integration as a reusable system: the cut mesh,
 // the combing, the seam elimination, the normal equations N y = r over the free cut-mesh
 // copies (two reals each, u then v) and N's Cholesky factor are built once; result() is what
 // IntegrateField returns for the same arguments. FixedValueSolver (fixed_value_solver.h) adds

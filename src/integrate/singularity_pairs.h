@@ -1,4 +1,4 @@
-// Cancelling pairs of opposite singularities closer than a quad edge (quad issue, item 1).
+// Cancelling pairs of opposite singularities closer than a quad edge.
 // A +1/4 and a -1/4 singularity a fraction of a quad edge apart cannot both be vertices of a
 // quad mesh of that size: rounding puts them on the same or on neighbouring integer points,
 // and the map between them folds (demosthenes-low-res at 3000 quads on the smoothed copy: 27

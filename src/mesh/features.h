@@ -1,4 +1,4 @@
-// Feature curves of a mesh (constraints issue, items 1-2): sharp edges (dihedral angle above a
+// Feature curves of a mesh: sharp edges (dihedral angle above a
 // threshold) and boundary edges, joined into chains.
 //
 // A chain is a maximal path of feature edges through vertices where exactly two feature edges

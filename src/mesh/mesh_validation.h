@@ -1,4 +1,4 @@
-// Mesh input checks (issue 5). OpenMesh's importer silently drops faces that repeat a vertex and
+// Mesh input checks. OpenMesh's importer silently drops faces that repeat a vertex and
 // turns faces it cannot add (non-manifold edges or vertices, inconsistent orientation) into
 // isolated triangles with duplicated vertices, which would shift face ids and hide the problem.
 // So ipvf reads OBJ, OFF and PLY itself into a polygon soup (src/mesh/mesh_io.h), checks and

@@ -46,7 +46,7 @@ struct FieldInputs {
   // "gradient": the file holds gradient vectors (as ipvf writes them); "isoline": it holds
   // iso-line directions like constraints, rotated by pi/2 on reading.
   std::string init_field_convention = "gradient";
-  // Quads at a size (quad issue, item 1): with quad_size > 0 (in mean edge lengths) or
+  // Quads at a size: with quad_size > 0 (in mean edge lengths) or
   // target_quads > 0, the field is designed for that scale (DesignMesh) on a copy of the mesh
   // smoothed with t = design_smoothing * L^2, L the quad edge length; design_smoothing < 0:
   // chosen per mesh (DesignMesh::ladder); 0: on the mesh itself (with cancel_pairs = false:
@@ -76,7 +76,7 @@ struct FieldInputs {
   bool partial_holds_length = false;
 };
 
-// Where the constraints came from (constraints issue): per source, how many faces it
+// Where the constraints came from: per source, how many faces it
 // constrained, and how many of its faces another source had taken first (the order is the
 // user's file, strokes, sharp edges and boundaries, curvature; an earlier one wins).
 struct ConstraintSources {
@@ -118,7 +118,7 @@ struct FieldDiagnostics {
   IntegrationSummary integration;  // when the stage was integrated
 };
 
-// The quad-scale design (quad issue, item 1). Singularities closer together than a quad edge
+// The quad-scale design. Singularities closer together than a quad edge
 // cannot all become vertices of a quad mesh; on scanned or detailed meshes the smoothest field
 // puts them one to a few triangles apart (demosthenes-low-res: 133, median nearest-neighbour
 // distance 0.46 quad edges at quad size 2). With quads asked for, the whole field stage

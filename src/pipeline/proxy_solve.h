@@ -1,5 +1,5 @@
-// The proxy solve (quad issue, item 1 "a design on a decimated proxy transferred back", and the
-// whole run within 10x of QuadriFlow's time). With quads asked for at a size much coarser than
+// The proxy solve: a design on a decimated copy of the mesh, for a whole quad run in a fraction
+// of the time. With quads asked for at a size much coarser than
 // the triangles (joint at 3000 quads: 14 faces per quad), most of the run is the field solve
 // on faces far finer than the field needs (joint: 60 Gauss-Newton iterations of 0.8 s). The
 // staged solve first runs to the paper's stopping test on a decimated copy of the solve mesh

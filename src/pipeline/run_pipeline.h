@@ -52,7 +52,7 @@ struct PipelineOptions {
   // its own solved field, and the quad vertices are placed on the input's surface
   // (ProjectQuadsOnto) and relaxed there; param.obj, igm.obj and field.rawfield are then the
   // proxy's (report.json "results_mesh"). false: the proxy's field starts a solve on the mesh,
-  // and the map and the quads are the mesh's (speed issue, item 1; benchmarks/README.md).
+  // and the map and the quads are the mesh's (benchmarks/README.md, "Quads made on the proxy").
   bool quads_on_proxy = true;
 
   bool quads() const { return inputs.quad_size > 0.0 || inputs.target_quads > 0; }

@@ -1,4 +1,4 @@
-// Flip repair after rounding (quad issue, item 3). Rounding moves singular vertices and seam
+// Flip repair after rounding. Rounding moves singular vertices and seam
 // translations to integers and re-solves the least-squares map, which does not know about
 // orientation: next to a rounded singularity a few triangles can fold over (horsers at quad
 // size 1 before the flip check, 129110__sf at 1000 quads: 182). The repair moves the UVs of

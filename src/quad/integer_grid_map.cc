@@ -36,7 +36,7 @@ struct Candidates {
   std::vector<int> phase;
   int translations = 0, copies = 0, chains = 0, chain_pieces = 0;
   IntegerRelations relations;
-  // Feature alignment (constraints issue, item 3): per aligned edge, its endpoints' copies in
+  // Feature alignment: per aligned edge, its endpoints' copies in
   // one of its faces and the coordinate constant along it, fixed to zero difference first.
   std::vector<Quantity> alignments;
 };

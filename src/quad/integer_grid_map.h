@@ -1,4 +1,4 @@
-// Integer-grid map (quad issue, item 1; paper §6 "Integer rounding", Fig. 12): the seamless
+// Integer-grid map (paper §6 "Integer rounding", Fig. 12): the seamless
 // parameterization of an integrable field, scaled to a global quad size, with every seam
 // translation t (psi_g = i^k psi_f + t) and every singular vertex's (u, v) made integer by
 // greedy rounding with a re-solve after each batch of fixed values (Bommes et al. 2009, §5).
@@ -65,7 +65,7 @@ struct IntegerGridOptions {
   double mean_edge_length = 0.0, surface_area = 0.0;
   // Unfold what rounding folded over (flip_repair.h), keeping every integer quantity.
   bool repair_flips = true;
-  // Feature curves the quads must follow (constraints issue, item 3): per chain its mesh edges
+  // Feature curves the quads must follow: per chain its mesh edges
   // (OpenMesh edge indices). Each edge becomes an iso-line of the map (u or v constant along
   // it, whichever the field gives there; skipped where the field is more than 25 degrees off
   // the edge), and each chain's iso-value is rounded to an integer with the other quantities,

@@ -1,7 +1,6 @@
 // Which quantities of the integer-grid map's rounding are free integers and which follow from
-// them (quad issue: joint at 3000 quads and 129110__sf at 1000 had quantities left at
-// half-integers because the greedy rounding fixed them in an order that left no integer
-// value for others).
+// them: without this, the greedy rounding could fix quantities in an order that left no
+// integer value for others, and they stayed at half-integers (seen on joint and 129110__sf).
 //
 // The seam equalities psi_g = i^k psi_f + t (two per seam edge) relate the cut-mesh copies
 // and the seam translations with unit coefficients. Only the copies of singular vertices and

@@ -1,4 +1,4 @@
-// Quad extraction from an integer-grid map (quad issue, item 2): the integer points of the
+// Quad extraction from an integer-grid map: the integer points of the
 // map are the quad vertices; from each, the four (at a singularity 4 - index) integer
 // iso-lines are traced across the cut mesh, through the seam transitions, to the next integer
 // point; the quads are the faces of that graph, found by walking it with the rotation order

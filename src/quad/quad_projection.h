@@ -1,16 +1,15 @@
-// Quad vertices made on one triangle mesh placed on another of the same surface (speed issue,
-// item 1): the quads of a run with a proxy are traced on the decimated proxy, a few faces per
-// quad, and then put on the input's surface. The proxy is decimated from the mesh the field was
-// designed on, which is a smoothed copy of the input when the design made one (the copy has the
-// input's faces; smoothing shrinks curved parts by a good part of a quad edge). So each vertex
-// goes to the closest point of that design mesh (TriangleGrid: exact), and from there to the
-// point with the same barycentric coordinates in the same face of the input; a vertex on the
-// boundary goes to the closest point of the design mesh's boundary edges, and from there to the
-// same edge of the input, so that boundaries stay on the boundary. The connectivity is kept.
-// Quads that
-// the move inverts (smallest scaled Jacobian, src/quad/quad_defects.h, above 0 before and not
-// after) are counted; the relaxation that follows (quad_relaxation.h) accepts every move that
-// raises their smallest scaled Jacobian, and what stays inverted is a defect of the run.
+// Quad vertices made on one triangle mesh placed on another of the same surface: the quads of a run
+// with a proxy are traced on the decimated proxy, a few faces per quad, and then put on the input's
+// surface. The proxy is decimated from the mesh the field was designed on, which is a smoothed copy
+// of the input when the design made one (the copy has the input's faces; smoothing shrinks curved
+// parts by a good part of a quad edge). So each vertex goes to the closest point of that design
+// mesh (TriangleGrid: exact), and from there to the point with the same barycentric coordinates in
+// the same face of the input; a vertex on the boundary goes to the closest point of the design
+// mesh's boundary edges, and from there to the same edge of the input, so that boundaries stay on
+// the boundary. The connectivity is kept. Quads that the move inverts (smallest scaled Jacobian,
+// src/quad/quad_defects.h, above 0 before and not after) are counted; the relaxation that follows
+// (quad_relaxation.h) accepts every move that raises their smallest scaled Jacobian, and what stays
+// inverted is a defect of the run.
 #ifndef IPVF_QUAD_QUAD_PROJECTION_H_
 #define IPVF_QUAD_QUAD_PROJECTION_H_
 

@@ -1,4 +1,4 @@
-// Quad relaxation after extraction (quad-size issue, item 4 "squarer quads"). The extracted
+// Quad relaxation after extraction. The extracted
 // quad vertices sit exactly on the integer points of the map, so every quad corner inherits the
 // parameterization's shear: the integrable field is not orthogonal where curl-freeness needs it
 // not to be (paper §5, the barrier of Eq. 22 only bounds the angle), and the rounding moves the

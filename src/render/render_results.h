@@ -1,4 +1,4 @@
-// The picture files of a result folder (issue 6): field.png and param.png (two views side by
+// The picture files of a result folder: field.png and param.png (two views side by
 // side, or the one --render_view), uv.png and uv.svg (the UV layout), thumbnail.png (the
 // parameterization, or the field when there is none, for ipvf_batch's summary.md). Written
 // atomically, like every ipvf output.

@@ -1,4 +1,4 @@
-// What the pictures show (issue 6), independent of how it was computed: the triangle mesh, and
+// What the pictures show, independent of how it was computed: the triangle mesh, and
 // optionally the frame field, the singularities, the parameterization and the seams. Built
 // from a run in memory (SceneFromRun, ipvf --render) or from a result folder written by ipvf
 // (ReadSceneFromResultDir, tools/ipvf_render), so both give the same pictures.

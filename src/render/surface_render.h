@@ -1,4 +1,4 @@
-// Headless 3D pictures of a RenderScene (issue 6, items 1a and 1b): OpenGL through OSMesa, Mesa's
+// Headless 3D pictures of a RenderScene: OpenGL through OSMesa, Mesa's
 // off-screen software renderer (llvmpipe), so no display, GPU or device node is needed. Each
 // panel is rendered at 2x and box-filtered down (anti-aliasing); singularity dots, flip
 // markers and the legend are drawn over it with Cairo.

@@ -1,4 +1,4 @@
-// The UV layout in 2D (issue 6, item 1c), drawn with Cairo: every face of the cut mesh at its
+// The UV layout in 2D, drawn with Cairo: every face of the cut mesh at its
 // (u, v) (flipped faces filled red), the seams thick and blue (both copies of each seam edge),
 // the mesh boundary black. SVG for zooming into large layouts, PNG for a quick look.
 #ifndef IPVF_RENDER_UV_LAYOUT_H_

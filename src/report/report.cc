@@ -216,7 +216,7 @@ json FinalIntegration(const FieldRun& run) {
           {"seconds", ir.seconds}};
 }
 
-// The integer-grid map (quad issue): scale, what was rounded, and Fig. 12's measure.
+// The integer-grid map: scale, what was rounded, and Fig. 12's measure.
 json IntegerGrid(const IntegerGridMap& g) {
   return {{"scale", g.scale},
           {"quads_per_length", g.quads_per_length},
@@ -346,7 +346,7 @@ json QuadsJson(const FieldRun& run) {
           {"relaxation", RelaxationJson(run.quad.relax)}};
 }
 
-// The quad-scale design (quad issue, item 1): the field stage ran on a smoothed copy; the
+// The quad-scale design: the field stage ran on a smoothed copy; the
 // stages' diagnostics are measured there, result_on_mesh on the mesh.
 json QuadScaleDesign(const FieldRun& run) {
   const DesignMesh& d = run.initial.design;
@@ -399,7 +399,7 @@ json ProxyJson(const FieldRun& run) {
   return j;
 }
 
-// Per connected component (issue 5): faces, flips, Poisson error, singularities. A component
+// Per connected component: faces, flips, Poisson error, singularities. A component
 // is one piece of the surface; the solve treats all at once (their terms do not interact).
 json Components(const FieldRun& run) {
   const IntegrationResult& ir = run.on_mesh.integration;

@@ -1,7 +1,7 @@
 // The paper's own minimizer (§5 "Optimization"): Gauss-Newton steps with a backtracking line
 // search, written on ipvf's residual blocks and CHOLMOD instead of Ceres' trust-region loop.
 //
-// Why it exists next to Ceres (issue 4): every ceres::Solve redoes its preprocessing, the
+// Why it exists next to Ceres: every ceres::Solve redoes its preprocessing, the
 // symbolic analysis of J^T J included (0.76 s per 5-iteration stage on koala, 100k faces), and
 // forms J^T J explicitly before factorizing it. The problem's sparsity never changes during a
 // run, so here the structure of J and CHOLMOD's symbolic analysis are built once; every

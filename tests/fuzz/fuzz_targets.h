@@ -1,4 +1,4 @@
-// Fuzz targets of issue 5: the input readers and mesh validation. Each target writes the bytes
+// Fuzz targets: the input readers and mesh validation. Each target writes the bytes
 // to a scratch file (the readers take paths), reads it, and, where the read succeeds, runs the
 // validation that follows in ipvf on a fixed 32-face mesh. A target may reject its input; it
 // must never crash, hang or trip a sanitizer, and where it checks a contract (the mesh target: a
