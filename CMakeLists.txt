@@ -145,6 +145,8 @@ ipvf_layer(integrate USES common util mesh field
   LINK ipvf_field)
 ipvf_layer(quad USES common util cost_functions mesh field integrate
   SOURCES src/quad/integer_grid_map.cc src/quad/integer_relations.cc src/quad/flip_repair.cc
+          src/quad/uv_charts.cc src/quad/iso_line_graph.cc src/quad/face_walks.cc src/quad/quad_mesh.cc
+          src/quad/quad_mesh_cleanup.cc src/quad/polygon_quadrangulation.cc
           src/quad/quad_extraction.cc src/quad/quad_relaxation.cc src/quad/quad_defects.cc
           src/quad/quad_projection.cc
   LINK ipvf_integrate ipvf_cost_functions)

@@ -14,7 +14,9 @@
 
 #include "mesh/mesh_validation.h"
 #include "pipeline/field_pipeline.h"
+#include "quad/face_walks.h"
 #include "quad/integer_grid_map.h"
+#include "quad/quad_mesh_cleanup.h"
 #include "quad_test_util.h"
 #include "test_meshes.h"
 

@@ -1,6 +1,6 @@
 // Measures of a polygon's corners over vertex positions, shared by the relaxation
-// (quad_relaxation.cc) and the hole filling (quad_extraction.cc). benchmarks/quad_quality
-// measures the written quads with its own code, on purpose.
+// (quad_relaxation.cc) and the quads of a polygon (polygon_quadrangulation.cc).
+// benchmarks/quad_quality measures the written quads with its own code, on purpose.
 #ifndef IPVF_QUAD_QUAD_CORNERS_H_
 #define IPVF_QUAD_QUAD_CORNERS_H_
 

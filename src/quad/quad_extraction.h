@@ -19,28 +19,18 @@
 // (QuadExtractionReport::IsPureQuadMesh) when it has only quads, no hole and manifold edges; a
 // map without flips, with every rounded quantity integer (and, with boundaries, a boundary that
 // follows the iso-lines) gives one with nothing to clean.
+//
+// The steps, a file each: the iso-line graph (iso_line_graph.h), its faces and the clean-up of
+// each walk (face_walks.h), the quad mesh's pillows and holes (quad_mesh_cleanup.h), and the
+// quads of a polygon (polygon_quadrangulation.h). ExtractQuads (quad_extraction.cc) runs them.
 #ifndef IPVF_QUAD_QUAD_EXTRACTION_H_
 #define IPVF_QUAD_QUAD_EXTRACTION_H_
 
-#include <Eigen/Core>
-#include <string>
-#include <vector>
-
 #include "integrate/seamless_integration.h"
 #include "mesh/tri_mesh.h"
+#include "quad/quad_mesh.h"
 
 namespace ipvf {
-
-struct QuadMesh {
-  std::vector<Eigen::Vector3d> vertices;
-  // Counter-clockwise; quads when extraction succeeds. Only closed cycles of 3 or more
-  // distinct vertices are kept: every face is a simple polygon.
-  std::vector<std::vector<int>> faces;
-  std::vector<int> valence;       // quad edges per vertex
-  std::vector<int> mesh_vertex;   // the input vertex a quad vertex was extracted on, or -1
-  std::vector<int> mesh_face;     // a triangle of the input the quad vertex lies on
-  std::vector<bool> on_boundary;  // on the input mesh's boundary
-};
 
 struct QuadExtractionReport {
   int vertices = 0, quads = 0;
@@ -106,36 +96,6 @@ struct QuadExtractionReport {
 
 QuadExtractionReport ExtractQuads(const TriMesh& mesh, const Parameterization& igm,
                                   QuadMesh* quads);
-
-// The clean-up of one closed walk of the extraction's face graph (its corners in order),
-// exposed for tests. DropDanglingLines removes every x, y, x (cyclically: the walk went to y
-// along the only line there and came back), repeatedly, counting in dropped_rays[v] the rays
-// of v removed; returns the lines removed. SplitAtRepeatedVertices splits a walk that comes
-// back to a vertex into walks with distinct corners (the faces that touch there).
-int DropDanglingLines(std::vector<int>* cycle, std::vector<int>* dropped_rays);
-std::vector<std::vector<int>> SplitAtRepeatedVertices(std::vector<int> cycle);
-// Drops every pair of quads with the same corners in opposite orders (a pocket of no area);
-// index[i] is face i's place afterwards (for the faces kept); the dropped faces go to `dropped`
-// when it is given. Returns the pairs dropped.
-int DropPillowQuads(std::vector<std::vector<int>>* faces, std::vector<size_t>* index,
-                    std::vector<std::vector<int>>* dropped = nullptr);
-
-// The holes of a quad mesh away from the input's boundary (QuadExtractionReport::holes_filled):
-// loops of half-edges no face has the reverse of, followed where unambiguous. Loops of an even
-// number n of distinct corners, 4 <= n <= 12, get n/2 - 1 quads by diagonals (of all such
-// splits, the one with the largest smallest scaled Jacobian against the hole's Newell normal,
-// with no diagonal along an edge the mesh has; the diagonals add to the corners' valence); the
-// others are counted. ExtractQuads calls it. Not in the paper (§6 "Integer rounding" rounds
-// with Bommes et al. 2009 and says no more about extraction); ours (docs/quads.md).
-struct HoleFilling {
-  int filled = 0, quads = 0, left = 0, left_edges = 0;
-};
-HoleFilling FillQuadHoles(QuadMesh* quads);
-
-// OBJ text of the quad mesh (v, then f with 1-based indices).
-std::string FormatQuadObj(const QuadMesh& quads);
-// The same as ASCII PLY (src/util/ply_format.h), for MeshLab.
-std::string FormatQuadPly(const QuadMesh& quads);
 
 }  // namespace ipvf
 
