@@ -151,7 +151,9 @@ ipvf_layer(quad USES common util cost_functions mesh field integrate
           src/quad/quad_projection.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
-  SOURCES src/pipeline/field_pipeline.cc src/pipeline/proxy_solve.cc src/pipeline/run_pipeline.cc
+  SOURCES src/pipeline/prepare_inputs.cc src/pipeline/design_copy.cc src/pipeline/solve_field.cc
+          src/pipeline/quad_stage.cc src/pipeline/mesh_results.cc src/pipeline/proxy_solve.cc
+          src/pipeline/run_pipeline.cc
   LINK ipvf_solve ipvf_quad)
 ipvf_layer(report USES common util cost_functions mesh field solve integrate quad pipeline
   SOURCES src/report/report.cc src/report/batch_summary.cc src/report/run_outputs.cc

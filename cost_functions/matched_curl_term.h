@@ -16,7 +16,8 @@
 // matched curl and the strict test by default"). Late in a run, when the matchings have settled,
 // this term with the matchings of the stage start (recomputed between stages; the objective of
 // one Solve stays fixed) finishes the job: --w_matched_curl, SolverOptions::w_matched_curl
-// (src/solve/solver_options.h; when it comes on: src/pipeline/field_pipeline.cc, SolveField).
+// (src/solve/solver_options.h; when it comes on: src/pipeline/solve_field.cc,
+// FieldSolve::BetweenStages).
 #ifndef IPVF_COST_FUNCTIONS_MATCHED_CURL_TERM_H_
 #define IPVF_COST_FUNCTIONS_MATCHED_CURL_TERM_H_
 

@@ -6,6 +6,8 @@
 //   SolveField          SolveDomain, InitialFieldResult -> SolveResult (stages, stopping test)
 //   ComputeQuads        SolveDomain, field -> QuadResult (integer-grid map, quads, relaxation)
 //   ResultsOnMesh       all of the above -> MeshResults (a design copy's results on the mesh)
+// A file each in src/pipeline/ (prepare_inputs, design_copy, solve_field, quad_stage,
+// mesh_results); RunPipeline (run_pipeline.h) runs them in order.
 // FieldRun holds them all for the report, the output files and the pictures; no stage writes
 // another's result.
 #ifndef IPVF_PIPELINE_FIELD_PIPELINE_H_
@@ -303,12 +305,18 @@ bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
                         std::string* error);
 // Stages 1-3 into run->input, run->constraints and run->initial.
 bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error);
+// The quad edge length asked for (--target_quads or --quad_size; 0 without quads):
+// sqrt(area / target_quads), or quad_size mean edge lengths.
+double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry);
 // The warnings of stages 1-3, in order: input repairs, features, the design (for stderr and
 // report.json).
 std::vector<std::string> PrepareWarnings(const FieldRun& run);
 
-// Diagnostics of a field of the solve (on the design copy when there is one).
+// Diagnostics of a field of the solve (on the design copy when there is one); DiagnoseOn, of a
+// field on any mesh (constrained: the faces left out of the curl summary, or empty).
 FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);
+FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
+                            const std::vector<bool>& constrained, const FrameField& field);
 
 // Integrates `field` and measures the result.
 IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,
