@@ -437,21 +437,79 @@ std::map<std::string, std::string> RunFlags(const ipvf::PipelineOptions& options
   return flags;
 }
 
+// The pipeline's hooks: progress lines on stdout (unless --quiet), warnings on stderr, and the
+// output folder with the initial field once the inputs are known to be good.
+ipvf::PipelineHooks MakeHooks(const std::string& dir) {
+  ipvf::PipelineHooks hooks;
+  hooks.progress = [](const std::string& line) {
+    if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
+  };
+  hooks.warning = [](const std::string& line) {
+    std::fprintf(stderr, "ipvf: warning: %s\n", line.c_str());
+  };
+  hooks.prepared = [dir](const ipvf::FieldRun& run, std::string* message) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      *message = dir + ": cannot create the output folder (" + ec.message() + ")";
+      return false;
+    }
+    return ipvf::WriteInitialField(run.input, run.initial, dir, message);
+  };
+  return hooks;
+}
+
+// The output files, and with --render the pictures; their names go to `files`.
+bool WriteOutputs(const ipvf::PipelineOptions& options, const ipvf::RenderOptions& render,
+                  const ipvf::FieldRun& run, double seconds, const std::string& dir,
+                  std::vector<std::string>* files, std::string* error) {
+  ipvf::OutputOptions output;
+  output.write_ply = FLAGS_write_ply;
+  if (!ipvf::WriteRunOutputs(ipvf::EffectiveOptions(options).inputs, run, output, RunFlags(options),
+                             seconds, dir, files, error))
+    return false;
+  if (!FLAGS_render) return true;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::string> pictures;
+  if (!ipvf::RenderResults(ipvf::SceneFromRun(run), render, dir, &pictures, error)) return false;
+  files->insert(files->end(), pictures.begin(), pictures.end());
+  if (!FLAGS_quiet)
+    std::printf("ipvf: pictures in %.2fs\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return true;
+}
+
+// The summary lines, where the results went, and the outcome; returns the exit code.
+int Finish(const ipvf::FieldRun& run, double seconds, const std::string& dir,
+           const std::vector<std::string>& files) {
+  for (const ipvf::SummaryLine& line : ipvf::RunSummaryLines(run, seconds, FLAGS_quad_time_limit_s))
+    std::fprintf(line.to_stderr ? stderr : stdout, "ipvf: %s\n", line.text.c_str());
+  std::string names;
+  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
+  std::printf("ipvf: results in %s (%s)\n",
+              std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
+  const ipvf::RunOutcome outcome = ipvf::Outcome(run);
+  if (outcome.code != ipvf::ExitCode::kSuccess)
+    std::fprintf(stderr, "ipvf: %s (exit code %d)\n", outcome.reason.c_str(),
+                 static_cast<int>(outcome.code));
+  return static_cast<int>(outcome.code);
+}
+
+const char kUsage[] =
+    "ipvf: integrable frame fields on triangle meshes, their seamless parameterization and quads\n"
+    "  ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC] "
+    "[--target_quads=N | --quad_size=S] [--flagfile=configs/paper.flags]";
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string usage =
-      "ipvf: integrable frame fields on triangle meshes, their seamless parameterization and "
-      "quads\n"
-      "  ipvf --mesh=M --output_dir=D [--constraints=C | --constraints_dmat=B,BC] "
-      "[--target_quads=N | --quad_size=S] [--flagfile=configs/paper.flags]";
-  gflags::SetUsageMessage(usage);
+  gflags::SetUsageMessage(kUsage);
   // Ceres logs a 20-line dump of the residual block at WARNING when an evaluation gives NaN;
   // ipvf reports the fault itself in one line, so only glog ERRORs are shown unless the user
   // passes --minloglevel=0.
   FLAGS_minloglevel = google::GLOG_ERROR;
-  if (ipvf::ParseFlagsWithHelp(&argc, &argv, "tools/ipvf.cc", usage, kHelpGroups)) return 0;
+  if (ipvf::ParseFlagsWithHelp(&argc, &argv, "tools/ipvf.cc", kUsage, kHelpGroups)) return 0;
   google::InitGoogleLogging(argv[0]);
   FLAGS_logtostderr = true;
   if (argc > 1)
@@ -465,55 +523,12 @@ int main(int argc, char** argv) {
     return Fail(error);
   ipvf::SetBlasThreads(FLAGS_blas_threads);
 
-  const std::string dir = FLAGS_output_dir;
-  ipvf::PipelineHooks hooks;
-  hooks.progress = [](const std::string& line) {
-    if (!FLAGS_quiet) std::printf("ipvf: %s\n", line.c_str()), std::fflush(stdout);
-  };
-  hooks.warning = [](const std::string& line) {
-    std::fprintf(stderr, "ipvf: warning: %s\n", line.c_str());
-  };
-  // The output folder and the first file once the inputs are known to be good.
-  hooks.prepared = [&](const ipvf::FieldRun& run, std::string* message) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-      *message = dir + ": cannot create the output folder (" + ec.message() + ")";
-      return false;
-    }
-    return ipvf::WriteInitialField(run.input, run.initial, dir, message);
-  };
   ipvf::FieldRun run;
-  if (!ipvf::RunPipeline(options, hooks, &run, &error)) return Fail(error);
-
+  if (!ipvf::RunPipeline(options, MakeHooks(FLAGS_output_dir), &run, &error)) return Fail(error);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ipvf::OutputOptions output;
-  output.write_ply = FLAGS_write_ply;
   std::vector<std::string> files;
-  if (!ipvf::WriteRunOutputs(ipvf::EffectiveOptions(options).inputs, run, output, RunFlags(options),
-                             seconds, dir, &files, &error))
+  if (!WriteOutputs(options, render, run, seconds, FLAGS_output_dir, &files, &error))
     return Fail(error);
-  if (FLAGS_render) {
-    const auto render_start = std::chrono::steady_clock::now();
-    std::vector<std::string> pictures;
-    if (!ipvf::RenderResults(ipvf::SceneFromRun(run), render, dir, &pictures, &error))
-      return Fail(error);
-    files.insert(files.end(), pictures.begin(), pictures.end());
-    if (!FLAGS_quiet)
-      std::printf(
-          "ipvf: pictures in %.2fs\n",
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - render_start).count());
-  }
-  for (const ipvf::SummaryLine& line : ipvf::RunSummaryLines(run, seconds, FLAGS_quad_time_limit_s))
-    std::fprintf(line.to_stderr ? stderr : stdout, "ipvf: %s\n", line.text.c_str());
-  std::string names;
-  for (const std::string& f : files) names += (names.empty() ? "" : ", ") + f;
-  std::printf("ipvf: results in %s (%s)\n",
-              std::filesystem::absolute(dir).lexically_normal().c_str(), names.c_str());
-  const ipvf::RunOutcome outcome = ipvf::Outcome(run);
-  if (outcome.code != ipvf::ExitCode::kSuccess)
-    std::fprintf(stderr, "ipvf: %s (exit code %d)\n", outcome.reason.c_str(),
-                 static_cast<int>(outcome.code));
-  return static_cast<int>(outcome.code);
+  return Finish(run, seconds, FLAGS_output_dir, files);
 }

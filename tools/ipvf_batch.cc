@@ -230,72 +230,67 @@ void RunJobs(const std::vector<ipvf::BatchMesh>& todo, const std::string& binary
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  // --flagfile belongs to the ipvf runs: take it out before gflags sees it.
+// --flagfile belongs to the ipvf runs: taken out of argv before gflags sees it.
+std::string TakeFlagFile(int* argc, char** argv) {
   std::string flagfile;
-  std::vector<char*> kept;
-  for (int i = 0; i < argc; ++i) {
+  int kept = 0;
+  for (int i = 0; i < *argc; ++i) {
     if (std::strncmp(argv[i], "--flagfile=", 11) == 0) {
       flagfile = argv[i] + 11;
     } else {
-      kept.push_back(argv[i]);
+      argv[kept++] = argv[i];
     }
   }
-  int kept_argc = static_cast<int>(kept.size());
-  char** kept_argv = kept.data();
-  const std::string usage =
-      "ipvf_batch: ipvf over a folder of meshes\n"
-      "  ipvf_batch --input_dir=DIR --output_dir=OUT [--flagfile=F] [--jobs=N] [--resume]\n"
-      "             [--per_mesh_timeout_s=S] [--shard=K/N]\n"
-      "  ipvf_batch --merge=OUT1,OUT2,... --output_dir=OUT";
-  gflags::SetUsageMessage(usage);
-  if (ipvf::ParseFlagsWithHelp(&kept_argc, &kept_argv, "tools/ipvf_batch.cc", usage,
-                               {{"Batch",
-                                 {"input_dir", "output_dir", "jobs", "resume", "per_mesh_timeout_s",
-                                  "shard", "merge", "ipvf"}},
-                                {"Pictures", {"render", "render_size"}}}))
-    return 0;
-  if (kept_argc > 1) return Fail(std::string("unexpected argument '") + kept_argv[1] + "'");
-  if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
-  std::error_code ec;
+  *argc = kept;
+  return flagfile;
+}
 
-  if (!FLAGS_merge.empty()) return Merge();
-
-  if (FLAGS_input_dir.empty()) return Fail("--input_dir is required");
-  if (!fs::is_directory(FLAGS_input_dir)) return Fail(FLAGS_input_dir + ": no such folder");
-  if (FLAGS_jobs < 1) return Fail("--jobs must be >= 1 (got " + std::to_string(FLAGS_jobs) + ")");
-  {
-    ipvf::RenderOptions render;
-    std::string error;
-    if (!ipvf::MakeRenderOptions(FLAGS_render_size, "", &render, &error)) return Fail(error);
-  }
+// What a batch run needs, checked from the flags; false with one line naming the flag.
+struct BatchPlan {
+  std::string flagfile, binary;
+  std::vector<ipvf::BatchMesh> meshes;  // of this shard
+};
+bool PlanFromFlags(std::string flagfile, BatchPlan* plan, std::string* error) {
+  auto fail = [&](const std::string& message) {
+    *error = message;
+    return false;
+  };
+  if (FLAGS_input_dir.empty()) return fail("--input_dir is required");
+  if (!fs::is_directory(FLAGS_input_dir)) return fail(FLAGS_input_dir + ": no such folder");
+  if (FLAGS_jobs < 1) return fail("--jobs must be >= 1 (got " + std::to_string(FLAGS_jobs) + ")");
+  ipvf::RenderOptions render;
+  if (!ipvf::MakeRenderOptions(FLAGS_render_size, "", &render, error)) return false;
   if (FLAGS_per_mesh_timeout_s < 0 || !std::isfinite(FLAGS_per_mesh_timeout_s))
-    return Fail("--per_mesh_timeout_s must be >= 0");
+    return fail("--per_mesh_timeout_s must be >= 0");
   if (!flagfile.empty() && !fs::is_regular_file(flagfile))
-    return Fail(flagfile + ": no such flag file");
+    return fail(flagfile + ": no such flag file");
   if (!flagfile.empty()) flagfile = fs::absolute(flagfile).string();
+  plan->flagfile = flagfile;
   int shard_k = 0, shard_n = 1;
   if (!FLAGS_shard.empty()) {
     char slash = 0;
     if (std::sscanf(FLAGS_shard.c_str(), "%d%c%d", &shard_k, &slash, &shard_n) != 3 ||
         slash != '/' || shard_n < 1 || shard_k < 0 || shard_k >= shard_n)
-      return Fail("--shard must be K/N with 0 <= K < N (got '" + FLAGS_shard + "')");
+      return fail("--shard must be K/N with 0 <= K < N (got '" + FLAGS_shard + "')");
   }
-  std::string binary = FLAGS_ipvf;
-  if (binary.empty()) binary = (fs::canonical("/proc/self/exe").parent_path() / "ipvf").string();
-  if (access(binary.c_str(), X_OK) != 0) return Fail(binary + ": ipvf binary not found (--ipvf)");
-
-  std::vector<ipvf::BatchMesh> all = FindMeshes(FLAGS_input_dir);
-  std::vector<ipvf::BatchMesh> meshes;
+  plan->binary = FLAGS_ipvf;
+  if (plan->binary.empty())
+    plan->binary = (fs::canonical("/proc/self/exe").parent_path() / "ipvf").string();
+  if (access(plan->binary.c_str(), X_OK) != 0)
+    return fail(plan->binary + ": ipvf binary not found (--ipvf)");
+  const std::vector<ipvf::BatchMesh> all = FindMeshes(FLAGS_input_dir);
   for (size_t i = 0; i < all.size(); ++i)
-    if (static_cast<int>(i % shard_n) == shard_k) meshes.push_back(all[i]);
-  if (meshes.empty())
-    return Fail(FLAGS_input_dir + ": no meshes (.obj, .off, .ply, .stl) in this shard");
+    if (static_cast<int>(i % shard_n) == shard_k) plan->meshes.push_back(all[i]);
+  if (plan->meshes.empty())
+    return fail(FLAGS_input_dir + ": no meshes (.obj, .off, .ply, .stl) in this shard");
+  std::error_code ec;
   fs::create_directories(FLAGS_output_dir, ec);
-  if (ec) return Fail(FLAGS_output_dir + ": cannot create (" + ec.message() + ")");
+  if (ec) return fail(FLAGS_output_dir + ": cannot create (" + ec.message() + ")");
+  return true;
+}
 
+// The meshes to run: all, or with --resume those without a batch_status.json yet.
+std::vector<ipvf::BatchMesh> ToDo(const std::vector<ipvf::BatchMesh>& meshes) {
   std::vector<ipvf::BatchMesh> todo;
   int skipped = 0;
   for (const auto& m : meshes) {
@@ -308,9 +303,11 @@ int main(int argc, char** argv) {
   std::printf("ipvf_batch: %zu meshes (%d already finished), %d job(s)\n", todo.size(), skipped,
               FLAGS_jobs);
   std::fflush(stdout);
+  return todo;
+}
 
-  RunJobs(todo, binary, flagfile);
-
+// summary.md and summary.csv over every finished mesh, and the closing line.
+int Summarize(const std::vector<ipvf::BatchMesh>& meshes) {
   std::vector<ipvf::BatchRow> rows;
   for (const auto& m : meshes)
     if (fs::exists(fs::path(FLAGS_output_dir) / m.name / "batch_status.json"))
@@ -327,4 +324,31 @@ int main(int argc, char** argv) {
               rows.size(), ipvf::StatusCounts(statuses).c_str(),
               (fs::absolute(FLAGS_output_dir) / "summary.md").lexically_normal().c_str());
   return 0;
+}
+
+const char kUsage[] =
+    "ipvf_batch: ipvf over a folder of meshes\n"
+    "  ipvf_batch --input_dir=DIR --output_dir=OUT [--flagfile=F] [--jobs=N] [--resume]\n"
+    "             [--per_mesh_timeout_s=S] [--shard=K/N]\n"
+    "  ipvf_batch --merge=OUT1,OUT2,... --output_dir=OUT";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string flagfile = TakeFlagFile(&argc, argv);
+  gflags::SetUsageMessage(kUsage);
+  if (ipvf::ParseFlagsWithHelp(&argc, &argv, "tools/ipvf_batch.cc", kUsage,
+                               {{"Batch",
+                                 {"input_dir", "output_dir", "jobs", "resume", "per_mesh_timeout_s",
+                                  "shard", "merge", "ipvf"}},
+                                {"Pictures", {"render", "render_size"}}}))
+    return 0;
+  if (argc > 1) return Fail(std::string("unexpected argument '") + argv[1] + "'");
+  if (FLAGS_output_dir.empty()) return Fail("--output_dir is required");
+  if (!FLAGS_merge.empty()) return Merge();
+  BatchPlan plan;
+  std::string error;
+  if (!PlanFromFlags(flagfile, &plan, &error)) return Fail(error);
+  RunJobs(ToDo(plan.meshes), plan.binary, plan.flagfile);
+  return Summarize(plan.meshes);
 }
