@@ -10,7 +10,7 @@ endif()
 
 option(IPVF_BUILD_TESTS "Build the test suite" ON)
 option(IPVF_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-# AddressSanitizer + UndefinedBehaviorSanitizer for every target (issue 5):
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target:
 #   cmake -B build-asan -DIPVF_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo && cmake --build build-asan -j2
 #   (cd build-asan && ctest --output-on-failure)
 option(IPVF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
@@ -167,7 +167,7 @@ target_include_directories(ipvf_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 # OpenBLAS first on every link line (see ipvf_blas above).
 target_link_libraries(ipvf_core INTERFACE ipvf_blas ipvf_report ipvf_pipeline)
 
-# Pictures (issue 6): OpenGL through OSMesa (Mesa's off-screen software renderer) for the 3D
+# Pictures: OpenGL through OSMesa (Mesa's off-screen software renderer) for the 3D
 # views, Cairo for the 2D UV layout, the overlays and the PNG/SVG files.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

@@ -62,8 +62,8 @@ target_compile_definitions(ipvf_tests PRIVATE
   IPVF_RENDER_BINARY="$<TARGET_FILE:ipvf_render_tool>")
 add_dependencies(ipvf_tests ipvf ipvf_batch ipvf_render_tool)
 # The headers (nearly) every test file parses, precompiled once: GoogleTest, OpenMesh (IO first,
-# as mesh/tri_mesh.h has it), Eigen and Ceres. The test binary is 43 files; compiling them took
-# 212 s and takes 153 s (benchmarks/README.md, "Build time"), which CI pays twice (Release, ASan).
+# as mesh/tri_mesh.h has it), Eigen and Ceres: the test files compile about a quarter faster
+# (benchmarks/README.md, "Build time"), which CI pays twice (Release, ASan).
 target_precompile_headers(ipvf_tests PRIVATE
   <gtest/gtest.h> <OpenMesh/Core/IO/MeshIO.hh> <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
   <Eigen/Core> <Eigen/Geometry> <Eigen/SparseCore> <ceres/ceres.h>

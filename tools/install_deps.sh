@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev          # Eigen 3.4
   libceres-dev           # Ceres Solver 2.1 (pulls SuiteSparse/CHOLMOD)
   libsuitesparse-dev     # CHOLMOD for the initial field and integration
-  libopenblas-dev        # linked ahead of Ceres: CHOLMOD 2.2x faster than with ATLAS
+  libopenblas-dev        # linked ahead of Ceres: CHOLMOD factorizes faster than with ATLAS (benchmarks/README.md, "OpenBLAS against ATLAS")
   libmetis-dev           # nested-dissection orderings
   libopenmesh-dev        # OpenMesh 9 halfedge mesh
   libgflags-dev libgoogle-glog-dev

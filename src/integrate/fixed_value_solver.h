@@ -1,8 +1,8 @@
 // Fixed values on top of a built SeamlessSystem (rounding in bounded time): the
 // integer-grid map fixes seam translations and singular copies to integers batch by batch,
 // and every batch needs the least-squares map under all values fixed so far. Instead of a
-// new integration per batch (topology, elimination, assembly, factorization: 0.07 s per solve
-// on 129110__sf, 0.2 s on joint), the fixed values are Lagrange constraints C y = d on the
+// new integration per batch (topology, elimination, assembly, factorization; docs/quads.md
+// section 2), the fixed values are Lagrange constraints C y = d on the
 // system's unknowns y, solved against the kept Cholesky factor of N:
 //   y = y0 - N^-1 C^T lambda,   S lambda = C y0 - d,   S = C N^-1 C^T,
 // with S's dense Cholesky factor grown by one bordered row per new constraint row (one

@@ -297,12 +297,11 @@ void ComputeFaceRows(const TriMesh& mesh, const MeshGeometry& geometry,
 
 // The normal equations N = A^T A (upper triangle) and rhs = A^T b, accumulated face by face:
 // each face's rows touch only the unknowns of its corners' expressions, so its 4 x K block of A
-// gives a dense K x K contribution to N (measured on koala: 0.94 s to assemble A and form A^T A
-// with Eigen's sparse product, against 0.25 s this way; both measured with other runs on the
-// second core). N's pattern is found first (the columns of every face, and per column the faces
-// that touch it), so that the values go straight into N: a list of triplets for setFromTriplets
-// took 58 MB on koala (16 bytes per face contribution, before duplicates were summed), more than
-// the Poisson factor, at the run's peak (benchmarks/README.md, "Peak memory").
+// gives a dense K x K contribution to N, faster than assembling A and forming A^T A with Eigen's
+// sparse product (docs/measurements.md). N's pattern is found first (the columns of every face,
+// and per column the faces that touch it), so that the values go straight into N: a list of
+// triplets for setFromTriplets (16 bytes per face contribution, before duplicates were summed)
+// took more than the Poisson factor at the run's peak (benchmarks/README.md, "Peak memory").
 void AssembleNormalEquations(const TriMesh& mesh, const MeshGeometry& geometry,
                              const Parameterization& param,
                              const std::vector<std::array<int, 3>>& face_vertices,
@@ -352,8 +351,7 @@ void AssembleNormalEquations(const TriMesh& mesh, const MeshGeometry& geometry,
   std::fill(values, values + outer[n], 0.0);
   // The values, face by face. Each face's rows are computed again rather than kept from the
   // first pass (that would be 4 doubles per entry of every face's column list); both passes
-  // together took 0.22 s on koala against 0.32 s for the triplet list and setFromTriplets (one
-  // run each, one core).
+  // together are faster than the triplet list and setFromTriplets (docs/measurements.md).
   *rhs = Eigen::VectorXd::Zero(n);
   for (int f = 0; f < num_faces; ++f) {
     ComputeFaceRows(mesh, geometry, param, face_vertices, unknowns, f, &face);
@@ -411,8 +409,8 @@ bool EliminateSeams(const Parameterization& param, const IntegrationOptions& opt
 bool FactorAndSolve(const Eigen::SparseMatrix<double>& N, const Eigen::VectorXd& rhs,
                     Cholesky* cholesky_out, Eigen::VectorXd* y, std::string* error) {
   Cholesky& cholesky = *cholesky_out;
-  // One AMD ordering: CHOLMOD's default also tries METIS and NESDIS and keeps the best,
-  // which made the factorization on koala 1.14 s against 0.68 s with AMD alone.
+  // One AMD ordering: CHOLMOD's default also tries METIS and NESDIS and keeps the best, which
+  // costs more than it saves here (docs/measurements.md).
   cholesky.cholmod().nmethods = 1;
   cholesky.cholmod().method[0].ordering = CHOLMOD_AMD;
   cholesky.compute(N);

@@ -100,8 +100,8 @@ std::vector<Eigen::Matrix2d> AverageTensors(const TriMesh& mesh, const MeshGeome
 // Faces with a boundary vertex take the area-weighted mean (rotated onto their plane) of the
 // tensors of the nearest faces without one: the nearest ring, through shared edges, that holds
 // any. A boundary vertex's normal is a one-sided mean, wrong to first order in the edge length,
-// which makes its faces' II wrong to zeroth order (a saddle's boundary faces were off by 36% of
-// the largest curvature at every resolution); the neighbours' tensor is off by the tensor's
+// which makes its faces' II wrong to zeroth order (tests/curvature_test.cc, the saddle); the
+// neighbours' tensor is off by the tensor's
 // change over a ring or two, first order. The search stops after kMaxBoundaryRings rings (a
 // strip one face wide has no interior face, and would otherwise be searched whole from each of
 // its faces): faces farther from the interior keep their own tensor.

@@ -26,7 +26,7 @@
 // a and b the face's two edges from the vertex; exact when the vertex and its one-ring lie on a
 // sphere. Angle weights (Thürmer and Wüthrich 1998) are offered for meshes with slivers, where
 // Max's 1 / |e|^4 can let one very short edge dominate (not measured here); they are not exact on
-// a sphere (5.6% on the icosphere, at every resolution).
+// a sphere, and the error does not shrink under refinement (tests/curvature_test.cc).
 //
 // Sign and orientation: the normal is MeshGeometry::face_n (the face's vertex order,
 // counter-clockwise), and k = II(d, d) = dn(d) . d for a unit tangent d: k > 0 where the surface
@@ -42,10 +42,10 @@
 //
 // Boundaries (a departure from Rusinkiewicz, who uses the one-sided normals as they come): the
 // normal of a boundary vertex is a one-sided mean, wrong to first order in the edge length, which
-// makes the tensor of a face touching it wrong to zeroth order (36% of the largest curvature on a
-// saddle, at every resolution). Such faces take the mean tensor (rotated, area-weighted) of the
-// nearest ring of faces that do not touch the boundary, up to 3 rings away (else they keep their
-// own): first order again (measured 6% / 3% on the saddle at 16 / 32 edges a side).
+// makes the tensor of a face touching it wrong to zeroth order (an error that does not shrink
+// under refinement). Such faces take the mean tensor (rotated, area-weighted) of the nearest
+// ring of faces that do not touch the boundary, up to 3 rings away (else they keep their own):
+// first order again (tests/curvature_test.cc measures both on a saddle).
 //
 // Degenerate cases: where II vanishes (flat faces) or is isotropic (umbilics: spheres), k1 = k2
 // and the directions are arbitrary, but still unit, orthogonal and in the face plane.
@@ -70,12 +70,10 @@ struct CurvatureOptions {
   VertexNormalWeights normal_weights = VertexNormalWeights::kMax;
   // Radius of the per-face tensor average, in mean edge lengths (MeshGeometry::mean_edge_length);
   // 0 = no average (the raw per-face tensors). The default 1 takes the face and its nearest
-  // neighbours (about Rusinkiewicz's own smoothing, a vertex ring): measured, it divides the
-  // direction error by 3 on a torus with normal noise of 5% of an edge and by 2.5 on an
-  // irregular cylinder, and on a clean torus halves the curvature error at the same direction
-  // error. Larger radii smooth more (radius 2: a further factor 3 on the noisy torus; paper Fig. 8
-  // bottom) but bias where the curvature varies over the radius (a coarse torus: 7.8% against
-  // 2.8% at radius 1).
+  // neighbours (about Rusinkiewicz's own smoothing, a vertex ring): it removes most of the
+  // direction error that normal noise brings, and on a clean surface lowers the curvature error
+  // at the same direction error. Larger radii smooth more (paper Fig. 8 bottom) but bias where
+  // the curvature varies over the radius. tests/curvature_test.cc measures each of these.
   double averaging_radius = 1.0;
 };
 

@@ -56,9 +56,8 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
 // above the angle, or more than a quarter of them in chains too short to keep. The second is
 // what a smooth surface's tessellation looks like (rounded edges, a scan): its dihedral angles
 // fall off continuously past any threshold instead of clustering at the creases, so the edges
-// above it are scattered short runs. Measured at 30 degrees (benchmarks/README.md, "Quads that
-// follow sharp edges"): fandisk, deckel_input and joint ignore 0-0.8% of their sharp edges,
-// rocker-arm (a part with fillets) 62%, and following its kept chains costs quad quality.
+// above it are scattered short runs, and following the kept chains costs quad quality (CAD parts
+// against a part with fillets: benchmarks/README.md, "Quads that follow sharp edges").
 std::vector<std::string> FeatureWarnings(const Features& features, const FeatureOptions& options);
 
 }  // namespace ipvf

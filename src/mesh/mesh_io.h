@@ -2,7 +2,8 @@
 // checks and turns into the OpenMesh mesh. ipvf parses these itself instead of using OpenMesh's
 // readers: those drop or detach faces they cannot add without saying so, and OpenMesh 9's PLY
 // reader loses faces of files with a per-corner texture list (`property list uchar float
-// texcoord`, what MeshLab writes and ipvf's own param.ply holds): measured, it read 1 of 2 faces.
+// texcoord`, what MeshLab writes and ipvf's own param.ply holds; benchmarks/README.md, "MeshLab
+// opens param.ply and quads.ply").
 // Every error is one line, "path: line N: problem" (ASCII) or "path: PLY ...: problem".
 #ifndef IPVF_MESH_MESH_IO_H_
 #define IPVF_MESH_MESH_IO_H_

@@ -1,7 +1,7 @@
 // The proxy solve: a design on a decimated copy of the mesh, for a whole quad run in a fraction
 // of the time. With quads asked for at a size much coarser than
-// the triangles (joint at 3000 quads: 14 faces per quad), most of the run is the field solve
-// on faces far finer than the field needs (joint: 60 Gauss-Newton iterations of 0.8 s). The
+// the triangles (a few tens of faces per quad), most of the run is the field solve on faces
+// far finer than the field needs. The
 // staged solve first runs to the paper's stopping test on a decimated copy of the solve mesh
 // with a few faces per quad (src/mesh/mesh_decimation.h), and its field, resampled to the solve
 // mesh (src/field/field_resample.h), is where the solve on the mesh starts, at the next stage's
@@ -35,9 +35,8 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
 // The options of the solve on the mesh after a proxy: `options` with w_s at
 // proxy.w_smooth_next, and exact Gauss-Newton steps (SolverOptions::reuse_factorization off).
 // From the resampled field the first steps change J^T J too much for CG with the last factor:
-// at 3000 quads, the first stage on the mesh had all 4 CG attempts fail after their 10
-// iterations on joint and on fertility_tri (40 CG iterations and 5 factorizations for 5 steps),
-// and without them the stage took 4.53 s instead of 5.90 s on joint. The proxy's own solve
+// every CG attempt of the first stage on the mesh failed, and exact steps were faster
+// (docs/quads.md section 1b). The proxy's own solve
 // keeps the option as given. Without a proxy: `options`.
 SolverOptions OptionsOnMesh(const ProxyResult& proxy, const SolverOptions& options);
 

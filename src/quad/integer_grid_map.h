@@ -9,7 +9,7 @@
 // so the number of re-solves grows like log(#variables). The system is built and factorized
 // once (SeamlessSystem); each re-solve adds the new fixed values as Lagrange rows against the
 // kept factor (FixedValueSolver): one triangular solve per new row and per map, instead of a
-// whole integration per batch (129110__sf at 1000 quads: 1156 integrations, 83 s before).
+// whole integration per batch (docs/quads.md section 2).
 //
 // What is rounded: one copy of every singular vertex first, then one translation per cut
 // arc, then the other copies of the singular vertices. Once every singular vertex has an

@@ -12,10 +12,8 @@
 //    (gradient and 2x2 Hessian from central differences; steepest descent where the Hessian is
 //    not positive definite), at most a third of the mean edge, backtracked. The angle-based
 //    target of Zhou and Shimada 2000 (v rotated about each neighbour onto the bisector of the
-//    angle there) was tried first and dropped: alone it drifts on a curved surface (torus at
-//    3000 quads: 8.5 deg mean deviation before, 26.6 after 100 sweeps), and as a first trial
-//    under the descent test it halves the speed of convergence (bumpy at 3000 quads, with a
-//    cost of squared degrees then: 2.7e5 deg^2 after 40 sweeps against 1.3e5 with Newton alone);
+//    angle there) was tried first and dropped: alone it drifts on a curved surface, and as a
+//    first trial under the descent test it slows the convergence (docs/quads.md section 5);
 //  - every trial is projected to the closest point of the input triangle mesh, searched
 //    locally around the triangle the vertex was on (a walk over the one-ring faces of its
 //    corners), so a vertex never jumps to another sheet of a thin part;

@@ -1,9 +1,8 @@
 // OpenGL 1.x and OSMesa, loaded when the first picture is drawn (dlopen of Mesa's libOSMesa)
 // instead of linked: linking it loads Mesa's LLVM back end into every ipvf process, and the
-// dynamic loader's relocations of libLLVM alone add 43 MB to the resident memory of a run
-// that draws nothing (measured: an ipvf run that fails on a missing mesh peaked at 62 MB, and
-// at 12 MB with OSMesa opened this way;
-// benchmarks/README.md, "Peak memory"). Only the functions the renderer calls are resolved.
+// dynamic loader's relocations of libLLVM alone grow the resident memory of a run that draws
+// nothing several times over (benchmarks/README.md, "Peak memory: where each KB per face
+// goes"). Only the functions the renderer calls are resolved.
 #ifndef IPVF_RENDER_GL_API_H_
 #define IPVF_RENDER_GL_API_H_
 

@@ -52,14 +52,12 @@ struct SolverOptions {
   double barrier_s = 0.5;          // s, Eq. 22: where the barrier starts to act
   double w_constraint = 10.0;      // w_cn, Eq. 23
   double w_regularization = 1e-3;  // w_r, Eq. 23 (some face constrained)
-  // w_r when nothing is constrained. DEPARTURE FROM THE PAPER (§5: w_r = 1): measured on
-  // fertility_tri (28k faces, no constraints, 100 iterations), w_r = 1 lowers the largest
-  // order-preserving curl only 2x (0.56 -> 0.30), w_r = 1e-3 439x (0.70 -> 1.6e-3): with the
-  // field at unit length, w_r = 1 holds the proximal step too tightly. Going further, 1e-5
-  // against 1e-3 over the 20 shared meshes (ipvf_batch, default flags otherwise): all 20 meet
-  // the stopping test with 0 flips either way, in 475 s against 970 s in all (koala 167 s
-  // against 541 s, 75 against 329 iterations), with as many or fewer singularities on 19 of 20;
-  // the largest Poisson error grows on some (koala 0.13 against 0.02). configs/paper.flags keeps 1.
+  // w_r when nothing is constrained. DEPARTURE FROM THE PAPER (§5: w_r = 1): with the field at
+  // unit length, w_r = 1 holds the proximal step of Eq. 23 so tightly that the curl barely falls
+  // (benchmarks/README.md, "Core acceptance"); 1e-5 against 1e-3 meets the same stopping test
+  // with 0 flips on the 20 shared meshes in about half the time, with as many or fewer
+  // singularities on 19 of 20, at a larger Poisson error on some (benchmarks/README.md,
+  // "`ipvf_batch` over the shared meshes"). configs/paper.flags keeps 1.
   double w_regularization_unconstrained = 1e-5;
   // kDirection (default; DEPARTURE FROM THE PAPER): a partial constraint holds alpha's
   // direction only (w_cn) and alpha's length is regularized like a free face's (w_r);

@@ -2,8 +2,8 @@
 //
 // Ceres requires the objective to stay the same inside one Solve: if a callback changed w_s
 // mid-solve, the next step would come from the old Jacobian and its acceptance ratio would
-// compare costs of two different objectives (measured: rho = 1.05, 9.0, 4994 right after three
-// halvings, ~1 otherwise). So the run is a sequence of stages on one Problem: an
+// compare costs of two different objectives (the ratios right after a halving are far from 1;
+// docs/measurements.md). So the run is a sequence of stages on one Problem: an
 // IterationCallback ends a stage after `iterations_per_stage` accepted steps; between stages
 // w_s *= smoothness_decay (paper: halved every 5 iterations) and the regularization anchor
 // z_prev of Eq. 23 moves to the current field; then Solve runs again.

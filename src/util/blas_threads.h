@@ -9,10 +9,9 @@ namespace ipvf {
 // OPENBLAS_NUM_THREADS). n == 1 also runs every OpenMP parallel region on one thread:
 // libcholmod's supernodal factorization (cholmod_super_numeric) opens OpenMP regions, with a
 // team of 4 on this 2-core machine (strace: 3 worker threads started; still 2 with
-// OMP_NUM_THREADS=1), and the wake-ups cost more than the loops (whole runs 1.12-1.39x faster,
-// fandisk at 3000 quads 14.7 -> 12.4 s, system time 2.2 -> 1.2 s;
-// benchmarks/openmp_threads.sh), unless OMP_MAX_ACTIVE_LEVELS is set. n != 1 leaves OpenMP as
-// the environment sets it.
+// OMP_NUM_THREADS=1), and the wake-ups cost more than the loops (benchmarks/openmp_threads.sh;
+// benchmarks/README.md, "CHOLMOD's OpenMP loops"), unless OMP_MAX_ACTIVE_LEVELS is set. n != 1
+// leaves OpenMP as the environment sets it.
 void SetBlasThreads(int n);
 
 }  // namespace ipvf
