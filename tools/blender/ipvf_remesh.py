@@ -194,8 +194,9 @@ def ipvf_flags(options):
 # run (execute: scripts, redo, `blender -b`), which has no Esc; a true result ends the ipvf
 # process as Esc does in a modal run. None removes it. The headless check uses it.
 _cancel_hook = None
-# The last run's facts, for scripts and the headless check (the operator's report says the
-# same in words): command, exit code, pid, temp dir, timings, report.json, the output lines.
+# The last run's facts, for scripts and the checks (the operator's report says the same in
+# words): command, pid, temp dir, the latest progress line ("status", during the run too), and
+# once it ended: exit code, timings, report.json, the output lines.
 last_run = {}
 
 
@@ -291,7 +292,7 @@ class IpvfRun:
             if parsed:
                 seconds, message = parsed
                 self.fraction = progress_fraction(message, self.fraction)
-                self.status = f"[{seconds:.1f}s] {self.describe(message)}"
+                self.status = f"[{seconds:.1f}s] " + " ".join(self.describe(message).split())
                 messages.append(message)
         return messages
 
@@ -326,6 +327,10 @@ class IpvfRun:
         message = ""
         if self.stderr_lines:
             message = re.sub(r" \(exit code \d+\)$", "", self.describe(self.stderr_lines[-1]))
+            # "... (report.json quads.defects)" points into the temp dir, which goes: the line
+            # before it names the defects and their first places.
+            if "report.json" in message and len(self.stderr_lines) > 1:
+                message = self.describe(self.stderr_lines[-2])[:240]
         if code < 0:
             raise IpvfError(f"ipvf was ended by signal {-code}")
         if code != 0 and code not in EXIT_CODES_WITH_QUADS:
@@ -372,6 +377,7 @@ def build_mesh(name, vertices, faces, like):
         mesh.materials.append(material)
     if len(like.materials) > 1:
         transfer_material_indices(like, mesh)
+    mesh.remesh_mode = like.remesh_mode  # the Remesh panel stays on the same tab
     smooth = sum(1 for p in like.polygons if p.use_smooth) * 2 > len(like.polygons)
     mesh.polygons.foreach_set("use_smooth", [smooth] * len(mesh.polygons))
     mesh.update()
@@ -497,6 +503,7 @@ class OBJECT_OT_ipvf_remesh(bpy.types.Operator):
             while not run.done():
                 if run.pump(timeout=0.1):
                     wm.progress_update(int(100 * run.fraction))
+                    last_run["status"] = run.status
                     if _cancel_hook is not None and _cancel_hook(run):
                         return self._cancelled(run)
         except BaseException:  # Ctrl-C in the terminal, or a failing hook: end ipvf too
@@ -530,6 +537,7 @@ class OBJECT_OT_ipvf_remesh(bpy.types.Operator):
         if event.type == 'TIMER':
             if run.pump():
                 context.window_manager.progress_update(int(100 * run.fraction))
+                last_run["status"] = run.status
                 self._show_status(context)
             if run.done():
                 run.pump()
@@ -586,7 +594,7 @@ class OBJECT_OT_ipvf_remesh(bpy.types.Operator):
         run.start()
         last_run.clear()
         last_run.update(command=run.command, pid=run.process.pid, temp_dir=run.temp_dir,
-                        object=obj.name, exit_code=None, cancelled=False)
+                        object=obj.name, exit_code=None, cancelled=False, status="")
         return run
 
     def _cancelled(self, run):
@@ -617,19 +625,23 @@ class OBJECT_OT_ipvf_remesh(bpy.types.Operator):
         finally:
             run.cleanup()
         run.seconds["operator"] = time.perf_counter() - run.start_time
-        quads = report.get("quads", {})
+        # Counted on the mesh made (report.json's quads.quads leaves out the quads that fill
+        # holes and split polygons); the irregular vertices and ipvf's time from report.json.
+        quads = sum(1 for f in faces if len(f) == 4)
+        irregular = report.get("quads", {}).get("irregular_vertices", "?")
         total = report.get("result", {}).get("total_seconds", run.seconds["ipvf"])
-        summary = (f"ipvf: {quads.get('quads', sum(len(f) == 4 for f in faces))} quads, "
-                   f"{quads.get('polygons', 0)} other polygons, "
-                   f"{quads.get('irregular_vertices', '?')} irregular vertices; ipvf {total:.1f} s, "
-                   f"the whole operator {run.seconds['operator']:.1f} s")
-        last_run.update(report=report, seconds=dict(run.seconds), summary=summary)
+        summary = (f"ipvf: {quads} quads, {len(faces) - quads} other polygons, {irregular} "
+                   f"irregular vertices; ipvf {total:.1f} s, the whole operator "
+                   f"{run.seconds['operator']:.1f} s")
+        last_run.update(report=report, seconds=dict(run.seconds), summary=summary,
+                        short=(f"ipvf: {quads} quads, {irregular} irregular",
+                               f"last run, {run.seconds['operator']:.1f} s"))
         for _, text in run.lines:
             if text.startswith("ipvf: warning: "):
                 self.report({'WARNING'}, run.describe(text))
         if code != 0:
             self.report({'WARNING'}, f"ipvf: {message} ({EXIT_NAMES[code]}, exit code {code}); "
-                                     "the quads were kept")
+                                     "the quads were kept (Ctrl+Z restores the mesh)")
         self.report({'INFO'}, summary)
         return {'FINISHED'}
 
@@ -660,8 +672,10 @@ def draw_remesh_panel(self, context):
     layout = self.layout
     layout.separator()
     layout.operator(OBJECT_OT_ipvf_remesh.bl_idname, icon='MOD_REMESH')
-    if last_run.get("summary"):
-        layout.label(text=last_run["summary"])
+    if last_run.get("short"):
+        col = layout.column(align=True)
+        for line in last_run["short"]:
+            col.label(text=line)
 
 
 def draw_object_menu(self, context):
