@@ -255,10 +255,14 @@ def check_mesh(args, path, addon):
           f"{obj.data.name!r} (the old one kept for undo); quad vertices at most {far:.2e} "
           f"from the input surface (object space)")
     seconds = run["seconds"]
+    # Two measures of what the add-on adds: the operator against ipvf alone (includes the noise
+    # of a shared machine: two ipvf runs differ by more than the add-on's work), and the
+    # operator against the ipvf process it ran (writing, starting, reading, making the mesh).
     print(f"TIME {name}: ipvf alone {ipvf_seconds:.2f} s, the add-on's operator {addon_seconds:.2f} s "
-          f"(+{addon_seconds - ipvf_seconds:.2f} s: writing the input {seconds['write']:.3f} s, "
-          f"reading quads.obj {seconds['read']:.3f} s, making the mesh {seconds['import']:.3f} s; "
-          f"ipvf in the add-on {seconds['ipvf']:.2f} s)", flush=True)
+          f"({addon_seconds - ipvf_seconds:+.2f} s); inside the operator, ipvf's process "
+          f"{seconds['ipvf']:.2f} s and the add-on's own work {addon_seconds - seconds['ipvf']:.3f} s "
+          f"(writing the input {seconds['write']:.3f} s, reading quads.obj {seconds['read']:.3f} s, "
+          f"making the mesh {seconds['import']:.3f} s)", flush=True)
     print(f"REPORT {name}: {run['summary']}", flush=True)
 
 
@@ -415,12 +419,13 @@ def main():
     sys.exit(1 if failed else 0)
 
 
-try:
-    main()
-except SystemExit:
-    raise
-except Exception:  # noqa: BLE001 -- Blender would print it and exit 0
-    import traceback
-    traceback.print_exc()
-    print("FAIL check script: an exception (above)", flush=True)
-    sys.exit(1)
+if __name__ == "__main__":  # also when run by blender --python; not when imported
+    try:
+        main()
+    except SystemExit:
+        raise
+    except Exception:  # noqa: BLE001 -- Blender would print it and exit 0
+        import traceback
+        traceback.print_exc()
+        print("FAIL check script: an exception (above)", flush=True)
+        sys.exit(1)
