@@ -439,8 +439,8 @@ class OBJECT_OT_ipvf_remesh(bpy.types.Operator):
                     "object, as Apply does); off: the base mesh, and the modifiers stay")
     new_object: BoolProperty(
         name="New Object", default=False,
-        description="Put the quads into a new object (same transform and materials) instead "
-                    "of replacing this object's mesh")
+        description="Put the quads into a new object beside this one (same transform, "
+                    "collections and materials, no modifiers) instead of replacing its mesh")
     keep_imperfect: BoolProperty(
         name="Keep Imperfect Quads", default=True,
         description="Keep the quads when ipvf reports quad defects, its time cap or no "
