@@ -17,7 +17,9 @@
 #                command's flags, every vertex position (exactly the single-precision value of
 #                quads.obj's number), every face, closedness (every edge in two faces when the
 #                input is closed; the same boundary edges otherwise), and that the object's
-#                name, transform and materials are kept; then the time the add-on adds;
+#                name, transform and materials are kept; with --hausdorff, the Hausdorff
+#                distance to the input of Blender's mesh and of quads.obj (benchmarks/hausdorff);
+#                then the time the add-on adds;
 #   options      new object, applied modifiers, several materials;
 #   cancel       a run ended after its first progress line (the add-on's set_cancel_hook, the
 #                background path's stand-in for Esc): CANCELLED, the object unchanged, no new
@@ -26,7 +28,8 @@
 #                and a bad executable path: each an error report naming the problem, the object
 #                unchanged;
 #   undo         bpy.ops.ed.undo after a remesh, where background mode allows it.
-# The options, cancel, error and undo checks use the first mesh given (--small overrides).
+# The options, cancel, error and undo checks use a small mesh (--small; default the repository's
+# tests/data/meshes/torus.obj).
 import argparse
 import os
 import subprocess
@@ -57,10 +60,18 @@ def parse_args():
     p = argparse.ArgumentParser(prog="check_ipvf_remesh.py")
     p.add_argument("--ipvf", required=True, help="the ipvf executable")
     p.add_argument("--mesh", action="append", required=True, help="OBJ or OFF triangle mesh")
-    p.add_argument("--small", help="mesh for the option, cancel, error and undo checks "
-                   "(default: the first --mesh)")
+    p.add_argument("--small", default=os.path.join(HERE, "..", "..", "tests", "data", "meshes",
+                                                    "torus.obj"),
+                   help="mesh for the option, cancel, error and undo checks (default: the "
+                   "repository's tests/data/meshes/torus.obj, 1152 faces)")
+    p.add_argument("--timing_runs", type=int, default=1,
+                   help="times each mesh's ipvf alone and the operator this many times, "
+                   "alternately, and prints the fastest and the median of each")
     p.add_argument("--target_quads", type=int, default=1000)
     p.add_argument("--addon", default=os.path.join(HERE, "ipvf_remesh.py"))
+    p.add_argument("--hausdorff", help="benchmarks' hausdorff tool (build/benchmarks/hausdorff): "
+                   "also compares the Hausdorff distance to the input of Blender's quad mesh and "
+                   "of quads.obj")
     return p.parse_args(argv)
 
 
@@ -213,7 +224,7 @@ def check_mesh(args, path, addon):
     ref_vertices, ref_faces = read_mesh(os.path.join(ref_out, "quads.obj"))
 
     result, error, addon_seconds = run_operator(target_quads=args.target_quads)
-    run = addon.last_run
+    run = dict(addon.last_run)  # a copy: the timing runs below start new runs
     added = run["command"][3:]
     check(f"{name} command", added == flags and result == {'FINISHED'},
           f"{result}, ipvf exit code {run.get('exit_code')} (alone: {ref.returncode}), "
@@ -254,10 +265,36 @@ def check_mesh(args, path, addon):
           f"name {after[0]!r}, transform and materials {after[5]} kept, new mesh "
           f"{obj.data.name!r} (the old one kept for undo); quad vertices at most {far:.2e} "
           f"from the input surface (object space)")
+    if args.hausdorff:
+        blender_quads = os.path.join(work, "blender_quads.obj")
+        write_obj(blender_quads, got_vertices, got_faces)
+        rows = [subprocess.run([args.hausdorff, f"--a={ref_input}", f"--b={b}"], capture_output=True,
+                               text=True).stdout.strip()
+                for b in (blender_quads, os.path.join(ref_out, "quads.obj"))]
+        check(f"{name} hausdorff", rows[0] == rows[1] and rows[0].startswith("|"),
+              f"benchmarks/hausdorff (input to quads, quads to input, Hausdorff, / diagonal): "
+              f"Blender's mesh {rows[0]}, quads.obj {rows[1]}")
     seconds = run["seconds"]
     # Two measures of what the add-on adds: the operator against ipvf alone (includes the noise
-    # of a shared machine: two ipvf runs differ by more than the add-on's work), and the
-    # operator against the ipvf process it ran (writing, starting, reading, making the mesh).
+    # of a shared machine: two ipvf runs differ by more than the add-on's work; --timing_runs
+    # repeats both, alternately), and the operator against the ipvf process it ran (writing,
+    # starting, polling, reading, making the mesh).
+    alone, operator = [ipvf_seconds], [addon_seconds]
+    for i in range(1, args.timing_runs):
+        t0 = time.perf_counter()
+        subprocess.run([args.ipvf, f"--mesh={ref_input}", f"--output_dir={ref_out}_{i}"] + flags,
+                       capture_output=True)
+        alone.append(time.perf_counter() - t0)
+        make_object(f"{name}_timing_{i}", vertices, faces)
+        operator.append(run_operator(target_quads=args.target_quads)[2])
+    if args.timing_runs > 1:
+        alone.sort()
+        operator.sort()
+        mid = len(alone) // 2
+        print(f"TIME {name} ({args.timing_runs} runs each, alternately): ipvf alone fastest "
+              f"{alone[0]:.2f} s, median {alone[mid]:.2f} s; the operator fastest {operator[0]:.2f} s, "
+              f"median {operator[mid]:.2f} s ({operator[0] - alone[0]:+.2f} s and "
+              f"{operator[mid] - alone[mid]:+.2f} s)", flush=True)
     print(f"TIME {name}: ipvf alone {ipvf_seconds:.2f} s, the add-on's operator {addon_seconds:.2f} s "
           f"({addon_seconds - ipvf_seconds:+.2f} s); inside the operator, ipvf's process "
           f"{seconds['ipvf']:.2f} s and the add-on's own work {addon_seconds - seconds['ipvf']:.3f} s "
@@ -390,7 +427,8 @@ def check_undo(small):
     try:
         bpy.ops.ed.undo()
     except RuntimeError as e:
-        skip("undo", f"bpy.ops.ed.undo is not available in background mode: {str(e).strip()}")
+        skip("undo", f"bpy.ops.ed.undo is not available in background mode ({str(e).strip()}); "
+             "gui_check_ipvf_remesh.py checks it in a window")
         return
     obj = bpy.data.objects.get("undo")
     check("undo", result == {'FINISHED'} and obj is not None and object_state(obj) == before,
@@ -409,7 +447,7 @@ def main():
     bpy.context.preferences.addons["ipvf_remesh"].preferences.executable = args.ipvf
     for path in args.mesh:
         check_mesh(args, path, addon)
-    small = read_mesh(args.small or args.mesh[0])
+    small = read_mesh(args.small)
     check_options(args, small)
     check_cancel(small)
     check_errors(args, small)
