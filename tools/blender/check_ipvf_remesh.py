@@ -10,6 +10,7 @@
 #   install      the file installs and enables through Blender's own "Install add-on from
 #                file" (bpy.ops.preferences.addon_install), in a second Blender with a throwaway
 #                user folder, so the user's own configuration is not touched;
+#   ui           the button in the Remesh panel and the entry in the Object menu are there;
 #   per mesh     (each --mesh, read here with this script's own OBJ/OFF reader into an object
 #                with a non-identity transform and a material): the add-on's operator with
 #                --target_quads against the same ipvf command run here in a subprocess on the
@@ -19,14 +20,15 @@
 #                input is closed; the same boundary edges otherwise), and that the object's
 #                name, transform and materials are kept; with --hausdorff, the Hausdorff
 #                distance to the input of Blender's mesh and of quads.obj (benchmarks/hausdorff);
-#                then the time the add-on adds;
+#                then the time the add-on adds; where ipvf's exit code is 3-5, the same run with
+#                Keep Imperfect Quads off is an error report and changes nothing;
 #   options      new object, applied modifiers, several materials;
 #   cancel       a run ended after its first progress line (the add-on's set_cancel_hook, the
 #                background path's stand-in for Esc): CANCELLED, the object unchanged, no new
 #                mesh, the ipvf process gone, its temporary folder removed;
-#   errors       ipvf's own rejection of a non-manifold mesh (exit code 1), a mesh without faces
-#                and a bad executable path: each an error report naming the problem, the object
-#                unchanged;
+#   errors       ipvf's own rejection of a non-manifold mesh (exit code 1), a mesh without faces,
+#                a bad executable path and none on PATH: each an error report naming the problem,
+#                the object unchanged; an empty path in the preferences runs the ipvf on PATH;
 #   undo         bpy.ops.ed.undo after a remesh, where background mode allows it.
 # The options, cancel, error and undo checks use a small mesh (--small; default the repository's
 # tests/data/meshes/torus.obj).
@@ -301,6 +303,14 @@ def check_mesh(args, path, addon):
           f"(writing the input {seconds['write']:.3f} s, reading quads.obj {seconds['read']:.3f} s, "
           f"making the mesh {seconds['import']:.3f} s)", flush=True)
     print(f"REPORT {name}: {run['summary']}", flush=True)
+    if run["exit_code"] in addon.EXIT_CODES_WITH_QUADS:
+        # The same imperfect result as an error: Keep Imperfect Quads off.
+        obj = make_object(f"{name}_strict", vertices, faces)
+        before = object_state(obj)
+        result, error, _ = run_operator(target_quads=args.target_quads, keep_imperfect=False)
+        check(f"{name} imperfect as error", result == {'CANCELLED'}
+              and f"exit code {run['exit_code']}" in error and object_state(obj) == before,
+              f"Keep Imperfect Quads off: {result}, report {error[:160]!r}..., object unchanged")
 
 
 def check_options(args, small):
@@ -413,6 +423,24 @@ def check_errors(args, small):
     check("error: bad executable", result == {'CANCELLED'} and "not found" in error
           and object_state(obj) == before, f"{result}, report {error!r}, object unchanged")
 
+    # An empty path in the preferences means the ipvf on PATH (when the file is named ipvf).
+    path = os.environ.get("PATH", "")
+    prefs.executable = ""
+    try:
+        os.environ["PATH"] = "/nonexistent"
+        result, error, _ = run_operator(target_quads=100)
+        check("error: none on PATH", result == {'CANCELLED'} and "not found on PATH" in error
+              and object_state(obj) == before, f"{result}, report {error!r}, object unchanged")
+        if os.path.basename(args.ipvf) == "ipvf":
+            os.environ["PATH"] = os.path.dirname(args.ipvf) + os.pathsep + path
+            result, error, _ = run_operator(target_quads=100)
+            check("ipvf on PATH", result == {'FINISHED'} and addon.last_run["command"][0] == args.ipvf,
+                  f"{result} {error}: with an empty path in the preferences the add-on ran "
+                  f"{addon.last_run['command'][0]}")
+    finally:
+        os.environ["PATH"] = path
+        prefs.executable = os.path.abspath(args.ipvf)
+
 
 def check_undo(small):
     obj = make_object("undo", *small)
@@ -445,6 +473,13 @@ def main():
     addon_utils.enable("ipvf_remesh", default_set=True, handle_error=None)
     addon = addon_module()
     bpy.context.preferences.addons["ipvf_remesh"].preferences.executable = args.ipvf
+    # Where the UI shows the operator: functions appended to a panel or menu are in its draw's
+    # _draw_funcs.
+    panel = addon.draw_remesh_panel in getattr(bpy.types.DATA_PT_remesh.draw, "_draw_funcs", [])
+    menu = addon.draw_object_menu in getattr(bpy.types.VIEW3D_MT_object.draw, "_draw_funcs", [])
+    check("ui", panel and menu and bpy.ops.object.ipvf_remesh.idname() == "OBJECT_OT_ipvf_remesh",
+          f"'Remesh with ipvf' drawn in Properties > Object Data > Remesh ({panel}) and in the 3D "
+          f"Viewport's Object menu ({menu}); bpy.ops.object.ipvf_remesh registered")
     for path in args.mesh:
         check_mesh(args, path, addon)
     small = read_mesh(args.small)
