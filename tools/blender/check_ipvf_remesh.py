@@ -34,6 +34,7 @@
 # tests/data/meshes/torus.obj).
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -206,6 +207,14 @@ def check_install(args):
 
 
 def check_mesh(args, path, addon):
+    work = tempfile.mkdtemp(prefix="ipvf_check_")
+    try:
+        check_mesh_in(args, path, addon, work)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def check_mesh_in(args, path, addon, work):
     name = os.path.splitext(os.path.basename(path))[0]
     vertices, faces = read_mesh(path)
     input_closed = all(c == 2 for c in edge_face_counts(faces).values())
@@ -215,7 +224,6 @@ def check_mesh(args, path, addon):
     flags = [f"--target_quads={args.target_quads}"]
 
     # ipvf alone, as a user runs it in a terminal, on the vertices as Blender holds them.
-    work = tempfile.mkdtemp(prefix=f"ipvf_check_{name}_")
     ref_input = os.path.join(work, "input.obj")
     write_obj(ref_input, *mesh_arrays(obj.data))
     ref_out = os.path.join(work, "out")

@@ -201,6 +201,7 @@ def main():
             results.append(False)
         failed = results.count(False)
         print(f"{results.count(True)} passed, {failed} failed", flush=True)
+        sys.modules["ipvf_remesh"]._end_active_runs()  # os._exit skips atexit
         os._exit(1 if failed else 0)
 
     bpy.app.timers.register(tick, first_interval=1.0)

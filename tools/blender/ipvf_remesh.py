@@ -39,6 +39,7 @@
 # the file is saved and reloaded, or on Purge).
 
 import array
+import atexit
 import json
 import math
 import os
@@ -215,6 +216,17 @@ def find_executable(context):
     return shutil.which("ipvf")
 
 
+# The runs whose ipvf process may still be going: if Blender quits during one (its Python ends
+# without the operator's cancel), the process is ended and its temporary folder removed.
+_active_runs = set()
+
+
+@atexit.register
+def _end_active_runs():
+    for run in list(_active_runs):
+        run.cancel()
+
+
 class IpvfError(Exception):
     """A failure the operator reports as an error, with nothing changed."""
 
@@ -261,6 +273,7 @@ class IpvfRun:
             self.cleanup()
             raise IpvfError(f"cannot run {self.command[0]}: {e.strerror or e}") from e
         self.ipvf_start = time.perf_counter()
+        _active_runs.add(self)
         for name, stream in (("stdout", self.process.stdout), ("stderr", self.process.stderr)):
             self._open_streams += 1
             threading.Thread(target=self._read, args=(name, stream), daemon=True).start()
@@ -312,6 +325,7 @@ class IpvfRun:
         self.cleanup()
 
     def cleanup(self):
+        _active_runs.discard(self)
         shutil.rmtree(self.temp_dir, ignore_errors=True)
 
     def describe(self, line):
