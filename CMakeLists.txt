@@ -135,7 +135,7 @@ ipvf_layer(field USES common util mesh
   LINK ipvf_mesh)
 ipvf_layer(solve USES common util cost_functions mesh field
   SOURCES src/solve/solver_options.cc src/solve/problem_builder.cc src/solve/staged_solver.cc
-          src/solve/gauss_newton.cc src/solve/metis_ordering.cc
+          src/solve/gauss_newton.cc src/solve/normal_equations.cc src/solve/metis_ordering.cc
   LINK ipvf_field ipvf_cost_functions Ceres::ceres glog::glog ${METIS_LIBRARY})
 ipvf_layer(integrate USES common util mesh field
   SOURCES src/integrate/matchings.cc src/integrate/cut_graph.cc

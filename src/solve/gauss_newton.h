@@ -1,45 +1,41 @@
 // The paper's own minimizer (§5 "Optimization"): Gauss-Newton steps with a backtracking line
-// search, written on ipvf's residual blocks and CHOLMOD instead of Ceres' trust-region loop.
+// search, written on ipvf's residual blocks and CHOLMOD (src/solve/normal_equations.h) instead
+// of Ceres' trust-region loop.
 //
-// Why it exists next to Ceres: every ceres::Solve redoes its preprocessing, the
-// symbolic analysis of J^T J included (0.76 s per 5-iteration stage on koala, 100k faces), and
-// forms J^T J explicitly before factorizing it. The problem's sparsity never changes during a
-// run, so here the structure of J and CHOLMOD's symbolic analysis are built once; every
-// iteration evaluates the cost functions of the same ceres::Problem (so the terms, weights and
-// the stage schedule are shared with the Ceres path), and CHOLMOD factorizes A A^T with A = J^T
-// directly. The objective is still never changed inside a stage.
+// Why it exists next to Ceres: every ceres::Solve redoes its preprocessing, the symbolic
+// analysis of J^T J included. The problem's sparsity never changes during a run, so here the
+// structure of J and CHOLMOD's symbolic analysis are built once; every iteration evaluates the
+// cost functions of the same ceres::Problem (so the terms, weights and the stage schedule are
+// shared with the Ceres path). The objective is still never changed inside a stage.
 //
-// Step: solve (J^T J) d = -J^T r. If J^T J is not numerically positive definite, mu I is added
-// (mu = 1e-8 * max diag, grown 100x per retry); ipvf's regularization term keeps J^T J >= w_r I,
-// so this is a safety net only. Line search: t = 1, 1/2, 1/4, ... until the cost is finite (the
-// barrier of Eq. 22 is infinite at Im(beta conj(alpha)) <= 0) and satisfies Armijo's condition
+// Step: d solves (J^T J) d = -J^T r (NormalEquations::SolveByFactorization). Line search:
+// t = 1, 1/2, 1/4, ... until the cost is finite (the barrier of Eq. 22 is infinite at
+// Im(beta conj(alpha)) <= 0) and satisfies Armijo's condition
 // cost(x + t d) <= cost(x) + 1e-4 t g^T d; with options.max_step_growth > 1, a full step accepted
-// at once is followed by t = 2, 4, ... while the cost keeps falling. A stage ends after `budget`
-// accepted steps, or when an accepted step would lower the cost by at most function_tolerance *
-// cost (the step is not taken: the same rule as Ceres' function tolerance), or when the line search
-// fails.
+// at once is followed by t = 2, 4, ... while the cost keeps falling. Departure
+// (docs/paper_notes.md item 13): the paper accepts any decrease and keeps the doubled step for
+// the next iteration; here every iteration starts again at t = 1. A stage ends after `budget`
+// accepted steps, or when an accepted step would lower the cost by at most
+// function_tolerance * cost (the step is not taken: the same rule as Ceres' function tolerance),
+// or when the line search fails.
 //
 // Factorization reuse (options.reuse_factorization): the step is first sought by conjugate
-// gradients on J^T J d = -g, preconditioned with the last Cholesky factor (two triangular solves
-// per CG iteration, 25-43x cheaper than a factorization: factorization_floor at 4k, 28k and
-// 100k faces); only when CG does
-// not reach |residual| <= cg_tolerance |g| within max_cg_iterations is J^T J factorized afresh.
-// The steps are then inexact Gauss-Newton steps (relative accuracy cg_tolerance); the line
-// search and the stage rules are unchanged. If an inexact step is not a descent direction or
-// the line search finds no acceptable point along it, the iteration retries with an exact step.
-//
-// Loss functions: ipvf uses only ScaledLoss (rho(s) = a s), for which Ceres' correction is an
-// exact scaling of residual and Jacobian by sqrt(a); losses with rho'' != 0 are rejected.
+// gradients preconditioned with the last Cholesky factor (NormalEquations::SolveByCg); only
+// when CG does not reach |residual| <= cg_tolerance |g| within max_cg_iterations is J^T J
+// factorized afresh. The steps are then inexact Gauss-Newton steps (relative accuracy
+// cg_tolerance); the line search and the stage rules are unchanged. If an inexact step is not a
+// descent direction or the line search finds no acceptable point along it, the iteration
+// retries with an exact step.
 #ifndef IPVF_SOLVE_GAUSS_NEWTON_H_
 #define IPVF_SOLVE_GAUSS_NEWTON_H_
 
-#include <memory>
 #include <string>
 #include <vector>
 
 #include "Eigen/SparseCore"
 #include "ceres/problem.h"
 #include "field/frame_field.h"
+#include "solve/normal_equations.h"
 #include "solve/solver_options.h"
 
 namespace ipvf {
@@ -66,7 +62,6 @@ class GaussNewtonMinimizer {
  public:
   // `problem` holds the residual blocks on the 4-blocks of `field`; both must outlive this.
   GaussNewtonMinimizer(ceres::Problem* problem, FrameField* field, const SolverOptions& options);
-  ~GaussNewtonMinimizer();
   GaussNewtonMinimizer(const GaussNewtonMinimizer&) = delete;
   GaussNewtonMinimizer& operator=(const GaussNewtonMinimizer&) = delete;
 
@@ -77,7 +72,7 @@ class GaussNewtonMinimizer {
   // Up to `budget` accepted steps on the problem's current objective; moves `field`.
   MinimizerStage RunStage(int budget);
   // Frees the numerical factor, keeping the symbolic analysis: the next step factorizes again.
-  void ReleaseFactor();
+  void ReleaseFactor() { normal_.ReleaseFactor(); }
   // The normal equations at the field's current value as the minimizer forms them (for tests):
   // the upper triangle of J^T J, g = J^T r, and the cost 1/2 sum r^2. False where the cost
   // cannot be evaluated. After Initialize only.
@@ -85,8 +80,38 @@ class GaussNewtonMinimizer {
                  double* cost);
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // What the steps of one iteration share; `cost` carries over to the next iteration.
+  struct Iteration {
+    double cost = 0.0;        // at the current field x
+    bool exact = false;       // the step d (step_) is from a fresh factorization, not from CG
+    double slope = 0.0;       // g^T d
+    double t = 1.0;           // the step length: the last one tried, or the accepted one
+    double trial_cost = 0.0;  // cost(x + t d) of the accepted t
+    bool accepted = false;    // the line search found an acceptable t
+  };
+
+  // One iteration: a step, the line search along it, the stage's end tests, and the move to
+  // x + t d. False when the stage ends (the reason in s->termination).
+  bool Iterate(Iteration* it, MinimizerStage* s);
+  // The step d into step_ and its slope: by CG with the reused factor unless it->exact (a CG
+  // failure makes it exact), else by a fresh factorization. False on a numerical failure.
+  bool ComputeStep(Iteration* it, MinimizerStage* s);
+  // Backtracking from t = 1, then the step growth; x is x + t d if a t is accepted, else x.
+  void LineSearch(Iteration* it, MinimizerStage* s);
+  bool Backtrack(Iteration* it, MinimizerStage* s);
+  void GrowStep(Iteration* it, MinimizerStage* s);
+  // True (with the reason) when the stage ends after this iteration's line search.
+  bool StageEnds(const Iteration& it, MinimizerStage* s);
+  // Counts the accepted step and evaluates the normal equations at the new x.
+  void AcceptStep(Iteration* it, MinimizerStage* s);
+  // x = saved_ + t d.
+  void MoveTo(double t);
+
+  FrameField* field_;
+  SolverOptions options_;
+  NormalEquations normal_;
+  std::vector<double> step_;   // d
+  std::vector<double> saved_;  // x at the start of the line search
   double setup_seconds_ = 0.0;
 };
 
