@@ -34,34 +34,61 @@ const char* TermName(Term term) {
   return "?";
 }
 
+namespace {
+
+// A term's hand-coded cost function, or its autodiff functor (the same values; the Jacobian
+// tests compare the two): SolverOptions::hand_coded_jacobians.
+template <typename Cost, typename Functor, typename... Args>
+ceres::CostFunction* NewCost(bool hand_coded, const Args&... args) {
+  if (hand_coded) return new Cost(args...);
+  return Functor::Create(args...);
+}
+
+}  // namespace
+
+// The residual blocks go in a fixed order: per interior edge its S, P and Q, then B on every
+// face, the matched curl per edge, and per face its constraint and regularization. That order is
+// the order of Problem::Evaluate's residuals (EvaluateEnergies) and of the minimizers' sums.
 IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
                                                const std::vector<FaceConstraint>& constraints,
                                                const SolverOptions& options, FrameField* field)
     : field_(field),
       geometry_(geometry),
+      hand_coded_(options.hand_coded_jacobians),
       w_matched_(options.w_matched_curl),
       w_s_(options.w_smooth) {
+  CreateProblem(constraints);
+  AddEdgeTerms(options);
+  AddBarriers(options);
+  if (w_matched_ > 0.0) AddMatchedCurl();
+  AddConstraintsAndRegularization(constraints, options);
+}
+
+// An empty problem on the field's 4-blocks, and the storage the closeness terms point into.
+void IntegrableFieldProblem::CreateProblem(const std::vector<FaceConstraint>& constraints) {
   ceres::Problem::Options problem_options;
   problem_options.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // we own the wrapper
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // costs_ owns them
   problem_ = std::make_unique<ceres::Problem>(problem_options);
-  const int num_faces = field->num_faces();
-  CHECK_EQ(num_faces, geometry.num_faces()) << "the field and the mesh differ in size";
+  const int num_faces = field_->num_faces();
+  CHECK_EQ(num_faces, geometry_.num_faces()) << "the field and the mesh differ in size";
   for (const FaceConstraint& fc : constraints)
     CHECK(fc.face >= 0 && fc.face < num_faces) << "constraint on face " << fc.face;
-  for (const InteriorEdge& e : geometry.interior_edges)
+  for (const InteriorEdge& e : geometry_.interior_edges)
     DCHECK(e.f >= 0 && e.f < num_faces && e.g >= 0 && e.g < num_faces && e.f != e.g);
-  anchor_ = field->data();
+  anchor_ = field_->data();
   // At most 3 blocks per interior edge (4 with the matched curl) and 3 per face (barrier,
   // constraint, regularization).
   const size_t max_blocks =
-      (w_matched_ > 0.0 ? 4 : 3) * geometry.interior_edges.size() + 3 * size_t(num_faces);
+      (w_matched_ > 0.0 ? 4 : 3) * geometry_.interior_edges.size() + 3 * size_t(num_faces);
   costs_.reserve(max_blocks);
   block_terms_.reserve(max_blocks);
-  target_.assign(field->data().size(), 0.0);
-  for (int f = 0; f < num_faces; ++f) problem_->AddParameterBlock(field->face(f), kFaceBlockSize);
+  target_.assign(field_->data().size(), 0.0);
+  for (int f = 0; f < num_faces; ++f) problem_->AddParameterBlock(field_->face(f), kFaceBlockSize);
+}
 
-  const bool hand = options.hand_coded_jacobians;
+// Eq. 16's edge terms, edge by edge: S (Eq. 18), P (Eq. 19) and, with w_q > 0, Q (Eq. 21).
+void IntegrableFieldProblem::AddEdgeTerms(const SolverOptions& options) {
   // Eq. 18: unit residual scale; w_s enters as ScaledLoss(w_s) so that it can change between
   // stages without rebuilding the problem (rho(s) = w_s s is the same as scaling r by sqrt(w_s)).
   smoothness_loss_ = std::make_unique<ceres::LossFunctionWrapper>(
@@ -70,109 +97,113 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
   const double curl_scale0 = ResidualScale(options.w_polycurl * options.w_polycurl);
   const double curl_scale2 = ResidualScale(options.w_polycurl);
   const double quotient_scale = ResidualScale(options.w_polyquotient);  // Eq. 21
-  const double barrier_scale = ResidualScale(options.w_barrier);        // Eq. 22
-
-  for (const InteriorEdge& edge : geometry.interior_edges) {
-    double* zf = field->face(edge.f);
-    double* zg = field->face(edge.g);
-    const EdgeConstants& c = edge.constants;
-    AddBlock(Term::kSmoothness,
-             hand ? static_cast<ceres::CostFunction*>(new SmoothnessCost(c, 1.0))
-                  : SmoothnessFunctor::Create(c, 1.0),
-             smoothness_loss_.get(), zf, zg);
-    AddBlock(Term::kPolyCurl,
-             hand ? static_cast<ceres::CostFunction*>(new PolyCurlCost(c, curl_scale0, curl_scale2))
-                  : PolyCurlFunctor::Create(c, curl_scale0, curl_scale2),
-             nullptr, zf, zg);
-    if (options.w_polyquotient > 0.0)
-      AddBlock(Term::kPolyQuotient,
-               hand ? static_cast<ceres::CostFunction*>(new PolyQuotientCost(c, quotient_scale))
-                    : PolyQuotientFunctor::Create(c, quotient_scale),
-               nullptr, zf, zg);
+  for (const InteriorEdge& edge : geometry_.interior_edges) {
+    AddSmoothness(edge);
+    AddPolyCurl(edge, curl_scale0, curl_scale2);
+    if (options.w_polyquotient > 0.0) AddPolyQuotient(edge, quotient_scale);
   }
+}
 
-  // Eq. 22 on every face. With w_b = 0 the barrier still rejects steps that reverse a frame.
-  // Its cost function has no per-face data, so all faces share one (Ceres allows a cost
-  // function in many residual blocks; about 100 bytes per face less: koala 10 MB).
-  if (num_faces > 0) {
-    costs_.emplace_back(
-        hand ? static_cast<ceres::CostFunction*>(new BarrierCost(options.barrier_s, barrier_scale))
-             : BarrierFunctor::Create(options.barrier_s, barrier_scale));
-    ceres::CostFunction* barrier = costs_.back().get();
-    for (int f = 0; f < num_faces; ++f)
-      AddBlock(Term::kBarrier, barrier, nullptr, field->face(f), nullptr, /*owned=*/false);
-  }
+void IntegrableFieldProblem::AddSmoothness(const InteriorEdge& edge) {
+  AddBlock(Term::kSmoothness,
+           NewCost<SmoothnessCost, SmoothnessFunctor>(hand_coded_, edge.constants, 1.0),
+           smoothness_loss_.get(), field_->face(edge.f), field_->face(edge.g));
+}
 
-  // The matched curl (a departure, cost_functions/matched_curl_term.h), weighted 0 by its loss
-  // until SetMatchedCurl(true).
-  if (w_matched_ > 0.0) {
-    matched_loss_ = std::make_unique<ceres::LossFunctionWrapper>(
-        new ceres::ScaledLoss(nullptr, 0.0, ceres::DO_NOT_TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
-    const double scale = ResidualScale(w_matched_);
-    matched_shift_.assign(geometry.interior_edges.size(), 0);  // never resized: blocks point in
-    for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
-      const InteriorEdge& edge = geometry.interior_edges[i];
-      const int* shift = &matched_shift_[i];
-      AddBlock(Term::kMatchedCurl,
-               hand ? static_cast<ceres::CostFunction*>(
-                          new MatchedCurlCost(edge.constants, shift, scale))
-                    : MatchedCurlFunctor::Create(edge.constants, shift, scale),
-               matched_loss_.get(), field->face(edge.f), field->face(edge.g));
-    }
+void IntegrableFieldProblem::AddPolyCurl(const InteriorEdge& edge, double scale0, double scale2) {
+  AddBlock(Term::kPolyCurl,
+           NewCost<PolyCurlCost, PolyCurlFunctor>(hand_coded_, edge.constants, scale0, scale2),
+           nullptr, field_->face(edge.f), field_->face(edge.g));
+}
+
+void IntegrableFieldProblem::AddPolyQuotient(const InteriorEdge& edge, double scale) {
+  AddBlock(Term::kPolyQuotient,
+           NewCost<PolyQuotientCost, PolyQuotientFunctor>(hand_coded_, edge.constants, scale),
+           nullptr, field_->face(edge.f), field_->face(edge.g));
+}
+
+// Eq. 22 on every face. With w_b = 0 the barrier still rejects steps that reverse a frame. Its
+// cost function has no per-face data, so all faces share one (Ceres allows a cost function in
+// many residual blocks): one per face would only cost memory.
+void IntegrableFieldProblem::AddBarriers(const SolverOptions& options) {
+  const int num_faces = field_->num_faces();
+  if (num_faces == 0) return;
+  costs_.emplace_back(NewCost<BarrierCost, BarrierFunctor>(hand_coded_, options.barrier_s,
+                                                           ResidualScale(options.w_barrier)));
+  ceres::CostFunction* barrier = costs_.back().get();
+  for (int f = 0; f < num_faces; ++f)
+    AddBlock(Term::kBarrier, barrier, nullptr, field_->face(f), nullptr, /*owned=*/false);
+}
+
+// The matched curl (a departure, cost_functions/matched_curl_term.h), weighted 0 by its loss
+// until SetMatchedCurl(true).
+void IntegrableFieldProblem::AddMatchedCurl() {
+  matched_loss_ = std::make_unique<ceres::LossFunctionWrapper>(
+      new ceres::ScaledLoss(nullptr, 0.0, ceres::DO_NOT_TAKE_OWNERSHIP), ceres::TAKE_OWNERSHIP);
+  const double scale = ResidualScale(w_matched_);
+  matched_shift_.assign(geometry_.interior_edges.size(), 0);  // never resized: blocks point in
+  for (size_t i = 0; i < geometry_.interior_edges.size(); ++i) {
+    const InteriorEdge& edge = geometry_.interior_edges[i];
+    const int* shift = &matched_shift_[i];
+    AddBlock(
+        Term::kMatchedCurl,
+        NewCost<MatchedCurlCost, MatchedCurlFunctor>(hand_coded_, edge.constants, shift, scale),
+        matched_loss_.get(), field_->face(edge.f), field_->face(edge.g));
   }
-  // Eq. 23: constrained faces to z_cn (a partial constraint: alpha only; by default only alpha's
-  // direction, a departure, closeness_term.h), free entries to z_prev.
+}
+
+// Eq. 23: constrained faces to z_cn (a partial constraint: alpha only; by default only alpha's
+// direction, a departure, closeness_term.h), free entries to z_prev.
+void IntegrableFieldProblem::AddConstraintsAndRegularization(
+    const std::vector<FaceConstraint>& constraints, const SolverOptions& options) {
   any_constraint_ = !constraints.empty();
   w_r_ = any_constraint_ ? options.w_regularization : options.w_regularization_unconstrained;
   const double cn_scale = ResidualScale(options.w_constraint);
   const double r_scale = ResidualScale(w_r_);
-  std::vector<int> kind(num_faces, 0);  // 0 free, 1 partial, 2 full
+  const bool direction_only = options.partial_constraints == PartialConstraint::kDirection;
+  std::vector<FaceKind> kind(field_->num_faces(), FaceKind::kFree);
   for (const FaceConstraint& fc : constraints) {
-    kind[fc.face] = fc.full ? 2 : 1;
+    kind[fc.face] = fc.full          ? FaceKind::kFull
+                    : direction_only ? FaceKind::kPartialDirection
+                                     : FaceKind::kPartial;
     double* t = target_.data() + static_cast<size_t>(fc.face) * kFaceBlockSize;
     t[0] = fc.alpha.real();
     t[1] = fc.alpha.imag();
     t[2] = fc.beta.real();
     t[3] = fc.beta.imag();
   }
-  for (int f = 0; f < num_faces; ++f) {
-    double* z = field->face(f);
-    const double* anchor = anchor_.data() + static_cast<size_t>(f) * kFaceBlockSize;
-    const double* target = target_.data() + static_cast<size_t>(f) * kFaceBlockSize;
-    const bool direction_only =
-        kind[f] == 1 && options.partial_constraints == PartialConstraint::kDirection;
-    if (kind[f] == 2) {
+  for (int f = 0; f < field_->num_faces(); ++f) AddCloseness(f, kind[f], cn_scale, r_scale);
+}
+
+// The closeness blocks of one face, constraint before regularization.
+void IntegrableFieldProblem::AddCloseness(int f, FaceKind kind, double cn, double r) {
+  double* z = field_->face(f);
+  const double* anchor = anchor_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+  const double* target = target_.data() + static_cast<size_t>(f) * kFaceBlockSize;
+  if (kind == FaceKind::kFull) {
+    AddBlock(Term::kConstraint,
+             NewCost<ClosenessCost<4>, ClosenessFunctor<4>>(hand_coded_, target, 0, cn), nullptr,
+             z);
+  } else if (kind == FaceKind::kPartial) {
+    // alpha to the constraint, beta to the anchor.
+    AddBlock(Term::kConstraint,
+             NewCost<ClosenessCost<2>, ClosenessFunctor<2>>(hand_coded_, target, 0, cn), nullptr,
+             z);
+    AddBlock(Term::kRegularization,
+             NewCost<ClosenessCost<2>, ClosenessFunctor<2>>(hand_coded_, anchor + 2, 2, r), nullptr,
+             z);
+  } else {
+    if (kind == FaceKind::kPartialDirection) {
+      // Direction only (closeness_term.h): alpha across the constraint's direction with w_cn;
+      // the whole face (alpha's length included) goes to the anchor below, as a free face.
+      const std::complex<double> d(target[0], target[1]);
+      const std::complex<double> u = std::abs(d) > 0.0 ? d / std::abs(d) : d;
       AddBlock(Term::kConstraint,
-               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(target, 0, cn_scale))
-                    : ClosenessFunctor<4>::Create(target, 0, cn_scale),
-               nullptr, z);
-    } else if (kind[f] == 1 && !direction_only) {
-      AddBlock(Term::kConstraint,
-               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(target, 0, cn_scale))
-                    : ClosenessFunctor<2>::Create(target, 0, cn_scale),
-               nullptr, z);
-      AddBlock(Term::kRegularization,
-               hand
-                   ? static_cast<ceres::CostFunction*>(new ClosenessCost<2>(anchor + 2, 2, r_scale))
-                   : ClosenessFunctor<2>::Create(anchor + 2, 2, r_scale),
-               nullptr, z);
-    } else {
-      if (direction_only) {
-        // Direction only (closeness_term.h): alpha across the constraint's direction with w_cn;
-        // the whole face (alpha's length included) goes to the anchor below, as a free face.
-        const std::complex<double> d(target[0], target[1]);
-        const std::complex<double> u = std::abs(d) > 0.0 ? d / std::abs(d) : d;
-        AddBlock(Term::kConstraint,
-                 hand ? static_cast<ceres::CostFunction*>(
-                            new DirectionCost(u.real(), u.imag(), cn_scale))
-                      : DirectionFunctor::Create(u.real(), u.imag(), cn_scale),
-                 nullptr, z);
-      }
-      AddBlock(Term::kRegularization,
-               hand ? static_cast<ceres::CostFunction*>(new ClosenessCost<4>(anchor, 0, r_scale))
-                    : ClosenessFunctor<4>::Create(anchor, 0, r_scale),
+               NewCost<DirectionCost, DirectionFunctor>(hand_coded_, u.real(), u.imag(), cn),
                nullptr, z);
     }
+    AddBlock(Term::kRegularization,
+             NewCost<ClosenessCost<4>, ClosenessFunctor<4>>(hand_coded_, anchor, 0, r), nullptr, z);
   }
 }
 

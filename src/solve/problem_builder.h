@@ -67,6 +67,22 @@ class IntegrableFieldProblem {
   double w_regularization() const { return w_r_; }
 
  private:
+  // What Eq. 23 pulls a face to: nothing but the anchor (free), the constraint's alpha
+  // (partial; only its direction with PartialConstraint::kDirection), or alpha and beta (full).
+  enum class FaceKind { kFree, kPartial, kPartialDirection, kFull };
+
+  // The constructor's steps, in the order of the residual blocks.
+  void CreateProblem(const std::vector<FaceConstraint>& constraints);
+  void AddEdgeTerms(const SolverOptions& options);
+  void AddSmoothness(const InteriorEdge& edge);
+  void AddPolyCurl(const InteriorEdge& edge, double scale0, double scale2);
+  void AddPolyQuotient(const InteriorEdge& edge, double scale);
+  void AddBarriers(const SolverOptions& options);
+  void AddMatchedCurl();
+  void AddConstraintsAndRegularization(const std::vector<FaceConstraint>& constraints,
+                                       const SolverOptions& options);
+  // Face f's constraint and regularization blocks, with residual scales cn and r.
+  void AddCloseness(int f, FaceKind kind, double cn, double r);
   // Takes ownership of `cost` unless `owned` is false (a cost function shared by many blocks,
   // already in costs_).
   void AddBlock(Term term, ceres::CostFunction* cost, ceres::LossFunction* loss, double* z0,
@@ -75,8 +91,8 @@ class IntegrableFieldProblem {
   FrameField* field_;
   const MeshGeometry& geometry_;
   // The cost functions, owned here (declared before problem_, so destroyed after it): a Problem
-  // that owns them keeps a map node per cost function to count references, about 48 bytes per
-  // residual block (31 MB on koala; benchmarks/README.md, "Peak memory").
+  // that owns them keeps a map node per cost function to count references (benchmarks/README.md,
+  // "Peak memory").
   std::vector<std::unique_ptr<ceres::CostFunction>> costs_;
   std::unique_ptr<ceres::Problem> problem_;
   std::unique_ptr<ceres::LossFunctionWrapper> smoothness_loss_;  // shared by all S blocks
@@ -89,6 +105,7 @@ class IntegrableFieldProblem {
   // Their loss, shared: ScaledLoss(0) while the term is off, ScaledLoss(1) while it is on.
   std::unique_ptr<ceres::LossFunctionWrapper> matched_loss_;
   bool matched_on_ = false;
+  bool hand_coded_ = true;  // SolverOptions::hand_coded_jacobians
   double w_matched_ = 0.0;
   double w_s_ = 1.0;
   double w_r_ = 1.0;
