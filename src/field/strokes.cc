@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "mesh/closest_point.h"
 #include "util/text_reader.h"
 
 namespace ipvf {
@@ -36,51 +37,14 @@ struct FaceCorners {
   TriMesh::HalfedgeHandle opposite[3];
 };
 
-struct Triangle {
-  Vec3 p[3];
-};
-
 // Barycentric coordinates of the projection of q onto the triangle's plane.
-Vec3 PlaneBarycentric(const Vec3& q, const Triangle& t) {
-  const Vec3 e0 = t.p[1] - t.p[0], e1 = t.p[2] - t.p[0], r = q - t.p[0];
+Vec3 PlaneBarycentric(const Vec3& q, const Triangle3& t) {
+  const Vec3 e0 = t[1] - t[0], e1 = t[2] - t[0], r = q - t[0];
   const double d00 = e0.dot(e0), d01 = e0.dot(e1), d11 = e1.dot(e1);
   const double d20 = r.dot(e0), d21 = r.dot(e1);
   const double denom = d00 * d11 - d01 * d01;
   const double v = (d11 * d20 - d01 * d21) / denom, w = (d00 * d21 - d01 * d20) / denom;
   return {1.0 - v - w, v, w};
-}
-
-// Barycentric coordinates of the point of the triangle closest to q (Ericson, "Real-Time
-// Collision Detection", 5.1.5: Voronoi regions of the vertices, then the edges, then the face).
-Vec3 ClosestBarycentric(const Vec3& q, const Triangle& t) {
-  const Vec3 &a = t.p[0], &b = t.p[1], &c = t.p[2];
-  const Vec3 ab = b - a, ac = c - a, ap = q - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return {1, 0, 0};
-  const Vec3 bp = q - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return {0, 1, 0};
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const double v = d1 / (d1 - d3);
-    return {1 - v, v, 0};
-  }
-  const Vec3 cp = q - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return {0, 0, 1};
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const double w = d2 / (d2 - d6);
-    return {1 - w, 0, w};
-  }
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) {
-    const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    return {0, 1 - w, w};
-  }
-  const double denom = 1.0 / (va + vb + vc);
-  const double v = vb * denom, w = vc * denom;
-  return {1 - v - w, v, w};
 }
 
 // Non-negative weights summing to 1.
@@ -106,26 +70,25 @@ class SurfaceIndex {
       for (int i = 0; i < 3; ++i) {
         corners_[f].v[i] = heh.from().idx();
         corners_[f].opposite[(i + 2) % 3] = heh;
-        triangles_[f].p[i] = ToEigen(mesh.point(heh.from()));
+        triangles_[f][i] = ToEigen(mesh.point(heh.from()));
         heh = heh.next();
       }
-      const Triangle& t = triangles_[f];
-      center_[f] = (t.p[0] + t.p[1] + t.p[2]) / 3.0;
+      const Triangle3& t = triangles_[f];
+      center_[f] = (t[0] + t[1] + t[2]) / 3.0;
       radius_[f] = 0;
-      for (const Vec3& p : t.p) radius_[f] = std::max(radius_[f], (p - center_[f]).norm());
-      mean_edge_[f] =
-          ((t.p[1] - t.p[0]).norm() + (t.p[2] - t.p[1]).norm() + (t.p[0] - t.p[2]).norm()) / 3.0;
+      for (const Vec3& p : t) radius_[f] = std::max(radius_[f], (p - center_[f]).norm());
+      mean_edge_[f] = ((t[1] - t[0]).norm() + (t[2] - t[1]).norm() + (t[0] - t[2]).norm()) / 3.0;
     }
   }
 
   int num_faces() const { return static_cast<int>(triangles_.size()); }
   const FaceCorners& corners(int f) const { return corners_[f]; }
-  const Triangle& triangle(int f) const { return triangles_[f]; }
+  const Triangle3& triangle(int f) const { return triangles_[f]; }
   double mean_edge(int f) const { return mean_edge_[f]; }
 
   Vec3 Position(int f, const Vec3& bary) const {
-    const Triangle& t = triangles_[f];
-    return bary[0] * t.p[0] + bary[1] * t.p[1] + bary[2] * t.p[2];
+    const Triangle3& t = triangles_[f];
+    return bary[0] * t[0] + bary[1] * t[1] + bary[2] * t[2];
   }
   Vec3 Position(const SurfacePoint& p) const { return Position(p.face, p.bary); }
 
@@ -174,7 +137,7 @@ class SurfaceIndex {
 
   const TriMesh& mesh_;
   std::vector<FaceCorners> corners_;
-  std::vector<Triangle> triangles_;
+  std::vector<Triangle3> triangles_;
   std::vector<Vec3> center_;
   std::vector<double> radius_, mean_edge_;
 };
@@ -396,17 +359,17 @@ class Tracer {
   // Point p of face g rotated about the edge g shares with face f (the edge opposite f's vertex
   // i) into f's plane, on the far side of the edge.
   Vec3 Unfold(int f, int i, int g, const Vec3& p) const {
-    const Triangle& t = index_.triangle(f);
-    const Vec3 &p0 = t.p[(i + 1) % 3], &p1 = t.p[(i + 2) % 3];
+    const Triangle3& t = index_.triangle(f);
+    const Vec3 &p0 = t[(i + 1) % 3], &p1 = t[(i + 2) % 3];
     const Vec3 e = (p1 - p0).normalized();
     auto across = [&](const Vec3& v) { return Vec3(v - e * e.dot(v)); };  // normal to the edge
     Vec3 g_apex = Vec3::Zero();
     const FaceCorners& c = index_.corners(g);
     for (int k = 0; k < 3; ++k)
       if (c.v[k] != index_.corners(f).v[(i + 1) % 3] && c.v[k] != index_.corners(f).v[(i + 2) % 3])
-        g_apex = index_.triangle(g).p[k];
+        g_apex = index_.triangle(g)[k];
     const Vec3 into_g = across(g_apex - p0).normalized();
-    const Vec3 away_from_f = -across(t.p[i] - p0).normalized();
+    const Vec3 away_from_f = -across(t[i] - p0).normalized();
     return p0 + e * e.dot(p - p0) + away_from_f * into_g.dot(p - p0);
   }
 
