@@ -129,6 +129,7 @@ ipvf_layer(mesh USES common util
   LINK ipvf_util ipvf_cholmod OpenMeshCore OpenMeshTools Eigen3::Eigen glog::glog)
 ipvf_layer(field USES common util mesh
   SOURCES src/field/frame_field.cc src/field/field_io.cc src/field/constraints.cc
+          src/field/surface_index.cc src/field/strokes_io.cc src/field/stroke_tracer.cc
           src/field/strokes.cc src/field/initial_field.cc src/field/field_transfer.cc
           src/field/feature_constraints.cc src/field/curl_measure.cc
           src/field/curvature_constraints.cc src/field/field_resample.cc

@@ -15,6 +15,7 @@
 #include <set>
 #include <utility>
 
+#include "field/strokes_io.h"
 #include "test_meshes.h"
 
 namespace ipvf {

@@ -2,7 +2,7 @@
 // surface (src/quad/quad_relaxation.cc) and the distance tools (benchmarks/hausdorff,
 // benchmarks/quad_quality, benchmarks/edit_constraints), the proxy's closest faces
 // (src/mesh/triangle_grid.h), and as barycentric weights the strokes' snapping to the surface
-// (src/field/strokes.cc).
+// (src/field/surface_index.h).
 #ifndef IPVF_MESH_CLOSEST_POINT_H_
 #define IPVF_MESH_CLOSEST_POINT_H_
 

@@ -10,6 +10,7 @@
 #include "field/field_io.h"
 #include "field/field_transfer.h"
 #include "field/strokes.h"
+#include "field/strokes_io.h"
 #include "integrate/singularity_pairs.h"
 #include "mesh/mesh_smoothing.h"
 

@@ -11,6 +11,7 @@
 #include "field/constraints.h"
 #include "field/field_io.h"
 #include "field/strokes.h"
+#include "field/strokes_io.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/mesh_io.h"
 #include "mesh/tri_mesh.h"
