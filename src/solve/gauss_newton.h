@@ -90,8 +90,9 @@ class GaussNewtonMinimizer {
     bool accepted = false;    // the line search found an acceptable t
   };
 
-  // One iteration: a step, the line search along it, the stage's end tests, and the move to
-  // x + t d. False when the stage ends (the reason in s->termination).
+  // One iteration: a step, the line search along it (which moves x to x + t d), the stage's end
+  // tests, and the accepted step's new normal equations. False when the stage ends (the reason
+  // in s->termination).
   bool Iterate(Iteration* it, MinimizerStage* s);
   // The step d into step_ and its slope: by CG with the reused factor unless it->exact (a CG
   // failure makes it exact), else by a fresh factorization. False on a numerical failure.
