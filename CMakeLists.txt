@@ -129,13 +129,14 @@ ipvf_layer(mesh USES common util
   LINK ipvf_util ipvf_cholmod OpenMeshCore OpenMeshTools Eigen3::Eigen glog::glog)
 ipvf_layer(field USES common util mesh
   SOURCES src/field/frame_field.cc src/field/field_io.cc src/field/constraints.cc
+          src/field/surface_index.cc src/field/strokes_io.cc src/field/stroke_tracer.cc
           src/field/strokes.cc src/field/initial_field.cc src/field/field_transfer.cc
           src/field/feature_constraints.cc src/field/curl_measure.cc
           src/field/curvature_constraints.cc src/field/field_resample.cc
   LINK ipvf_mesh)
 ipvf_layer(solve USES common util cost_functions mesh field
   SOURCES src/solve/solver_options.cc src/solve/problem_builder.cc src/solve/staged_solver.cc
-          src/solve/gauss_newton.cc src/solve/metis_ordering.cc
+          src/solve/gauss_newton.cc src/solve/normal_equations.cc src/solve/metis_ordering.cc
   LINK ipvf_field ipvf_cost_functions Ceres::ceres glog::glog ${METIS_LIBRARY})
 ipvf_layer(integrate USES common util mesh field
   SOURCES src/integrate/matchings.cc src/integrate/cut_graph.cc

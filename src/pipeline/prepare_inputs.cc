@@ -1,5 +1,6 @@
 #include "field/curvature_constraints.h"
 #include "field/strokes.h"
+#include "field/strokes_io.h"
 #include "pipeline/field_pipeline.h"
 
 namespace ipvf {
