@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <random>
 
 #include "field/field_resample.h"
@@ -164,6 +165,13 @@ TEST(ProxySolveTest, WithTheQuadsOnTheMeshItsSolveStartsFromTheProxyAndEndsCurlF
   EXPECT_LT(run.solve.report.total_accepted_steps, direct.solve.report.total_accepted_steps);
 }
 
+FieldInputs QuadInputs(const std::string& path, int target_quads) {
+  FieldInputs inputs;
+  inputs.mesh_path = path;
+  inputs.target_quads = target_quads;
+  return inputs;
+}
+
 // PrepareField on `inputs`, then the proxy stage with 4 faces per quad and at least 100 faces.
 ProxyResult ProxyFor(const FieldInputs& inputs, FieldRun* run) {
   std::string error;
@@ -171,25 +179,40 @@ ProxyResult ProxyFor(const FieldInputs& inputs, FieldRun* run) {
   ProxyOptions proxy;
   proxy.faces_per_quad = 4.0;
   proxy.min_faces = 100;
-  return SolveOnProxy(proxy, SolverOptions(), StoppingTest(), run->input,
+  return SolveOnProxy(proxy, SolverOptions(), StoppingTest(), inputs, run->input, run->constraints,
                       DomainOf(run->input, run->constraints, run->initial), run->initial, nullptr);
+}
+
+TEST(ProxySolveTest, NoProxyWithTheUsersConstraints) {
+  // The user's constraints do not carry over to a decimated copy: the run says so.
+  const std::string path = WriteMesh(test::MakeCubeMesh(10), "ipvf_proxy_cube_constrained");
+  const std::string constraints = ::testing::TempDir() + "/ipvf_proxy_cube.constraints";
+  {
+    std::ofstream out(constraints);
+    out << "0 1 1 1\n";  // not along any face's normal
+  }
+  FieldInputs inputs = QuadInputs(path, 10);
+  inputs.constraints_path = constraints;
+  FieldRun run;
+  const ProxyResult p = ProxyFor(inputs, &run);
+  EXPECT_FALSE(p.used);
+  EXPECT_NE(p.skipped.find("from a file"), std::string::npos) << p.skipped;
 }
 
 TEST(ProxySolveTest, NoProxyWhenTheMeshIsAlreadyCoarse) {
   // 1152 faces for 3000 quads: fewer faces than the proxy would have.
   const std::string path = WriteMesh(test::MakeTorusMesh(1.0, 0.3, 48, 12), "ipvf_proxy_torus");
-  FieldInputs inputs;
-  inputs.mesh_path = path;
-  inputs.target_quads = 3000;
   FieldRun run;
-  const ProxyResult p = ProxyFor(inputs, &run);
+  const ProxyResult p = ProxyFor(QuadInputs(path, 3000), &run);
   EXPECT_FALSE(p.used);
   EXPECT_NE(p.skipped.find("fewer than twice"), std::string::npos) << p.skipped;
 }
 
-TEST(ProxySolveTest, NoProxyWithConstraints) {
-  // A cube of 1200 faces asked for 10 quads would have a proxy of 100 faces, but its 12 edges
-  // are followed: constraints on the faces along them.
+TEST(ProxySolveTest, FollowedSharpEdgesAreKeptOnTheProxy) {
+  // A cube of 1200 faces asked for 10 quads has a proxy of 100 faces; its 12 edges are followed
+  // (constraints on the faces along them), and the decimation keeps them: the proxy's chains
+  // are the cube's edges, its constraints are made along them, and no proxy edge is longer
+  // than a quad edge.
   const std::string path = WriteMesh(test::MakeCubeMesh(10), "ipvf_proxy_cube");
   FieldInputs inputs;
   inputs.mesh_path = path;
@@ -199,8 +222,29 @@ TEST(ProxySolveTest, NoProxyWithConstraints) {
   const ProxyResult p = ProxyFor(inputs, &run);
   ASSERT_GT(run.constraints.features.sharp_edges, 0);
   EXPECT_TRUE(run.constraints.warnings.empty());  // 12 chains of 10 edges, none ignored
-  EXPECT_FALSE(p.used);
-  EXPECT_NE(p.skipped.find("constraints"), std::string::npos) << p.skipped;
+  ASSERT_TRUE(p.used) << p.skipped;
+  EXPECT_LT(p.mesh.n_faces(), run.input.mesh.n_faces() / 2);
+  EXPECT_EQ(p.features.chains.size(), 12u);
+  EXPECT_NEAR(p.features.length, 12.0, 1e-9);
+  EXPECT_EQ(p.features.corners, 8);
+  EXPECT_FALSE(p.constraints.empty());
+  int constrained = 0;
+  for (bool c : p.constrained) constrained += c;
+  EXPECT_EQ(constrained, static_cast<int>(p.constraints.size()));
+  for (const auto& eh : p.mesh.edges()) {
+    const auto& a = p.mesh.point(eh.v0());
+    const auto& b = p.mesh.point(eh.v1());
+    EXPECT_LE((a - b).norm(), run.initial.design.length * (1.0 + 1e-9));
+    if (!p.features.feature_edge[eh.idx()]) continue;
+    // On a cube edge: two of the three coordinates are 0 or 1 at both ends, the same ones.
+    int on = 0;
+    for (int k = 0; k < 3; ++k) {
+      const bool face_a = a[k] == 0.0 || a[k] == 1.0, face_b = b[k] == 0.0 || b[k] == 1.0;
+      on += face_a && face_b && a[k] == b[k];
+    }
+    EXPECT_EQ(on, 2) << a << " - " << b;
+  }
+  EXPECT_TRUE(p.solve.stopping_test_met);
 
   // Above the cube's 90 degrees nothing is sharp, and the run says so (FeatureWarnings).
   inputs.features.sharp_angle_deg = 100.0;

@@ -55,6 +55,10 @@ class FeatureDetector {
         if (options_.boundary) kind_[eh.idx()] = 2, ++out_.boundary_edges;
         continue;
       }
+      if (!options_.given_sharp.empty()) {
+        if (options_.given_sharp[eh.idx()]) kind_[eh.idx()] = 1, ++out_.sharp_edges;
+        continue;
+      }
       if (!(options_.sharp_angle_deg > 0.0)) continue;
       const int f = eh.h0().face().idx(), g = eh.h1().face().idx();
       if (geometry_.face_n[f].dot(geometry_.face_n[g]) < cos_sharp)

@@ -30,6 +30,10 @@ struct FeatureOptions {
   // quads, half the quad edge: a zigzag finer than a quad is not a corner there, and the
   // constraints follow the curve's direction at that scale (AddFeatureConstraints).
   double window = 0.0;
+  // When not empty: the sharp edges (per OpenMesh edge; interior edges only), instead of the
+  // dihedral-angle test. A decimated copy's features are the mesh's chains it kept
+  // (src/mesh/mesh_decimation.h): its dihedral angles are not the mesh's.
+  std::vector<bool> given_sharp;
 };
 
 struct FeatureChain {

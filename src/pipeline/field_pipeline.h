@@ -241,9 +241,14 @@ struct ProxyResult {
   long target_faces = 0;
   TriMesh mesh;
   MeshGeometry geometry;
-  SolveResult solve;           // on the proxy (from the solve mesh's initial field, resampled)
-  FrameField warm_start;       // the proxy's field resampled to the solve mesh
-  double w_smooth_next = 0.0;  // the smoothness weight the solve on the mesh starts at
+  // With feature curves followed: the proxy's (the mesh's chains that its decimation kept) and
+  // the constraints along them; else none.
+  Features features;
+  std::vector<FaceConstraint> constraints;
+  std::vector<bool> constrained;  // per proxy face
+  SolveResult solve;              // on the proxy (from the solve mesh's initial field, resampled)
+  FrameField warm_start;          // the proxy's field resampled to the solve mesh
+  double w_smooth_next = 0.0;     // the smoothness weight the solve on the mesh starts at
   // Singular vertices of the solve mesh's initial field, of the proxy's solved field, and of the
   // warm start on the solve mesh.
   int singularities_initial = 0, singularities_proxy = 0, singularities_warm_start = 0;
@@ -340,10 +345,13 @@ SolveResult SolveField(const SolverOptions& options, const StoppingTest& stoppin
 // gets a line per rounding. The quad size is in options.mean_edge_length and area
 // options.surface_area when set, else input's. With a `placement` (quads made on the proxy),
 // the quads are traced on input.mesh and placed on placement.surface through placement.design
-// (ProjectQuadsOnto), where they are relaxed and checked.
+// (ProjectQuadsOnto), where they are relaxed and checked; `features` are then input.mesh's
+// (the proxy's chains, for the rounding and the projection) and placement.feature_edge the
+// surface's (for the projection and the relaxation).
 struct QuadPlacement {
-  const TriMesh* design = nullptr;   // the mesh the proxy was decimated from
-  const TriMesh* surface = nullptr;  // the input (same faces as `design`)
+  const TriMesh* design = nullptr;                  // the mesh the proxy was decimated from
+  const TriMesh* surface = nullptr;                 // the input (same faces as `design`)
+  const std::vector<bool>* feature_edge = nullptr;  // per edge of surface; null: none
 };
 QuadResult ComputeQuads(const IntegerGridOptions& options, const MeshInput& input,
                         const Features& features, const SolveDomain& domain,

@@ -20,7 +20,7 @@ MeshResults ResultsOnMesh(const FieldRun& run) {
     r.integration = run.solve.integration;
     r.measures = run.solve.measures;
     if (run.quad.ok) r.grid = run.quad.grid;
-    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, {}, r.field);
+    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, run.proxy.constrained, r.field);
     return r;
   }
   r.field = run.solve.field;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "field/feature_constraints.h"
 #include "field/field_resample.h"
 #include "integrate/matchings.h"
 #include "mesh/mesh_decimation.h"
@@ -18,10 +19,46 @@ int SingularVertices(const TriMesh& mesh, const MeshGeometry& geometry, const Fr
           .vertex.size());
 }
 
+// What the decimation keeps: the followed chains' edges, their ends (corners, junctions, open
+// ends) and one vertex of every closed chain, so that a loop cannot shrink away.
+KeptFeatures KeptChains(const Features& features, const TriMesh& mesh) {
+  KeptFeatures keep;
+  keep.edge = features.feature_edge;
+  keep.locked.assign(mesh.n_vertices(), false);
+  for (const FeatureChain& chain : features.chains) {
+    if (chain.vertices.empty()) continue;
+    keep.locked[chain.vertices.front()] = true;
+    keep.locked[chain.vertices.back()] = true;
+  }
+  return keep;
+}
+
+// The proxy's feature curves (the mesh's chains as the decimation kept them, with the mesh's
+// options; every kept chain, however few edges it has left) and the constraints along them,
+// made as on the mesh (AddFeatureConstraints, PrepareConstraints).
+bool ProxyFeatures(const FieldInputs& inputs, const ConstraintSet& constraints,
+                   const std::vector<bool>& proxy_feature_edge, ProxyResult* result,
+                   std::string* error) {
+  FeatureOptions options = inputs.features;
+  options.window = constraints.features.window;
+  options.min_chain_edges = 1;
+  options.given_sharp = proxy_feature_edge;
+  result->features = DetectFeatures(result->mesh, result->geometry, options);
+  std::vector<RawConstraint> raw;
+  AddFeatureConstraints(result->mesh, result->features, &raw);
+  if (!PrepareConstraints(raw, result->geometry, "the proxy's feature constraints",
+                          &result->constraints, error))
+    return false;
+  result->constrained.assign(result->geometry.num_faces(), false);
+  for (const FaceConstraint& c : result->constraints) result->constrained[c.face] = true;
+  return true;
+}
+
 }  // namespace
 
 ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options,
-                         const StoppingTest& stopping, const MeshInput& input,
+                         const StoppingTest& stopping, const FieldInputs& inputs,
+                         const MeshInput& input, const ConstraintSet& constraints,
                          const SolveDomain& domain, const InitialFieldResult& initial,
                          const std::function<void(const std::string&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -35,10 +72,14 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
     result.skipped = "no quad-scale design";
     return result;
   }
-  // Constraints do not carry over to a decimated copy well enough (docs/quads.md, section 1b):
-  // bands along sharp edges are bevelled away, dense frames conflict on the larger faces.
-  if (!domain.constraints.empty()) {
-    result.skipped = "the solve has constraints, which a decimated copy does not carry";
+  // Constraints from the feature curves are made again on the proxy, whose decimation keeps the
+  // curves (ProxyFeatures); the others do not carry over to a decimated copy well enough yet
+  // (docs/quads.md, section 1b): dense frames conflict on the larger faces.
+  const ConstraintSources& sources = constraints.sources;
+  if (sources.user > 0 || sources.strokes > 0 || sources.curvature > 0) {
+    result.skipped =
+        "the solve has constraints from a file, strokes or curvature, which a decimated copy "
+        "does not carry";
     return result;
   }
   // On the input's surface: a smoothed design copy has less area than the mesh.
@@ -51,8 +92,16 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
     return result;
   }
   std::string error;
-  if (!DecimateMesh(domain.mesh, static_cast<size_t>(result.target_faces), &result.mesh, &error) ||
-      !ComputeMeshGeometry(result.mesh, &result.geometry, &error)) {
+  const bool features = !constraints.features.chains.empty();
+  KeptFeatures keep = features ? KeptChains(constraints.features, domain.mesh) : KeptFeatures();
+  // Faces no wider than a quad, so that the field along the curves is resolved at the quads'
+  // scale (the constraints sit on the faces next to the curves).
+  if (features) keep.max_edge_length = design.length;
+  std::vector<bool> proxy_feature_edge;
+  if (!DecimateMesh(domain.mesh, static_cast<size_t>(result.target_faces), &result.mesh, &error,
+                    features ? &keep : nullptr, &proxy_feature_edge) ||
+      !ComputeMeshGeometry(result.mesh, &result.geometry, &error) ||
+      (features && !ProxyFeatures(inputs, constraints, proxy_feature_edge, &result, &error))) {
     result.skipped = error;
     result.seconds = since(start);
     return result;
@@ -71,10 +120,10 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   on_proxy.design.length = design.length;
   on_proxy.field = ResampleField(domain.geometry, initial.field, result.geometry, to_mesh, nullptr);
 
-  // No constraints on the proxy (there is no proxy with constraints, above).
-  const std::vector<FaceConstraint> no_constraints;
-  const std::vector<bool> free_faces(result.geometry.num_faces(), false);
-  const SolveDomain proxy_domain{result.mesh, result.geometry, no_constraints, free_faces};
+  // The proxy's own feature constraints (ProxyFeatures), or none.
+  result.constrained.resize(result.geometry.num_faces(), false);
+  const SolveDomain proxy_domain{result.mesh, result.geometry, result.constraints,
+                                 result.constrained};
   StoppingTest proxy_stopping = stopping;
   proxy_stopping.curl_max = 0.0;  // the strict test is the mesh's to pass
   auto proxy_progress = [&](const std::string& line) {

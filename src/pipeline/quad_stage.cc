@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "pipeline/field_pipeline.h"
+#include "quad/quad_relaxation.h"
 
 namespace ipvf {
 
@@ -82,8 +83,8 @@ class QuadStage {
     QuadMesh quads;
     const QuadExtractionReport report = ExtractQuads(input_.mesh, grid.rounded.param, &quads);
     QuadProjectionReport projection;
-    if (placed_) projection = ProjectQuadsOnto(*placement_.design, *placement_.surface, &quads);
-    const QuadRelaxReport relax = RelaxQuads(mesh_, features_.feature_edge, options_.relax, &quads);
+    if (placed_) projection = Place(&quads);
+    const QuadRelaxReport relax = RelaxQuads(mesh_, SurfaceFeatureEdges(), options_.relax, &quads);
     const QuadDefects defects = MeasureQuadDefects(quads, InputEulerCharacteristic());
     if (progress_) progress_(RoundingLine(o, report, defects));
     const auto key = [](const QuadDefects& d, const QuadExtractionReport& r) {
@@ -131,6 +132,21 @@ class QuadStage {
       }
       Attempt(retries[k]);
     }
+  }
+
+  // Quads made on the proxy go onto the surface, those on its feature curves onto the surface's.
+  QuadProjectionReport Place(QuadMesh* quads) const {
+    std::vector<bool> on_feature(quads->vertices.size(), false);
+    for (size_t v = 0; v < on_feature.size(); ++v)
+      on_feature[v] = OnFeatureCurve(input_.mesh, features_.feature_edge, *quads, v);
+    return ProjectQuadsOnto(*placement_.design, *placement_.surface, quads, on_feature,
+                            SurfaceFeatureEdges());
+  }
+
+  const std::vector<bool>& SurfaceFeatureEdges() const {
+    static const std::vector<bool> kNone;
+    if (!placed_) return features_.feature_edge;
+    return placement_.feature_edge ? *placement_.feature_edge : kNone;
   }
 
   std::string RoundingLine(const IntegerGridOptions& o, const QuadExtractionReport& report,

@@ -31,8 +31,8 @@ void ReportStart(const FieldRun& run, const PipelineHooks& hooks) {
 void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun* run) {
   const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
   if (options.quads()) {
-    run->proxy = SolveOnProxy(options.proxy, options.solver, options.stopping, run->input, domain,
-                              run->initial, hooks.progress);
+    run->proxy = SolveOnProxy(options.proxy, options.solver, options.stopping, options.inputs,
+                              run->input, run->constraints, domain, run->initial, hooks.progress);
     if (!run->proxy.skipped.empty() && hooks.progress)
       hooks.progress("no proxy: " + run->proxy.skipped);
   }
@@ -47,16 +47,24 @@ void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun*
       proxy.mesh.n_faces(), proxy.decimation_seconds, proxy.solve.report.total_accepted_steps,
       proxy.seconds, proxy.solve.stopping_test_met ? "stopping test met" : "stopping test not met",
       proxy.singularities_proxy, proxy.singularities_initial);
+  const Features& kept = proxy.features;
+  const std::string curves =
+      kept.chains.empty()
+          ? std::string()
+          : Format("; feature curves kept: %zu chains, length %.4g of the mesh's %.4g",
+                   kept.chains.size(), kept.length, run->constraints.features.length);
   if (options.quads_on_proxy) {
     // The proxy's field is the run's: no solve on the mesh.
     run->quads_on_proxy = true;
     run->solve = proxy.solve;
-    if (hooks.progress) hooks.progress(line + "; the quads are made on it and placed on the mesh");
+    if (hooks.progress)
+      hooks.progress(line + curves + "; the quads are made on it and placed on the mesh");
     return;
   }
   if (hooks.progress)
-    hooks.progress(line + Format("; the mesh's solve starts at w_s %.3g with %d singularities",
-                                 proxy.w_smooth_next, proxy.singularities_warm_start));
+    hooks.progress(line + curves +
+                   Format("; the mesh's solve starts at w_s %.3g with %d singularities",
+                          proxy.w_smooth_next, proxy.singularities_warm_start));
   run->solve = SolveField(OptionsOnMesh(proxy, options.solver), options.stopping, domain,
                           run->initial, hooks.progress, &run->proxy.warm_start);
 }
@@ -121,12 +129,12 @@ bool RunPipeline(const PipelineOptions& given, const PipelineHooks& caller_hooks
       proxy.mesh = run->proxy.mesh;
       proxy.geometry = run->proxy.geometry;
       proxy.num_components = FaceComponents(proxy.mesh, &proxy.component_of_face);
-      const std::vector<FaceConstraint> no_constraints;
-      const std::vector<bool> free_faces(proxy.geometry.num_faces(), false);
-      const SolveDomain on_proxy{proxy.mesh, proxy.geometry, no_constraints, free_faces};
+      const SolveDomain on_proxy{proxy.mesh, proxy.geometry, run->proxy.constraints,
+                                 run->proxy.constrained};
       const SolveDomain design = DomainOf(run->input, run->constraints, run->initial);
-      run->quad = ComputeQuads(grid, proxy, Features(), on_proxy, run->solve.field, hooks.progress,
-                               {&design.mesh, &run->input.mesh});
+      run->quad =
+          ComputeQuads(grid, proxy, run->proxy.features, on_proxy, run->solve.field, hooks.progress,
+                       {&design.mesh, &run->input.mesh, &run->constraints.features.feature_edge});
     } else {
       run->quad = ComputeQuads(grid, run->input, run->constraints.features,
                                DomainOf(run->input, run->constraints, run->initial),

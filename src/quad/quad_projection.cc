@@ -20,7 +20,8 @@ Eigen::Vector3d Point(const TriMesh& mesh, OpenMesh::SmartVertexHandle vh) {
   return {p[0], p[1], p[2]};
 }
 
-// The boundary edges of a mesh as segments, each with its end vertices and the face next to it.
+// The boundary edges of a mesh (or its feature edges) as segments, each with its end vertices
+// and a face next to it.
 struct BoundarySegment {
   Eigen::Vector3d a, b;
   int va, vb, face;
@@ -31,6 +32,17 @@ std::vector<BoundarySegment> BoundarySegments(const TriMesh& mesh) {
     if (heh.is_boundary())
       segments.push_back({Point(mesh, heh.from()), Point(mesh, heh.to()), heh.from().idx(),
                           heh.to().idx(), heh.opp().face().idx()});
+  return segments;
+}
+std::vector<BoundarySegment> FeatureSegments(const TriMesh& mesh,
+                                             const std::vector<bool>& feature_edge) {
+  std::vector<BoundarySegment> segments;
+  for (const auto& eh : mesh.edges()) {
+    if (feature_edge.empty() || !feature_edge[eh.idx()]) continue;
+    const auto heh = eh.h0().face().is_valid() ? eh.h0() : eh.h1();
+    segments.push_back({Point(mesh, heh.from()), Point(mesh, heh.to()), heh.from().idx(),
+                        heh.to().idx(), heh.face().idx()});
+  }
   return segments;
 }
 
@@ -104,7 +116,8 @@ std::vector<bool> Inverted(const QuadMesh& quads) {
 }  // namespace
 
 QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surface,
-                                      QuadMesh* quads) {
+                                      QuadMesh* quads, const std::vector<bool>& on_feature,
+                                      const std::vector<bool>& feature_edge) {
   const auto start = std::chrono::steady_clock::now();
   CHECK_EQ(design.n_faces(), surface.n_faces());
   CHECK_EQ(design.n_vertices(), surface.n_vertices());
@@ -112,6 +125,7 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
   const std::vector<bool> inverted_before = Inverted(*quads);
   const TriangleGrid grid(design);
   const std::vector<BoundarySegment> boundary_segments = BoundarySegments(design);
+  const std::vector<BoundarySegment> feature_segments = FeatureSegments(design, feature_edge);
   const size_t n = quads->vertices.size();
   quads->mesh_face.resize(n, -1);
   quads->mesh_vertex.assign(n, -1);
@@ -119,7 +133,10 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
   for (size_t v = 0; v < n; ++v) {
     const Eigen::Vector3d& p = quads->vertices[v];
     const bool boundary = v < quads->on_boundary.size() && quads->on_boundary[v];
-    Landing landing = boundary ? OnBoundary(boundary_segments, surface, p) : Landing();
+    const bool feature = !boundary && v < on_feature.size() && on_feature[v];
+    Landing landing = boundary  ? OnBoundary(boundary_segments, surface, p)
+                      : feature ? OnBoundary(feature_segments, surface, p)
+                                : Landing();
     if (landing.face < 0) landing = OnFaces(grid, design, surface, p);
     if (landing.face < 0) continue;
     const double distance = (landing.point - p).norm();
@@ -129,6 +146,7 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
     quads->mesh_face[v] = landing.face;
     ++report.vertices;
     report.boundary_vertices += boundary;
+    report.feature_vertices += feature && landing.face >= 0;
   }
   report.mean_distance = report.vertices > 0 ? sum / report.vertices : 0.0;
   const std::vector<bool> inverted_after = Inverted(*quads);

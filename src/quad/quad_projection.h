@@ -13,13 +13,15 @@
 #ifndef IPVF_QUAD_QUAD_PROJECTION_H_
 #define IPVF_QUAD_QUAD_PROJECTION_H_
 
+#include <vector>
+
 #include "mesh/tri_mesh.h"
 #include "quad/quad_extraction.h"
 
 namespace ipvf {
 
 struct QuadProjectionReport {
-  int vertices = 0, boundary_vertices = 0;
+  int vertices = 0, boundary_vertices = 0, feature_vertices = 0;
   double max_distance = 0.0, mean_distance = 0.0;  // how far the vertices moved
   int inverted_by_projection = 0;  // quads not inverted before the move and inverted after
   double seconds = 0.0;
@@ -27,9 +29,13 @@ struct QuadProjectionReport {
 
 // Moves every vertex of `quads` onto `surface` through `design` (the mesh the quads were made
 // near; same faces and vertices as `surface`, other positions; may be `surface` itself). Its
-// mesh_face becomes the face it lands on, its mesh_vertex -1.
+// mesh_face becomes the face it lands on, its mesh_vertex -1. A vertex on a followed feature
+// curve (on_feature, per quad vertex; empty: none) goes, as a boundary vertex does, to the
+// closest point of design's feature edges (feature_edge, per edge of design and surface) and
+// from there to the same edge of surface, so that it stays on the curve.
 QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surface,
-                                      QuadMesh* quads);
+                                      QuadMesh* quads, const std::vector<bool>& on_feature = {},
+                                      const std::vector<bool>& feature_edge = {});
 
 }  // namespace ipvf
 

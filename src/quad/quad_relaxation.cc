@@ -96,7 +96,8 @@ class Relaxer {
         corners_[quads_.faces[fi][k]].push_back({fi, k});
     free_.assign(x_.size(), false);
     for (size_t v = 0; v < x_.size(); ++v)
-      free_[v] = !quads_.on_boundary[v] && !OnFeature(v, feature_edge) && ClosesFan(v);
+      free_[v] =
+          !quads_.on_boundary[v] && !OnFeatureCurve(mesh, feature_edge, quads_, v) && ClosesFan(v);
   }
 
   QuadRelaxReport Run() {
@@ -128,29 +129,6 @@ class Relaxer {
   }
 
  private:
-  // On a followed feature curve: extracted at an input vertex with a feature edge, or on a
-  // feature edge of its triangle (distance to the edge's line ~ 0).
-  bool OnFeature(size_t v, const std::vector<bool>& feature_edge) const {
-    if (feature_edge.empty()) return false;
-    if (quads_.mesh_vertex[v] >= 0) {
-      for (const auto& eh :
-           OpenMesh::make_smart(mesh_.vertex_handle(quads_.mesh_vertex[v]), mesh_).edges())
-        if (feature_edge[eh.idx()]) return true;
-      return false;
-    }
-    const auto fh = OpenMesh::make_smart(mesh_.face_handle(quads_.mesh_face[v]), mesh_);
-    const double tol = 1e-9 * (x_[v].norm() + 1.0);
-    for (const auto& heh : fh.halfedges()) {
-      if (!feature_edge[heh.edge().idx()]) continue;
-      const auto& a = mesh_.point(heh.from());
-      const auto& b = mesh_.point(heh.to());
-      const Vec3 pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]);
-      const Vec3 q = pa + (x_[v] - pa).dot(pb - pa) / (pb - pa).squaredNorm() * (pb - pa);
-      if ((q - x_[v]).norm() <= tol + 1e-7 * (pb - pa).norm()) return true;
-    }
-    return false;
-  }
-
   // Every edge v-n is shared by exactly two faces around v, so the faces close a disk.
   bool ClosesFan(size_t v) const {
     if (corners_[v].size() < 3) return false;
@@ -313,6 +291,29 @@ class Relaxer {
 };
 
 }  // namespace
+
+bool OnFeatureCurve(const TriMesh& mesh, const std::vector<bool>& feature_edge,
+                    const QuadMesh& quads, size_t v) {
+  if (feature_edge.empty()) return false;
+  if (quads.mesh_vertex[v] >= 0) {
+    for (const auto& eh :
+         OpenMesh::make_smart(mesh.vertex_handle(quads.mesh_vertex[v]), mesh).edges())
+      if (feature_edge[eh.idx()]) return true;
+    return false;
+  }
+  const Vec3& x = quads.vertices[v];
+  const auto fh = OpenMesh::make_smart(mesh.face_handle(quads.mesh_face[v]), mesh);
+  const double tol = 1e-9 * (x.norm() + 1.0);
+  for (const auto& heh : fh.halfedges()) {
+    if (!feature_edge[heh.edge().idx()]) continue;
+    const auto& a = mesh.point(heh.from());
+    const auto& b = mesh.point(heh.to());
+    const Vec3 pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]);
+    const Vec3 q = pa + (x - pa).dot(pb - pa) / (pb - pa).squaredNorm() * (pb - pa);
+    if ((q - x).norm() <= tol + 1e-7 * (pb - pa).norm()) return true;
+  }
+  return false;
+}
 
 QuadRelaxReport RelaxQuads(const TriMesh& mesh, const std::vector<bool>& feature_edge,
                            const QuadRelaxOptions& options, QuadMesh* quads) {

@@ -65,6 +65,12 @@ struct QuadRelaxReport {
 QuadRelaxReport RelaxQuads(const TriMesh& mesh, const std::vector<bool>& feature_edge,
                            const QuadRelaxOptions& options, QuadMesh* quads);
 
+// Whether quad vertex v lies on a followed feature curve of `mesh` (the relaxation keeps it
+// there): made at an input vertex with a feature edge, or on a feature edge of its triangle
+// (quads.mesh_face; distance to the edge's line ~ 0).
+bool OnFeatureCurve(const TriMesh& mesh, const std::vector<bool>& feature_edge,
+                    const QuadMesh& quads, size_t v);
+
 }  // namespace ipvf
 
 #endif  // IPVF_QUAD_QUAD_RELAXATION_H_

@@ -299,6 +299,7 @@ json QuadsJson(const FieldRun& run) {
           {"projection",
            {{"vertices", p.vertices},
             {"boundary_vertices", p.boundary_vertices},
+            {"feature_vertices", p.feature_vertices},
             {"max_distance", p.max_distance},
             {"mean_distance", p.mean_distance},
             {"inverted_by_projection", p.inverted_by_projection},
@@ -393,6 +394,9 @@ json ProxyJson(const FieldRun& run) {
             {"singularities_proxy", p.singularities_proxy},
             {"singularities_start_on_mesh", p.singularities_warm_start},
             {"repaired_faces", p.repaired_faces},
+            {"feature_chains", p.features.chains.size()},
+            {"feature_length", p.features.length},
+            {"constraints", p.constraints.size()},
             {"decimation_seconds", p.decimation_seconds},
             {"solve_seconds", s.report.seconds},
             {"seconds", p.seconds}});
