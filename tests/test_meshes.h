@@ -1,5 +1,5 @@
-// Meshes for tests: small procedural ones (always available) and the shared real meshes
-// (../shared/meshes, optional: tests that need them skip cleanly when the folder is absent).
+// Meshes for tests: small procedural ones and real meshes
+// (tests/data/meshes, with their provenance in its README).
 #ifndef IPVF_TESTS_TEST_MESHES_H_
 #define IPVF_TESTS_TEST_MESHES_H_
 

@@ -54,6 +54,85 @@ bool ProxyFeatures(const FieldInputs& inputs, const ConstraintSet& constraints,
   return true;
 }
 
+// Why there is no proxy ("" when there is one); sets result->target_faces.
+std::string WhyNoProxy(const ProxyOptions& proxy, const MeshInput& input,
+                       const ConstraintSet& constraints, const SolveDomain& domain,
+                       const DesignMesh& design, ProxyResult* result) {
+  if (!design.active || !(design.length > 0.0)) return "no quad-scale design";
+  // Constraints from the feature curves are made again on the proxy, whose decimation keeps the
+  // curves (ProxyFeatures); the others do not carry over to a decimated copy well enough yet
+  // (docs/quads.md, section 1b): dense frames conflict on the larger faces.
+  const ConstraintSources& sources = constraints.sources;
+  if (sources.user > 0 || sources.strokes > 0 || sources.curvature > 0)
+    return "the solve has constraints from a file, strokes or curvature, which a decimated copy "
+           "does not carry";
+  // On the input's surface: a smoothed design copy has less area than the mesh.
+  double area = 0.0;
+  for (double a : input.geometry.face_area) area += a;
+  const double quads = area / (design.length * design.length);
+  result->target_faces = std::max(std::lround(proxy.faces_per_quad * quads), proxy.min_faces);
+  if (static_cast<double>(domain.mesh.n_faces()) < 2.0 * static_cast<double>(result->target_faces))
+    return "the mesh has fewer than twice the proxy's faces";
+  return "";
+}
+
+// The decimated copy, its geometry and, with feature curves, its features and constraints.
+bool BuildProxy(const FieldInputs& inputs, const ConstraintSet& constraints,
+                const SolveDomain& domain, const DesignMesh& design, ProxyResult* result,
+                std::string* error) {
+  const bool features = !constraints.features.chains.empty();
+  KeptFeatures keep = features ? KeptChains(constraints.features, domain.mesh) : KeptFeatures();
+  // Faces no wider than a quad, so that the field along the curves is resolved at the quads'
+  // scale (the constraints sit on the faces next to the curves).
+  if (features) keep.max_edge_length = design.length;
+  std::vector<bool> proxy_feature_edge;
+  if (!DecimateMesh(domain.mesh, static_cast<size_t>(result->target_faces), &result->mesh, error,
+                    features ? &keep : nullptr, &proxy_feature_edge) ||
+      !ComputeMeshGeometry(result->mesh, &result->geometry, error) ||
+      (features && !ProxyFeatures(inputs, constraints, proxy_feature_edge, result, error)))
+    return false;
+  result->constrained.resize(result->geometry.num_faces(), false);  // none without features
+  return true;
+}
+
+// The staged solve on the proxy from the initial field, each proxy face taking that of the
+// mesh face closest to its centroid (an exact search, src/mesh/triangle_grid.h).
+void SolveProxy(const SolverOptions& options, const StoppingTest& stopping,
+                const SolveDomain& domain, const InitialFieldResult& initial,
+                const std::vector<int>& to_mesh,
+                const std::function<void(const std::string&)>& progress, ProxyResult* result) {
+  const DesignMesh& design = initial.design;
+  InitialFieldResult on_proxy;
+  on_proxy.design.active = true;
+  on_proxy.design.cancel_pairs = design.cancel_pairs;
+  on_proxy.design.length = design.length;
+  on_proxy.field =
+      ResampleField(domain.geometry, initial.field, result->geometry, to_mesh, nullptr);
+  const SolveDomain proxy_domain{result->mesh, result->geometry, result->constraints,
+                                 result->constrained};
+  StoppingTest proxy_stopping = stopping;
+  proxy_stopping.curl_max = 0.0;  // the strict test is the mesh's to pass
+  auto proxy_progress = [&](const std::string& line) {
+    if (progress) progress("proxy " + line);
+  };
+  result->solve = SolveField(options, proxy_stopping, proxy_domain, on_proxy, proxy_progress);
+}
+
+// Proxy -> mesh: each mesh face takes the field of the proxy face closest to its centroid; the
+// singularity counts of the report.
+void HandBack(const SolverOptions& options, const SolveDomain& domain,
+              const InitialFieldResult& initial, const std::vector<int>& to_proxy,
+              ProxyResult* result) {
+  result->warm_start = ResampleField(result->geometry, result->solve.field, domain.geometry,
+                                     to_proxy, &result->repaired_faces);
+  result->w_smooth_next = result->solve.report.stages.back().w_smooth * options.smoothness_decay;
+  result->singularities_initial = SingularVertices(domain.mesh, domain.geometry, initial.field);
+  result->singularities_proxy =
+      SingularVertices(result->mesh, result->geometry, result->solve.field);
+  result->singularities_warm_start =
+      SingularVertices(domain.mesh, domain.geometry, result->warm_start);
+}
+
 }  // namespace
 
 ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options,
@@ -67,83 +146,26 @@ ProxyResult SolveOnProxy(const ProxyOptions& proxy, const SolverOptions& options
   };
   ProxyResult result;
   if (proxy.faces_per_quad <= 0.0) return result;
-  const DesignMesh& design = initial.design;
-  if (!design.active || !(design.length > 0.0)) {
-    result.skipped = "no quad-scale design";
-    return result;
-  }
-  // Constraints from the feature curves are made again on the proxy, whose decimation keeps the
-  // curves (ProxyFeatures); the others do not carry over to a decimated copy well enough yet
-  // (docs/quads.md, section 1b): dense frames conflict on the larger faces.
-  const ConstraintSources& sources = constraints.sources;
-  if (sources.user > 0 || sources.strokes > 0 || sources.curvature > 0) {
-    result.skipped =
-        "the solve has constraints from a file, strokes or curvature, which a decimated copy "
-        "does not carry";
-    return result;
-  }
-  // On the input's surface: a smoothed design copy has less area than the mesh.
-  double area = 0.0;
-  for (double a : input.geometry.face_area) area += a;
-  const double quads = area / (design.length * design.length);
-  result.target_faces = std::max(std::lround(proxy.faces_per_quad * quads), proxy.min_faces);
-  if (static_cast<double>(domain.mesh.n_faces()) < 2.0 * static_cast<double>(result.target_faces)) {
-    result.skipped = "the mesh has fewer than twice the proxy's faces";
-    return result;
-  }
+  result.skipped = WhyNoProxy(proxy, input, constraints, domain, initial.design, &result);
+  if (!result.skipped.empty()) return result;
   std::string error;
-  const bool features = !constraints.features.chains.empty();
-  KeptFeatures keep = features ? KeptChains(constraints.features, domain.mesh) : KeptFeatures();
-  // Faces no wider than a quad, so that the field along the curves is resolved at the quads'
-  // scale (the constraints sit on the faces next to the curves).
-  if (features) keep.max_edge_length = design.length;
-  std::vector<bool> proxy_feature_edge;
-  if (!DecimateMesh(domain.mesh, static_cast<size_t>(result.target_faces), &result.mesh, &error,
-                    features ? &keep : nullptr, &proxy_feature_edge) ||
-      !ComputeMeshGeometry(result.mesh, &result.geometry, &error) ||
-      (features && !ProxyFeatures(inputs, constraints, proxy_feature_edge, &result, &error))) {
+  if (!BuildProxy(inputs, constraints, domain, initial.design, &result, &error)) {
     result.skipped = error;
     result.seconds = since(start);
     return result;
   }
   result.decimation_seconds = since(start);
-
-  // Mesh -> proxy: each proxy face takes the initial field of the mesh face closest to its
-  // centroid (an exact search, src/mesh/triangle_grid.h).
   const TriangleGrid mesh_grid(domain.mesh);
   const TriangleGrid proxy_grid(result.mesh);
   const std::vector<int> to_mesh = ClosestFaces(mesh_grid, result.mesh);
   const std::vector<int> to_proxy = ClosestFaces(proxy_grid, domain.mesh);
-  InitialFieldResult on_proxy;
-  on_proxy.design.active = true;
-  on_proxy.design.cancel_pairs = design.cancel_pairs;
-  on_proxy.design.length = design.length;
-  on_proxy.field = ResampleField(domain.geometry, initial.field, result.geometry, to_mesh, nullptr);
-
-  // The proxy's own feature constraints (ProxyFeatures), or none.
-  result.constrained.resize(result.geometry.num_faces(), false);
-  const SolveDomain proxy_domain{result.mesh, result.geometry, result.constraints,
-                                 result.constrained};
-  StoppingTest proxy_stopping = stopping;
-  proxy_stopping.curl_max = 0.0;  // the strict test is the mesh's to pass
-  auto proxy_progress = [&](const std::string& line) {
-    if (progress) progress("proxy " + line);
-  };
-  result.solve = SolveField(options, proxy_stopping, proxy_domain, on_proxy, proxy_progress);
+  SolveProxy(options, stopping, domain, initial, to_mesh, progress, &result);
   if (!result.solve.report.ok || result.solve.report.stages.empty()) {
     result.skipped = "the solve on the proxy failed (" + result.solve.report.error + ")";
     result.seconds = since(start);  // spent all the same (report.json's field_seconds)
     return result;
   }
-
-  // Proxy -> mesh: each mesh face takes the field of the proxy face closest to its centroid.
-  result.warm_start = ResampleField(result.geometry, result.solve.field, domain.geometry, to_proxy,
-                                    &result.repaired_faces);
-  result.w_smooth_next = result.solve.report.stages.back().w_smooth * options.smoothness_decay;
-  result.singularities_initial = SingularVertices(domain.mesh, domain.geometry, initial.field);
-  result.singularities_proxy = SingularVertices(result.mesh, result.geometry, result.solve.field);
-  result.singularities_warm_start =
-      SingularVertices(domain.mesh, domain.geometry, result.warm_start);
+  HandBack(options, domain, initial, to_proxy, &result);
   result.used = true;
   result.seconds = since(start);
   return result;
