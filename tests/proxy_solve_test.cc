@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -181,6 +182,49 @@ ProxyResult ProxyFor(const FieldInputs& inputs, FieldRun* run) {
   proxy.min_faces = 100;
   return SolveOnProxy(proxy, SolverOptions(), StoppingTest(), inputs, run->input, run->constraints,
                       DomainOf(run->input, run->constraints, run->initial), run->initial, nullptr);
+}
+
+// The whole quad run on the cube with its edges followed: made on the proxy, the quads' vertices
+// on the proxy's chains are placed on the cube's edges, so every edge of the cube is covered by
+// quad edges.
+TEST(ProxySolveTest, QuadsFollowTheKeptSharpEdges) {
+  const std::string path = WriteMesh(test::MakeCubeMesh(20), "ipvf_proxy_cube_quads");
+  FieldRun run;
+  ASSERT_NO_FATAL_FAILURE(test::RunAsTheTool(path, 96, &run, [](PipelineOptions* options) {
+    options->inputs.features.sharp_angle_deg = 30.0;
+    options->proxy.faces_per_quad = 4.0;
+    options->proxy.min_faces = 100;
+  }));
+  ASSERT_TRUE(run.proxy.used) << run.proxy.skipped;
+  EXPECT_TRUE(run.quads_on_proxy);
+  EXPECT_EQ(run.proxy.features.chains.size(), 12u);
+  EXPECT_GT(run.quad.projection.feature_vertices, 0);
+  // The mesh's initial field is exact on the cube, and so is the proxy's start once its labels
+  // match the proxy's constraints: no singularity beyond the cube's 8 corners.
+  EXPECT_EQ(run.proxy.singularities_proxy, 8);
+  EXPECT_LE(run.proxy.solve.report.total_accepted_steps, 10);
+  EXPECT_EQ(test::EulerCharacteristic(run.quad.quads), 2);
+  // Points along the 12 edges of [0, 1]^3, each near a quad edge.
+  const QuadMesh& q = run.quad.quads;
+  auto distance_to_quad_edges = [&](const Eigen::Vector3d& p) {
+    double best = INFINITY;
+    for (const auto& f : q.faces)
+      for (size_t k = 0; k < f.size(); ++k) {
+        const Eigen::Vector3d a = q.vertices[f[k]], b = q.vertices[f[(k + 1) % f.size()]];
+        const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (a + t * (b - a) - p).norm());
+      }
+    return best;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int corner = 0; corner < 4; ++corner)
+      for (double t : {0.13, 0.5, 0.81}) {
+        Eigen::Vector3d p;
+        p[axis] = t;
+        p[(axis + 1) % 3] = corner & 1;
+        p[(axis + 2) % 3] = (corner >> 1) & 1;
+        EXPECT_LT(distance_to_quad_edges(p), 1e-6) << p.transpose();
+      }
 }
 
 TEST(ProxySolveTest, NoProxyWithTheUsersConstraints) {

@@ -54,6 +54,26 @@ bool ProxyFeatures(const FieldInputs& inputs, const ConstraintSet& constraints,
   return true;
 }
 
+// The resampled frames carry the mesh's labels, which need not match the proxy's constraints
+// (made again on the proxy: AddFeatureConstraints picks the vector that follows the curve per
+// face). Each constrained face's frame is relabelled by quarter turns, (alpha, beta) ->
+// (beta, -alpha), so that alpha is the vector closest in direction to the constraint's: the
+// same cross, only its labels change, so that the constraint term does not turn the frame.
+void MatchLabelsToConstraints(const std::vector<FaceConstraint>& constraints, FrameField* field) {
+  for (const FaceConstraint& c : constraints) {
+    const std::complex<double> a = field->alpha(c.face), b = field->beta(c.face);
+    const std::complex<double> turns[4][2] = {{a, b}, {b, -a}, {-a, -b}, {-b, a}};
+    int best = 0;
+    double best_cos = -INFINITY;
+    for (int k = 0; k < 4; ++k) {
+      const double cos = std::real(turns[k][0] * std::conj(c.alpha)) /
+                         (std::abs(turns[k][0]) * std::abs(c.alpha) + 1e-300);
+      if (cos > best_cos) best_cos = cos, best = k;
+    }
+    field->set(c.face, turns[best][0], turns[best][1]);
+  }
+}
+
 // Why there is no proxy ("" when there is one); sets result->target_faces.
 std::string WhyNoProxy(const ProxyOptions& proxy, const MeshInput& input,
                        const ConstraintSet& constraints, const SolveDomain& domain,
@@ -108,6 +128,7 @@ void SolveProxy(const SolverOptions& options, const StoppingTest& stopping,
   on_proxy.design.length = design.length;
   on_proxy.field =
       ResampleField(domain.geometry, initial.field, result->geometry, to_mesh, nullptr);
+  MatchLabelsToConstraints(result->constraints, &on_proxy.field);
   const SolveDomain proxy_domain{result->mesh, result->geometry, result->constraints,
                                  result->constrained};
   StoppingTest proxy_stopping = stopping;
