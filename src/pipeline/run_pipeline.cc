@@ -30,12 +30,18 @@ void ReportStart(const FieldRun& run, const PipelineHooks& hooks) {
 // field.
 void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun* run) {
   const SolveDomain domain = DomainOf(run->input, run->constraints, run->initial);
-  if (options.quads()) {
+  if (options.quads() && !options.quads_on_proxy && !domain.constraints.empty()) {
+    // The mesh's solve from a proxy's field under constraints was measured far slower than from
+    // the mesh's own initial field (docs/quads.md section 1b): with the quads on the mesh, a run
+    // with constraints solves there as before.
+    run->proxy.skipped =
+        "--quads_on_proxy=false with constraints: the solve is on the mesh from its initial field";
+  } else if (options.quads()) {
     run->proxy = SolveOnProxy(options.proxy, options.solver, options.stopping, options.inputs,
                               run->input, run->constraints, domain, run->initial, hooks.progress);
-    if (!run->proxy.skipped.empty() && hooks.progress)
-      hooks.progress("no proxy: " + run->proxy.skipped);
   }
+  if (!run->proxy.skipped.empty() && hooks.progress)
+    hooks.progress("no proxy: " + run->proxy.skipped);
   if (!run->proxy.used) {
     run->solve = SolveField(options.solver, options.stopping, domain, run->initial, hooks.progress);
     return;
