@@ -14,19 +14,15 @@ const MeshGeometry& ResultsGeometry(const FieldRun& run) {
 MeshResults ResultsOnMesh(const FieldRun& run) {
   const MeshInput& input = run.input;
   MeshResults r;
-  if (run.quads_on_proxy) {
-    r.on_proxy = true;
-    r.field = run.solve.field;
-    r.integration = run.solve.integration;
-    r.measures = run.solve.measures;
-    if (run.quad.ok) r.grid = run.quad.grid;
-    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, run.proxy.constrained, r.field);
-    return r;
-  }
+  r.on_proxy = run.quads_on_proxy;
   r.field = run.solve.field;
   r.integration = run.solve.integration;
   r.measures = run.solve.measures;
   if (run.quad.ok) r.grid = run.quad.grid;
+  if (run.quads_on_proxy) {  // the proxy's own results: nothing to carry
+    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, run.proxy.constrained, r.field);
+    return r;
+  }
   if (run.initial.has_copy()) {
     const FaceTransfer back(run.initial.design.mesh, run.initial.design.geometry, input.mesh,
                             input.geometry);

@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "mesh/closest_point.h"
@@ -20,45 +21,41 @@ Eigen::Vector3d Point(const TriMesh& mesh, OpenMesh::SmartVertexHandle vh) {
   return {p[0], p[1], p[2]};
 }
 
-// The boundary edges of a mesh (or its feature edges) as segments, each with its end vertices
-// and a face next to it.
-struct BoundarySegment {
+// Edges of a mesh as segments, each with its end vertices and a face next to it: the boundary
+// edges (from their boundary halfedge), or the feature edges (from a halfedge with a face).
+struct Segment {
   Eigen::Vector3d a, b;
   int va, vb, face;
 };
-std::vector<BoundarySegment> BoundarySegments(const TriMesh& mesh) {
-  std::vector<BoundarySegment> segments;
-  for (const auto& heh : mesh.halfedges())
-    if (heh.is_boundary())
-      segments.push_back({Point(mesh, heh.from()), Point(mesh, heh.to()), heh.from().idx(),
-                          heh.to().idx(), heh.opp().face().idx()});
-  return segments;
-}
-std::vector<BoundarySegment> FeatureSegments(const TriMesh& mesh,
-                                             const std::vector<bool>& feature_edge) {
-  std::vector<BoundarySegment> segments;
+std::vector<Segment> Segments(const TriMesh& mesh,
+                              const std::function<bool(OpenMesh::SmartEdgeHandle)>& keep) {
+  std::vector<Segment> segments;
   for (const auto& eh : mesh.edges()) {
-    if (feature_edge.empty() || !feature_edge[eh.idx()]) continue;
-    const auto heh = eh.h0().face().is_valid() ? eh.h0() : eh.h1();
-    segments.push_back({Point(mesh, heh.from()), Point(mesh, heh.to()), heh.from().idx(),
-                        heh.to().idx(), heh.face().idx()});
+    if (!keep(eh)) continue;
+    const auto heh = eh.h0().is_boundary()       ? eh.h0()
+                     : eh.h1().is_boundary()     ? eh.h1()
+                     : eh.h0().face().is_valid() ? eh.h0()
+                                                 : eh.h1();
+    const int face = heh.face().is_valid() ? heh.face().idx() : heh.opp().face().idx();
+    segments.push_back(
+        {Point(mesh, heh.from()), Point(mesh, heh.to()), heh.from().idx(), heh.to().idx(), face});
   }
   return segments;
 }
 
-// Where p lands: the closest point of `design`'s boundary segments (the segment and the
-// parameter along it) or of its faces (the face and barycentric coordinates), carried to the
+// Where p lands: the closest point of `design`'s boundary or feature segments (the segment and
+// the parameter along it) or of its faces (the face and barycentric coordinates), carried to the
 // same place on `surface`.
 struct Landing {
   int face = -1;
   Eigen::Vector3d point = Eigen::Vector3d::Zero();
 };
 
-Landing OnBoundary(const std::vector<BoundarySegment>& segments, const TriMesh& surface,
+Landing OnSegments(const std::vector<Segment>& segments, const TriMesh& surface,
                    const Eigen::Vector3d& p) {
   Landing best;
   double best_d = std::numeric_limits<double>::infinity();
-  for (const BoundarySegment& s : segments) {
+  for (const Segment& s : segments) {
     const Eigen::Vector3d ab = s.b - s.a;
     const double length2 = ab.squaredNorm();
     const double t = length2 > 0.0 ? std::clamp((p - s.a).dot(ab) / length2, 0.0, 1.0) : 0.0;
@@ -124,8 +121,11 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
   QuadProjectionReport report;
   const std::vector<bool> inverted_before = Inverted(*quads);
   const TriangleGrid grid(design);
-  const std::vector<BoundarySegment> boundary_segments = BoundarySegments(design);
-  const std::vector<BoundarySegment> feature_segments = FeatureSegments(design, feature_edge);
+  const std::vector<Segment> boundary_segments =
+      Segments(design, [](OpenMesh::SmartEdgeHandle eh) { return eh.is_boundary(); });
+  const std::vector<Segment> feature_segments = Segments(design, [&](OpenMesh::SmartEdgeHandle eh) {
+    return !feature_edge.empty() && feature_edge[eh.idx()];
+  });
   const size_t n = quads->vertices.size();
   quads->mesh_face.resize(n, -1);
   quads->mesh_vertex.assign(n, -1);
@@ -134,10 +134,11 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
     const Eigen::Vector3d& p = quads->vertices[v];
     const bool boundary = v < quads->on_boundary.size() && quads->on_boundary[v];
     const bool feature = !boundary && v < on_feature.size() && on_feature[v];
-    Landing landing = boundary  ? OnBoundary(boundary_segments, surface, p)
-                      : feature ? OnBoundary(feature_segments, surface, p)
+    Landing landing = boundary  ? OnSegments(boundary_segments, surface, p)
+                      : feature ? OnSegments(feature_segments, surface, p)
                                 : Landing();
-    if (landing.face < 0) landing = OnFaces(grid, design, surface, p);
+    const bool on_segment = landing.face >= 0;
+    if (!on_segment) landing = OnFaces(grid, design, surface, p);
     if (landing.face < 0) continue;
     const double distance = (landing.point - p).norm();
     report.max_distance = std::max(report.max_distance, distance);
@@ -146,7 +147,7 @@ QuadProjectionReport ProjectQuadsOnto(const TriMesh& design, const TriMesh& surf
     quads->mesh_face[v] = landing.face;
     ++report.vertices;
     report.boundary_vertices += boundary;
-    report.feature_vertices += feature && landing.face >= 0;
+    report.feature_vertices += feature && on_segment;
   }
   report.mean_distance = report.vertices > 0 ? sum / report.vertices : 0.0;
   const std::vector<bool> inverted_after = Inverted(*quads);
