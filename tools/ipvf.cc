@@ -94,7 +94,8 @@ DEFINE_double(feature_corner_angle, kInputs.features.corner_angle_deg,
               "(a corner).");
 DEFINE_bool(cancel_singularity_pairs, kInputs.cancel_pairs,
             "With --quad_size or --target_quads: cancel +/- singularity pairs closer than a quad "
-            "edge in the field designed for the quad scale.");
+            "edge in the field designed for the quad scale, and clusters closer than a quad edge "
+            "whose indices sum to -1/4, 0 or +1/4.");
 DEFINE_double(proxy_faces_per_quad, kPipeline.proxy.faces_per_quad,
               "With --quad_size or --target_quads on a mesh with more than twice this many "
               "faces per quad: the field is first solved on a decimated copy with this many "

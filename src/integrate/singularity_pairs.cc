@@ -79,11 +79,159 @@ bool SolveRegionAngles(const MeshGeometry& geometry, const std::vector<int>& unk
   return true;
 }
 
+// The faces a region re-solve may change: those with every vertex in the region, plus the
+// one-rings of `members`, less the fixed ones and those around a `kept` vertex (a singularity
+// the re-solve must leave as it is: its index is that of its one-ring's frames). Returns the
+// number of unknowns.
+int RegionUnknowns(const TriMesh& mesh, const std::vector<bool>& in_region,
+                   const std::vector<bool>& member, const std::vector<bool>& kept,
+                   const std::vector<bool>& fixed, std::vector<int>* unknown_of_face) {
+  unknown_of_face->assign(mesh.n_faces(), -1);
+  int unknowns = 0;
+  for (const auto& fh : mesh.faces()) {
+    bool inside = true, ring = false, keep = false;
+    for (const auto& vh : fh.vertices()) {
+      inside &= in_region[vh.idx()];
+      ring |= member[vh.idx()];
+      keep |= kept[vh.idx()];
+    }
+    if (!(inside || ring) || keep || fixed[fh.idx()]) continue;
+    (*unknown_of_face)[fh.idx()] = unknowns++;
+  }
+  return unknowns;
+}
+
+// One cluster of singularities (connected by edge paths shorter than the distance) whose
+// indices sum to `sum` in {-1, 0, +1}: its index is moved to the root along the shortest-path
+// tree from the root (jump_e = the index carried over e, signed by e's direction), and the
+// region within `margin` of the tree's paths re-solved. Kept when the region then holds no
+// singularity (sum 0) or one of index `sum`, and the mesh has size - |sum| fewer.
+bool CancelCluster(const TriMesh& mesh, const MeshGeometry& geometry,
+                   const std::vector<bool>& fixed, const std::vector<int>& members, int root,
+                   int sum, double reach, double margin, const std::vector<int>& index,
+                   Singularities* s, FrameField* field) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  std::vector<double> dist(nv, INFINITY);
+  std::vector<int> touched, parent_edge(nv, -1);
+  EdgePathDistances(mesh, {root}, reach, &dist, &touched, &parent_edge);
+  std::vector<bool> member(nv, false), on_path(nv, false);
+  std::vector<int> jump(mesh.n_edges(), 0), path_vertices = {root};
+  on_path[root] = member[root] = true;
+  for (int m : members) {
+    member[m] = true;
+    if (m == root) continue;
+    if (!std::isfinite(dist[m])) return false;
+    // From m back to the root, carrying m's index: -index on an edge walked along its h0 (in
+    // SolveRegionAngles' convention; the opposite sign moves the index away from the root).
+    for (int v = m; v != root;) {
+      if (!on_path[v]) path_vertices.push_back(v);
+      on_path[v] = true;
+      const auto eh = mesh.edge_handle(parent_edge[v]);
+      const auto h0 = mesh.halfedge_handle(eh, 0);
+      const int next = mesh.from_vertex_handle(h0).idx() == v ? mesh.to_vertex_handle(h0).idx()
+                                                              : mesh.from_vertex_handle(h0).idx();
+      jump[eh.idx()] += mesh.from_vertex_handle(h0).idx() == v ? -index[m] : index[m];
+      v = next;
+    }
+  }
+  std::vector<double> near(nv, INFINITY);
+  std::vector<int> region;
+  EdgePathDistances(mesh, path_vertices, margin, &near, &region);
+  // Other singularities near the paths keep their one-rings' frames.
+  std::vector<bool> in_region(nv, false), kept(nv, false);
+  for (int v : region) {
+    in_region[v] = true;
+    kept[v] = !member[v] && index[v] != 0;
+  }
+  std::vector<int> unknown_of_face;
+  const int unknowns = RegionUnknowns(mesh, in_region, member, kept, fixed, &unknown_of_face);
+  if (unknowns == 0) return false;
+  const FrameField saved = *field;
+  if (SolveRegionAngles(geometry, unknown_of_face, unknowns, jump, field)) {
+    const Singularities after =
+        ComputeSingularities(mesh, geometry, *field, ComputeMatchings(mesh, geometry, *field));
+    int left = 0;  // singularities in the region other than the kept ones
+    bool as_asked = true;
+    for (size_t k = 0; k < after.vertex.size(); ++k) {
+      const int v = after.vertex[k];
+      if ((in_region[v] || member[v]) && !(kept[v] && after.index[k] == index[v])) {
+        ++left;
+        as_asked &= after.index[k] == sum;
+      }
+    }
+    if (as_asked && left == (sum != 0 ? 1 : 0) &&
+        after.vertex.size() + members.size() == s->vertex.size() + left) {
+      *s = after;
+      return true;
+    }
+  }
+  *field = saved;
+  return false;
+}
+
+// The clusters: singularities joined when an edge path shorter than `distance` links them
+// (union-find over each singularity's neighbourhood), with at least two members and an index
+// sum of -1, 0 or +1 (so that one quad vertex, or none, can replace them). Same-sign clusters
+// (sum -8 around a screw hole) are left: no field of that size removes their index.
+std::vector<std::vector<int>> CloseClusters(const TriMesh& mesh, const Singularities& s,
+                                            const std::vector<int>& index, double distance) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  std::vector<int> parent(nv);
+  for (int v = 0; v < nv; ++v) parent[v] = v;
+  auto find = [&](int v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  std::vector<double> dist(nv, INFINITY);
+  std::vector<int> touched;
+  for (int a : s.vertex) {
+    touched.clear();
+    EdgePathDistances(mesh, {a}, distance, &dist, &touched);
+    for (int v : touched)
+      if (index[v] != 0) parent[find(v)] = find(a);
+    for (int v : touched) dist[v] = INFINITY;
+  }
+  std::vector<std::vector<int>> by_root(nv);
+  for (int a : s.vertex) by_root[find(a)].push_back(a);  // increasing, as s.vertex
+  std::vector<std::vector<int>> clusters;
+  for (int a : s.vertex) {
+    std::vector<int>& c = by_root[find(a)];
+    if (c.size() < 2 || c.front() != a) continue;
+    int sum = 0;
+    for (int v : c) sum += index[v];
+    if (std::abs(sum) <= 1) clusters.push_back(c);
+  }
+  return clusters;
+}
+
+// The cluster's root: a member of index `sum` (any member when sum is 0 or none has it) with
+// the smallest sum of path distances to the others (the lowest vertex index on ties).
+int ClusterRoot(const TriMesh& mesh, const std::vector<int>& cluster, const std::vector<int>& index,
+                int sum, double reach) {
+  const int nv = static_cast<int>(mesh.n_vertices());
+  bool any_of_sum = false;
+  for (int v : cluster) any_of_sum |= index[v] == sum;
+  std::vector<double> dist(nv, INFINITY);
+  std::vector<int> touched;
+  int root = -1;
+  double best = INFINITY;
+  for (int r : cluster) {
+    if (any_of_sum && index[r] != sum) continue;
+    touched.clear();
+    EdgePathDistances(mesh, {r}, reach, &dist, &touched);
+    double total = 0.0;
+    for (int v : cluster) total += dist[v];
+    for (int v : touched) dist[v] = INFINITY;
+    if (total < best) best = total, root = r;
+  }
+  return root;
+}
+
 }  // namespace
 
 PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
                                         const std::vector<bool>& fixed, double distance,
-                                        FrameField* field) {
+                                        FrameField* field, bool with_clusters) {
   CHECK_EQ(fixed.size(), mesh.n_faces());
   CHECK_EQ(static_cast<size_t>(field->num_faces()), mesh.n_faces());
   const auto start = std::chrono::steady_clock::now();
@@ -148,16 +296,11 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
     clean &= path.back() == a;
     std::vector<int> unknown_of_face(nf, -1);
     int unknowns = 0;
-    if (clean)
-      for (const auto& fh : mesh.faces()) {
-        bool inside = true, ring = false;
-        for (const auto& vh : fh.vertices()) {
-          inside &= in_region[vh.idx()];
-          ring |= vh.idx() == a || vh.idx() == b;
-        }
-        if (!(inside || ring) || fixed[fh.idx()]) continue;
-        unknown_of_face[fh.idx()] = unknowns++;
-      }
+    if (clean) {
+      std::vector<bool> member(nv, false), kept(nv, false);
+      member[a] = member[b] = true;
+      unknowns = RegionUnknowns(mesh, in_region, member, kept, fixed, &unknown_of_face);
+    }
     for (int v : touched_a) da[v] = INFINITY, parent_edge[v] = -1;
     for (int v : touched_b) db[v] = INFINITY;
     if (!clean || unknowns == 0) continue;
@@ -188,6 +331,27 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
       *field = saved;
       continue;
     }
+    std::fill(index.begin(), index.end(), 0);
+    for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
+  }
+  // What the pairs leave: clusters of three or more singularities within the distance of each
+  // other (cheburashka at 3000 quads: a +2/4 with two -1/4 in less than a quad edge, which
+  // rounding puts on one integer point), or a pair with another singularity too near for the
+  // pair's region. Each becomes one singularity of the cluster's index, or none.
+  const std::vector<std::vector<int>> clusters =
+      with_clusters ? CloseClusters(mesh, s, index, distance) : std::vector<std::vector<int>>();
+  out.close_clusters = static_cast<int>(clusters.size());
+  for (const std::vector<int>& cluster : clusters) {
+    int sum = 0;
+    for (int v : cluster) sum += index[v];
+    const double reach = distance * static_cast<double>(cluster.size());
+    const int root = ClusterRoot(mesh, cluster, index, sum, reach);
+    bool done = false;
+    for (double m : {margin, std::max(0.5 * margin, 2.0 * geometry.mean_edge_length)})
+      done = done ||
+             CancelCluster(mesh, geometry, fixed, cluster, root, sum, reach, m, index, &s, field);
+    if (!done) continue;
+    ++out.cancelled_clusters;
     std::fill(index.begin(), index.end(), 0);
     for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
   }

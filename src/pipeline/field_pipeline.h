@@ -219,8 +219,9 @@ struct SolveResult {
   IntegrationResult integration;
   ParamMeasures measures;
   bool stopping_test_met = false;
-  double stop_curl = 0.0;      // StoppingTest::curl_max of the run (0: the paper's test alone)
-  int pair_cancellations = 0;  // quad-scale design: pairs cancelled again between stages
+  double stop_curl = 0.0;  // StoppingTest::curl_max of the run (0: the paper's test alone)
+  int pair_cancellations =
+      0;  // quad-scale design: pairs and clusters cancelled again between stages
   // The first stage with the matched-curl term on (SolverOptions::w_matched_curl), or -1.
   int matched_curl_stage = -1;
 };

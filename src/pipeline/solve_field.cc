@@ -167,11 +167,11 @@ class FieldSolve {
   // Between stages: with the quad-scale design, the close +/- pairs that the smoothness term
   // brought back are cancelled again; the matched curl goes on once the matchings settled.
   void BetweenStages(int next_stage, FrameField* field, StageControl* control) {
-    if (cancel_pairs_)
-      result_.pair_cancellations +=
-          CancelSingularityPairs(domain_.mesh, domain_.geometry, domain_.constrained,
-                                 initial_.design.length, field)
-              .cancelled;
+    if (cancel_pairs_) {
+      const PairCancellation c = CancelSingularityPairs(
+          domain_.mesh, domain_.geometry, domain_.constrained, initial_.design.length, field);
+      result_.pair_cancellations += c.cancelled + c.cancelled_clusters;
+    }
     if (matched_curl_ && !control->matched_curl &&
         (paper_test_met_ || settled_stages_ >= options_.matched_curl_settle)) {
       control->matched_curl = true;

@@ -369,6 +369,8 @@ json QuadScaleDesign(const FieldRun& run) {
           {"singularities_initial_on_copy", d.singularities_on_copy},
           {"close_opposite_pairs", d.pairs.close_pairs},
           {"cancelled_pairs", d.pairs.cancelled},
+          {"close_clusters", d.pairs.close_clusters},
+          {"cancelled_clusters", d.pairs.cancelled_clusters},
           {"cancelled_between_stages", run.solve.pair_cancellations},
           {"singularities_result", run.on_mesh.integration.singularities.vertex.size()},
           {"seconds", d.seconds},
