@@ -460,5 +460,27 @@ TEST(FeaturesTest, CylinderCirclesAreClosedChainsUntilSharpLinesSplitThem) {
   EXPECT_EQ(Detect(mesh, Sharp(25.0)).sharp_edges, 0);
 }
 
+// Boundary loops: the unit square's one loop of length 4, an open cylinder's two, none on a
+// torus; the small-hole warning when a loop is under 4 quad edges around, with the count and
+// the shortest loop in quad edges.
+TEST(FeaturesTest, BoundaryLoopsShorterThanAQuadAreSaid) {
+  const TriMesh square = test::MakeGridMesh(5, 3, [](double, double) { return 0.0; });
+  const std::vector<double> one = BoundaryLoopLengths(square);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_NEAR(one[0], 4.0, 1e-12);
+  const TriMesh cylinder = test::MakeCylinderMesh(1.0, 2.0, 16, 4);
+  const std::vector<double> two = BoundaryLoopLengths(cylinder);
+  ASSERT_EQ(two.size(), 2u);
+  for (double length : two) EXPECT_NEAR(length, 32.0 * std::sin(M_PI / 16.0), 1e-9);
+  EXPECT_TRUE(BoundaryLoopLengths(test::MakeTorusMesh(2.0, 0.5, 12, 8)).empty());
+
+  EXPECT_TRUE(SmallHoleWarning(square, 0.5).empty());  // 4 quad edges = 2 < 4
+  const std::string small = SmallHoleWarning(square, 2.0);
+  EXPECT_NE(small.find("1 of the 1 boundary loops"), std::string::npos) << small;
+  EXPECT_NE(small.find("the shortest loop is 2.00 quad edges"), std::string::npos) << small;
+  EXPECT_NE(SmallHoleWarning(cylinder, 2.0).find("2 of the 2"), std::string::npos);
+  EXPECT_TRUE(SmallHoleWarning(square, 0.0).empty());
+}
+
 }  // namespace
 }  // namespace ipvf

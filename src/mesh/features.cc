@@ -246,4 +246,41 @@ std::vector<std::string> FeatureWarnings(const Features& features, const Feature
   return warnings;
 }
 
+std::vector<double> BoundaryLoopLengths(const TriMesh& mesh) {
+  std::vector<bool> seen(mesh.n_halfedges(), false);
+  std::vector<double> lengths;
+  for (const auto& start : mesh.halfedges()) {
+    if (!start.is_boundary() || seen[start.idx()]) continue;
+    double length = 0.0;
+    auto h = start;
+    // A boundary halfedge's next is the next boundary halfedge along the same loop; a
+    // non-manifold vertex can send the walk around another loop first, so it is bounded.
+    for (size_t steps = 0; !seen[h.idx()] && steps < mesh.n_halfedges(); ++steps) {
+      seen[h.idx()] = true;
+      length += mesh.calc_edge_length(h.edge());
+      h = h.next();
+    }
+    lengths.push_back(length);
+  }
+  return lengths;
+}
+
+std::string SmallHoleWarning(const TriMesh& mesh, double quad_edge) {
+  if (!(quad_edge > 0.0)) return "";
+  const std::vector<double> loops = BoundaryLoopLengths(mesh);
+  int small = 0;
+  double shortest = INFINITY;
+  for (double length : loops)
+    if (length < 4.0 * quad_edge) ++small, shortest = std::min(shortest, length);
+  if (small == 0) return "";
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%d of the %zu boundary loops are shorter than 4 quad edges (a quad edge is "
+                "%.3g; the shortest loop is %.2f quad edges around): holes smaller than a quad, "
+                "which no quad edge can follow; the quads there may be polygons or folded "
+                "(report.json quads.defects)",
+                small, loops.size(), quad_edge, shortest / quad_edge);
+  return line;
+}
+
 }  // namespace ipvf

@@ -64,6 +64,15 @@ Features DetectFeatures(const TriMesh& mesh, const MeshGeometry& geometry,
 // against a part with fillets: benchmarks/README.md, "Quads that follow sharp edges").
 std::vector<std::string> FeatureWarnings(const Features& features, const FeatureOptions& options);
 
+// The lengths of the mesh's boundary loops (one per loop of boundary edges), in the order of
+// their lowest boundary halfedge.
+std::vector<double> BoundaryLoopLengths(const TriMesh& mesh);
+
+// One line when quads of edge `quad_edge` are to follow the boundary and some of its loops are
+// shorter than 4 quad edges around (a hole smaller than one quad: no quad edges can run along
+// it), with their count and the shortest in quad edges; empty otherwise.
+std::string SmallHoleWarning(const TriMesh& mesh, double quad_edge);
+
 }  // namespace ipvf
 
 #endif  // IPVF_MESH_FEATURES_H_

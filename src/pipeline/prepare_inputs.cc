@@ -74,6 +74,10 @@ bool AddGeneratedConstraints(const FieldInputs& inputs, const MeshInput& input,
     result->features = DetectFeatures(input.mesh, input.geometry, options);
     result->feature_counts = AddFeatureConstraints(input.mesh, result->features, raw);
     result->warnings = FeatureWarnings(result->features, options);
+    if (options.boundary) {
+      const std::string holes = SmallHoleWarning(input.mesh, 2.0 * options.window);
+      if (!holes.empty()) result->warnings.push_back(holes);
+    }
   }
   if (inputs.curvature_fraction > 0.0) {
     std::vector<RawConstraint> principal;
