@@ -105,7 +105,8 @@ int RegionUnknowns(const TriMesh& mesh, const std::vector<bool>& in_region,
 // indices sum to `sum` in {-1, 0, +1}: its index is moved to the root along the shortest-path
 // tree from the root (jump_e = the index carried over e, signed by e's direction), and the
 // region within `margin` of the tree's paths re-solved. Kept when the region then holds no
-// singularity (sum 0) or one of index `sum`, and the mesh has size - |sum| fewer.
+// singularity (sum 0) or one of index `sum` besides the kept ones, and the mesh has that many
+// fewer singularities (members - 1, or members when sum is 0).
 bool CancelCluster(const TriMesh& mesh, const MeshGeometry& geometry,
                    const std::vector<bool>& fixed, const std::vector<int>& members, int root,
                    int sum, double reach, double margin, const std::vector<int>& index,

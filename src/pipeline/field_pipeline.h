@@ -220,8 +220,8 @@ struct SolveResult {
   ParamMeasures measures;
   bool stopping_test_met = false;
   double stop_curl = 0.0;  // StoppingTest::curl_max of the run (0: the paper's test alone)
-  int pair_cancellations =
-      0;  // quad-scale design: pairs and clusters cancelled again between stages
+  // Quad-scale design: pairs and clusters cancelled again between stages.
+  int pair_cancellations = 0;
   // The first stage with the matched-curl term on (SolverOptions::w_matched_curl), or -1.
   int matched_curl_stage = -1;
 };

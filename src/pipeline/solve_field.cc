@@ -164,8 +164,9 @@ class FieldSolve {
     return line;
   }
 
-  // Between stages: with the quad-scale design, the close +/- pairs that the smoothness term
-  // brought back are cancelled again; the matched curl goes on once the matchings settled.
+  // Between stages: with the quad-scale design, the close +/- pairs and clusters that the
+  // smoothness term brought back are cancelled again; the matched curl goes on once the
+  // matchings settled.
   void BetweenStages(int next_stage, FrameField* field, StageControl* control) {
     if (cancel_pairs_) {
       const PairCancellation c = CancelSingularityPairs(
