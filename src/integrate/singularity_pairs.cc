@@ -228,6 +228,33 @@ int ClusterRoot(const TriMesh& mesh, const std::vector<int>& cluster, const std:
   return root;
 }
 
+// What the pairs leave: clusters of three or more singularities within the distance of each
+// other (cheburashka at 3000 quads: a +2/4 with two -1/4 in less than a quad edge, which
+// rounding puts on one integer point), or a pair with another singularity too near for the
+// pair's region. Each becomes one singularity of the cluster's index, or none; *index (per
+// vertex) and *s follow the field.
+void CancelClusters(const TriMesh& mesh, const MeshGeometry& geometry,
+                    const std::vector<bool>& fixed, double distance, double margin,
+                    std::vector<int>* index, Singularities* s, FrameField* field,
+                    PairCancellation* out) {
+  const std::vector<std::vector<int>> clusters = CloseClusters(mesh, *s, *index, distance);
+  out->close_clusters = static_cast<int>(clusters.size());
+  for (const std::vector<int>& cluster : clusters) {
+    int sum = 0;
+    for (int v : cluster) sum += (*index)[v];
+    const double reach = distance * static_cast<double>(cluster.size());
+    const int root = ClusterRoot(mesh, cluster, *index, sum, reach);
+    bool done = false;
+    for (double m : {margin, std::max(0.5 * margin, 2.0 * geometry.mean_edge_length)})
+      done = done ||
+             CancelCluster(mesh, geometry, fixed, cluster, root, sum, reach, m, *index, s, field);
+    if (!done) continue;
+    ++out->cancelled_clusters;
+    std::fill(index->begin(), index->end(), 0);
+    for (size_t k = 0; k < s->vertex.size(); ++k) (*index)[s->vertex[k]] = s->index[k];
+  }
+}
+
 }  // namespace
 
 PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
@@ -335,27 +362,8 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
     std::fill(index.begin(), index.end(), 0);
     for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
   }
-  // What the pairs leave: clusters of three or more singularities within the distance of each
-  // other (cheburashka at 3000 quads: a +2/4 with two -1/4 in less than a quad edge, which
-  // rounding puts on one integer point), or a pair with another singularity too near for the
-  // pair's region. Each becomes one singularity of the cluster's index, or none.
-  const std::vector<std::vector<int>> clusters =
-      with_clusters ? CloseClusters(mesh, s, index, distance) : std::vector<std::vector<int>>();
-  out.close_clusters = static_cast<int>(clusters.size());
-  for (const std::vector<int>& cluster : clusters) {
-    int sum = 0;
-    for (int v : cluster) sum += index[v];
-    const double reach = distance * static_cast<double>(cluster.size());
-    const int root = ClusterRoot(mesh, cluster, index, sum, reach);
-    bool done = false;
-    for (double m : {margin, std::max(0.5 * margin, 2.0 * geometry.mean_edge_length)})
-      done = done ||
-             CancelCluster(mesh, geometry, fixed, cluster, root, sum, reach, m, index, &s, field);
-    if (!done) continue;
-    ++out.cancelled_clusters;
-    std::fill(index.begin(), index.end(), 0);
-    for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
-  }
+  if (with_clusters)
+    CancelClusters(mesh, geometry, fixed, distance, margin, &index, &s, field, &out);
   out.singularities_after = static_cast<int>(s.vertex.size());
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
