@@ -11,6 +11,7 @@ add_executable(ipvf_tests
   barrier_term_test.cc
   closeness_term_test.cc
   matched_curl_term_test.cc
+  six_field_terms_test.cc
   # src/
   mesh_geometry_test.cc
   field_io_test.cc
