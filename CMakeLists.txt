@@ -120,7 +120,7 @@ ipvf_layer(cost_functions USES common
   SOURCES cost_functions/smoothness_term.cc cost_functions/polycurl_term.cc
           cost_functions/polyquotient_term.cc cost_functions/barrier_term.cc
           cost_functions/matched_curl_term.cc cost_functions/six_polycurl_term.cc
-          cost_functions/six_order_term.cc
+          cost_functions/six_order_term.cc cost_functions/six_smoothness_term.cc
   LINK Ceres::ceres Eigen3::Eigen)
 ipvf_layer(mesh USES common util
   SOURCES src/mesh/tri_mesh.cc src/mesh/mesh_io.cc src/mesh/mesh_validation.cc

@@ -4,6 +4,8 @@
 #ifndef IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
 #define IPVF_COST_FUNCTIONS_FRAME_POLYNOMIALS_H_
 
+#include <complex>
+
 #include "common/edge_constants.h"
 
 namespace ipvf {
@@ -49,6 +51,27 @@ inline void FrameCoefficients(const T* z, T* c0, T* c2) {
 template <typename T>
 inline T FrameOrientation(const T* z) {
   return z[3] * z[0] - z[2] * z[1];
+}
+
+// Writes the 4x4 Jacobian block of the residual [Re, Im of a; Re, Im of b], a and b two
+// holomorphic functions of (alpha, beta), with respect to [Re alpha, Im alpha, Re beta, Im beta],
+// given their complex derivatives times `scale`. For a holomorphic h(alpha):
+//   d(Re h, Im h) / d(Re alpha, Im alpha) = [[Re h', -Im h'], [Im h', Re h']].
+inline void FillHolomorphicBlock(const std::complex<double>& da_a, const std::complex<double>& db_a,
+                                 const std::complex<double>& da_b, const std::complex<double>& db_b,
+                                 double scale, double* jac) {
+  const std::complex<double> d[2][2] = {{da_a, db_a}, {da_b, db_b}};  // [residual pair][var]
+  for (int pair = 0; pair < 2; ++pair) {
+    double* row_re = jac + (2 * pair) * 4;
+    double* row_im = jac + (2 * pair + 1) * 4;
+    for (int var = 0; var < 2; ++var) {
+      const std::complex<double> h = scale * d[pair][var];
+      row_re[2 * var] = h.real();
+      row_re[2 * var + 1] = -h.imag();
+      row_im[2 * var] = h.imag();
+      row_im[2 * var + 1] = h.real();
+    }
+  }
 }
 
 }  // namespace ipvf

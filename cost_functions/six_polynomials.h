@@ -41,6 +41,25 @@ inline void SixOrderInvariants(const T* x, T* delta, T* e3) {
   *e3 = x[0] * x[1] * x[2];
 }
 
+// The 6-PolyVector's coefficients (docs/n_polyvectors.md section 1): P(z) = (z^2 - alpha^2)
+// (z^2 - beta^2)(z^2 - gamma^2) = z^6 + C4 z^4 + C2 z^2 + C0 with gamma = -alpha - beta:
+//   C4 = -2 (alpha^2 + alpha beta + beta^2),  C0 = -(alpha beta (alpha + beta))^2,
+// and C2 = C4^2 / 4 (Lemma 1), so C4 and C0 determine the 6-set. (re, im) pairs.
+template <typename T>
+inline void SixCoefficients(const T* z, T* c4, T* c0) {
+  T a2_re, a2_im, ab_re, ab_im, b2_re, b2_im, s_re, s_im, p_re, p_im;
+  ComplexMul(z[0], z[1], z[0], z[1], &a2_re, &a2_im);
+  ComplexMul(z[0], z[1], z[2], z[3], &ab_re, &ab_im);
+  ComplexMul(z[2], z[3], z[2], z[3], &b2_re, &b2_im);
+  c4[0] = -2.0 * (a2_re + ab_re + b2_re);
+  c4[1] = -2.0 * (a2_im + ab_im + b2_im);
+  const T sum_re = z[0] + z[2], sum_im = z[1] + z[3];
+  ComplexMul(ab_re, ab_im, sum_re, sum_im, &p_re, &p_im);  // p = alpha beta (alpha + beta)
+  ComplexMul(p_re, p_im, p_re, p_im, &s_re, &s_im);
+  c0[0] = -s_re;
+  c0[1] = -s_im;
+}
+
 // One residual's Jacobian row in a face block from its derivatives in the two free projections
 // (a = <alpha, e>, b = <beta, e>): da/dz = (ex, ey, 0, 0), db/dz = (0, 0, ex, ey).
 inline void SixJacobianRow(double d_a, double d_b, double ex, double ey, double* row) {

@@ -1,31 +1,8 @@
 #include "cost_functions/smoothness_term.h"
 
 namespace ipvf {
-namespace {
 
 using Complex = std::complex<double>;
-
-// Writes the 4x4 Jacobian block of the residual [Re, Im of a (C0 diff); Re, Im of b (C2 diff)]
-// with respect to [Re alpha, Im alpha, Re beta, Im beta], given the complex derivatives of
-// the two holomorphic residuals. For a holomorphic h(alpha):
-//   d(Re h, Im h) / d(Re alpha, Im alpha) = [[Re h', -Im h'], [Im h', Re h']].
-void FillHolomorphicBlock(const Complex& da0, const Complex& db0, const Complex& da2,
-                          const Complex& db2, double scale, double* jac) {
-  const Complex d[2][2] = {{da0, db0}, {da2, db2}};  // [residual pair][alpha or beta]
-  for (int pair = 0; pair < 2; ++pair) {
-    double* row_re = jac + (2 * pair) * 4;
-    double* row_im = jac + (2 * pair + 1) * 4;
-    for (int var = 0; var < 2; ++var) {
-      const Complex h = scale * d[pair][var];
-      row_re[2 * var] = h.real();
-      row_re[2 * var + 1] = -h.imag();
-      row_im[2 * var] = h.imag();
-      row_im[2 * var + 1] = h.real();
-    }
-  }
-}
-
-}  // namespace
 
 SmoothnessCost::SmoothnessCost(const EdgeConstants& edge, double scale)
     : edge_(edge), scale_(scale), t2_(edge.t_fg * edge.t_fg), t4_(t2_ * t2_) {}

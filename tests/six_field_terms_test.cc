@@ -16,6 +16,7 @@
 #include "cost_function_test_util.h"
 #include "cost_functions/six_order_term.h"
 #include "cost_functions/six_polycurl_term.h"
+#include "cost_functions/six_smoothness_term.h"
 
 namespace ipvf {
 namespace {
@@ -28,7 +29,11 @@ constexpr double kScale4 = 1.7, kScale0 = 2.9;  // != 1 and != each other, so a 
 constexpr double kOrderScale = 3.0;
 constexpr double kTolerance = 1e-10;
 
-void ExpectBothTermsMatchAutodiff(const EdgeConstants& edge, const Face& z_f, const Face& z_g) {
+void ExpectTermsMatchAutodiff(const EdgeConstants& edge, const Face& z_f, const Face& z_g) {
+  const std::unique_ptr<ceres::CostFunction> smooth(
+      SixSmoothnessFunctor::Create(edge, kScale4, kScale0));
+  ExpectCostsAgree(*smooth, SixSmoothnessCost(edge, kScale4, kScale0), {z_f.data(), z_g.data()},
+                   kTolerance);
   const std::unique_ptr<ceres::CostFunction> curl(
       SixPolyCurlFunctor::Create(edge, kScale4, kScale0));
   ExpectCostsAgree(*curl, SixPolyCurlCost(edge, kScale4, kScale0), {z_f.data(), z_g.data()},
@@ -41,11 +46,11 @@ TEST(SixFieldTermsTest, HandCodedMatchesAutodiffAtRandomAndTargetedPoints) {
   std::mt19937 rng(20261222);
   for (int k = 0; k < 50; ++k) {
     SCOPED_TRACE("random point " + std::to_string(k));
-    ExpectBothTermsMatchAutodiff(RandomEdge(&rng), RandomFace(&rng), RandomFace(&rng));
+    ExpectTermsMatchAutodiff(RandomEdge(&rng), RandomFace(&rng), RandomFace(&rng));
   }
   for (const EdgePoint& p : TargetedEdgePoints()) {
     SCOPED_TRACE(p.name);
-    ExpectBothTermsMatchAutodiff(p.edge, p.z_f, p.z_g);
+    ExpectTermsMatchAutodiff(p.edge, p.z_f, p.z_g);
   }
 }
 
@@ -57,6 +62,9 @@ TEST(SixFieldTermsTest, PartialJacobianRequestsAndTheGradientChecker) {
     const Face z_f = RandomFace(&rng), z_g = RandomFace(&rng);
     const SixPolyCurlCost curl(edge, kScale4, kScale0);
     const SixOrderCost order(edge, kOrderScale);
+    const SixSmoothnessCost smooth(edge, kScale4, kScale0);
+    ExpectPartialRequestsAgree(smooth, {z_f.data(), z_g.data()});
+    ExpectGradientCheckerPasses(smooth, {z_f.data(), z_g.data()});
     ExpectPartialRequestsAgree(curl, {z_f.data(), z_g.data()});
     ExpectPartialRequestsAgree(order, {z_f.data(), z_g.data()});
     ExpectGradientCheckerPasses(curl, {z_f.data(), z_g.data()});
@@ -159,6 +167,40 @@ TEST(SixFieldTermsTest, TheCurlResidualsAreTheCurlPolynomialsCoefficients) {
                   1e-10 * (1.0 + std::abs(expected)));
     }
     EXPECT_GT(std::abs(curl[0]) + std::abs(curl[1]), 1e-6);  // random faces are not matched
+  }
+}
+
+// The smoothness term's coefficients are those of (z^2 - alpha^2)(z^2 - beta^2)(z^2 - gamma^2)
+// (expanded at a few z), they do not depend on the labels (any of the 6 labelings of the same
+// 6-set), and the residual vanishes across an edge when g's 6-set is f's transported (as
+// t_fg moves a vector of f into g's frame), whatever the labels, and not otherwise.
+TEST(SixFieldTermsTest, SmoothnessVanishesExactlyForTheTransportedSixSet) {
+  std::mt19937 rng(17);
+  for (int k = 0; k < 20; ++k) {
+    const EdgeConstants edge = RandomEdge(&rng);
+    const Face z_f = RandomFace(&rng);
+    double c4[2], c0[2];
+    SixCoefficients(z_f.data(), c4, c0);
+    const Complex a = Alpha(z_f), b = Beta(z_f), g = -a - b, C4(c4[0], c4[1]), C0(c0[0], c0[1]);
+    for (const Complex z : {Complex(0.3, -0.2), Complex(1.1, 0.7), Complex(-0.5, 1.4)}) {
+      const Complex expected = (z * z - a * a) * (z * z - b * b) * (z * z - g * g);
+      const Complex got = std::pow(z, 6) + C4 * std::pow(z, 4) + 0.25 * C4 * C4 * z * z + C0;
+      EXPECT_LT(std::abs(got - expected), 1e-12 * (1.0 + std::abs(expected)));
+    }
+    const std::array<Complex, 6> v = Cyclic(z_f);
+    for (int shift = 0; shift < 6; ++shift) {
+      SCOPED_TRACE("labels shifted by " + std::to_string(shift));
+      const Face z_g = MakeFace(v[shift] * edge.t_fg, v[(shift + 2) % 6] * edge.t_fg);
+      double r[4];
+      const double* params[2] = {z_f.data(), z_g.data()};
+      ASSERT_TRUE(SixSmoothnessCost(edge, kScale4, kScale0).Evaluate(params, r, nullptr));
+      for (double x : r) EXPECT_NEAR(x, 0.0, 1e-12);
+    }
+    const Face other = RandomFace(&rng);
+    double r[4];
+    const double* params[2] = {z_f.data(), other.data()};
+    ASSERT_TRUE(SixSmoothnessCost(edge, kScale4, kScale0).Evaluate(params, r, nullptr));
+    EXPECT_GT(std::abs(r[0]) + std::abs(r[1]) + std::abs(r[2]) + std::abs(r[3]), 1e-6);
   }
 }
 
