@@ -18,6 +18,7 @@ add_executable(ipvf_tests
   constraints_test.cc
   strokes_test.cc
   initial_field_test.cc
+  six_field_test.cc
   curl_measure_test.cc
   staged_solver_test.cc
   gauss_newton_test.cc

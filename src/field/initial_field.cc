@@ -245,12 +245,14 @@ void SetConstrainedFrames(const ConstraintLayout& layout, const std::vector<Face
   }
 }
 
-// The smoothest cross field (Knöppel et al. 2013) on the unconstrained components: the
-// smallest eigenvector of the connection Laplacian of c = alpha^4, by inverse power iteration
-// with the face areas as mass, normalized per component.
-bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& layout,
-                         int num_components, FrameField* field, InitialFieldInfo* info,
-                         std::string* error) {
+// The smoothest n-RoSy field (Knöppel et al. 2013) on the unconstrained components: the
+// smallest eigenvector of the connection Laplacian of c = alpha^n (c_f t^n - c_g per edge), by
+// inverse power iteration with the face areas as mass, normalized per component. n = 4: the
+// cross {alpha, i alpha, ...}; n = 6: the regular 6-set with beta = omega^2 alpha
+// (docs/n_polyvectors.md section 6; gamma = -alpha - beta = omega^4 alpha).
+bool SmoothestRoSyField(const MeshGeometry& geometry, const ConstraintLayout& layout,
+                        int num_components, int n_rosy, FrameField* field, InitialFieldInfo* info,
+                        std::string* error) {
   const int num_faces = geometry.num_faces();
   const std::vector<int>& component_of_face = layout.component_of_face;
   std::vector<int> unknown_of_face(num_faces, -1);
@@ -262,13 +264,14 @@ bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& l
   for (const InteriorEdge& e : geometry.interior_edges) {
     if (layout.Constrained(e.f)) continue;
     const Complex t2 = e.constants.t_fg * e.constants.t_fg, t4 = t2 * t2;
+    const Complex tn = n_rosy == 6 ? t4 * t2 : t4;
     const int uf = 2 * unknown_of_face[e.f], ug = 2 * unknown_of_face[e.g];
-    // rows: (Re, Im) of c_f t^4 - c_g
-    triplets.emplace_back(row, uf, t4.real());
-    triplets.emplace_back(row, uf + 1, -t4.imag());
+    // rows: (Re, Im) of c_f t^n - c_g
+    triplets.emplace_back(row, uf, tn.real());
+    triplets.emplace_back(row, uf + 1, -tn.imag());
     triplets.emplace_back(row, ug, -1.0);
-    triplets.emplace_back(row + 1, uf, t4.imag());
-    triplets.emplace_back(row + 1, uf + 1, t4.real());
+    triplets.emplace_back(row + 1, uf, tn.imag());
+    triplets.emplace_back(row + 1, uf + 1, tn.real());
     triplets.emplace_back(row + 1, ug + 1, -1.0);
     row += 2;
   }
@@ -330,13 +333,15 @@ bool SmoothestCrossField(const MeshGeometry& geometry, const ConstraintLayout& l
   for (int f = 0; f < num_faces; ++f) {
     const int u = unknown_of_face[f];
     if (u < 0) continue;
-    const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^4
+    const Complex c(x[2 * u], x[2 * u + 1]);  // c = alpha^n
     // Knöppel et al. keep only the direction: |alpha| = 1 per face. (The eigenvector's
     // magnitude varies strongly, e.g. it nearly vanishes around singularities; kept, it would
     // start the barrier of Eq. 22 active on those faces.)
-    Complex alpha = std::abs(c) > 0.0 ? std::pow(c / std::abs(c), 0.25) : Complex(1.0, 0.0);
+    const double root = n_rosy == 6 ? 1.0 / 6.0 : 0.25;
+    Complex alpha = std::abs(c) > 0.0 ? std::pow(c / std::abs(c), root) : Complex(1.0, 0.0);
     if (std::abs(c) == 0.0) ++info->nudged_faces;
-    field->set(f, alpha, Complex(0.0, 1.0) * alpha);
+    const Complex turn = n_rosy == 6 ? std::polar(1.0, 2.0 * M_PI / 3.0) : Complex(0.0, 1.0);
+    field->set(f, alpha, turn * alpha);
   }
   return true;
 }
@@ -371,11 +376,26 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
     SetConstrainedFrames(layout, maps, y, field, info);
   }
   if (info->cross_field_components > 0 &&
-      !SmoothestCrossField(geometry, layout, num_components, field, info, error))
+      !SmoothestRoSyField(geometry, layout, num_components, 4, field, info, error))
     return false;
 
   info->component_scale = ScaleToConstraints(component_of_face, num_components, constraints,
                                              partial_holds_length, field);
+  info->seconds = Seconds(start);
+  return true;
+}
+
+bool SmoothestSixField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
+                       int num_components, FrameField* field, InitialFieldInfo* info,
+                       std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  *info = InitialFieldInfo();
+  *field = FrameField(geometry.num_faces());
+  const ConstraintLayout layout{component_of_face,
+                                std::vector<const FaceConstraint*>(geometry.num_faces()),
+                                std::vector<bool>(num_components, false)};
+  info->cross_field_components = num_components;
+  if (!SmoothestRoSyField(geometry, layout, num_components, 6, field, info, error)) return false;
   info->seconds = Seconds(start);
   return true;
 }

@@ -53,6 +53,16 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
                          bool partial_holds_length, FrameField* field, InitialFieldInfo* info,
                          std::string* error);
 
+// The smoothest 6-field (docs/n_polyvectors.md section 6), with no constraints: on every
+// component the regular unit 6-set {±alpha, ±beta, ±gamma}, beta = omega^2 alpha,
+// gamma = omega^4 alpha (omega = e^{i pi/3}; alpha + beta + gamma = 0, Im(beta conj(alpha)) > 0),
+// whose sixth power c = alpha^6 is the smallest eigenvector of the connection Laplacian with
+// t_fg^6 (Knöppel et al. 2013, as the cross field with t^4). The frame field's two vectors are
+// alpha and beta. Nothing of the pipeline uses it yet.
+bool SmoothestSixField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
+                       int num_components, FrameField* field, InitialFieldInfo* info,
+                       std::string* error);
+
 // The one rule for the length scale a solve starts at (docs/paper_notes.md item 6), applied to
 // every field a solve starts from (computed, read with --init_field, carried to a copy). The
 // constraints keep their lengths; each connected component of `field` is multiplied by one

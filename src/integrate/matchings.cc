@@ -24,8 +24,16 @@ Matchings ComputeMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
   return m;
 }
 
-Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
-                                   const FrameField& field, const Matchings& matchings) {
+namespace {
+
+// The index of every interior vertex of an n-field (n = 4 frames, n = 6 docs/n_polyvectors.md):
+// the ring walk of ComputeSingularities with `transition(ei, forward, from, to, t)` giving the
+// matching shift k in 0..n-1 of the transition face(from) -> face(to) across interior edge ei
+// and adding the field's rotation over the n vectors to *rotation.
+// interior_index: per OpenMesh edge, its index in geometry.interior_edges (Matchings').
+template <typename Transition>
+Singularities RingIndices(const TriMesh& mesh, int n, const MeshGeometry& geometry,
+                          const std::vector<int>& interior_index, const Transition& transition) {
   Singularities s;
   for (const auto& vh : mesh.vertices()) {
     if (vh.is_boundary() || !vh.halfedge().is_valid()) continue;
@@ -33,7 +41,7 @@ Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geom
     const auto start = vh.halfedge();
     auto h = start;
     int composed = 0;
-    double rotation = 0.0;  // over all four vectors, radians
+    double rotation = 0.0;  // over all n vectors, radians
     double angle_sum = 0.0;
     int guard = 0;
     do {
@@ -43,22 +51,18 @@ Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geom
       const auto p = mesh.point(vh), a = mesh.point(h.to()), b = mesh.point(next.to());
       const TriMesh::Point da = a - p, db = b - p;
       angle_sum += std::atan2(OpenMesh::cross(da, db).norm(), OpenMesh::dot(da, db));
-      // Transition face(h) -> face(next) across edge(prev(h)).
-      const int ei = matchings.interior_index[h.prev().edge().idx()];
+      const int ei = interior_index[h.prev().edge().idx()];
       const InteriorEdge& e = geometry.interior_edges[ei];
       const bool forward = e.f == fi;
-      const int from = forward ? e.f : e.g, to = forward ? e.g : e.f;
-      const int k = forward ? matchings.shift[ei] : (4 - matchings.shift[ei]) % 4;
       const std::complex<double> t = forward ? e.constants.t_fg : std::conj(e.constants.t_fg);
-      for (int j = 0; j < 2; ++j)  // vectors j + 2 rotate like j
-        rotation += 2.0 * std::arg(FrameVector(field, to, (j + k) % 4) *
-                                   std::conj(FrameVector(field, from, j) * t));
-      composed = (composed + k) % 4;
+      composed = (composed +
+                  transition(ei, forward, forward ? e.f : e.g, forward ? e.g : e.f, t, &rotation)) %
+                 n;
       h = next;
     } while (h != start && ++guard < 1 << 20);
     const double defect = 2.0 * M_PI - angle_sum;
-    const int index = static_cast<int>(std::lround((rotation + 4.0 * defect) / (2.0 * M_PI)));
-    if (((index % 4) + 4) % 4 != composed) ++s.inconsistent;
+    const int index = static_cast<int>(std::lround((rotation + n * defect) / (2.0 * M_PI)));
+    if (((index % n) + n) % n != composed) ++s.inconsistent;
     if (index != 0) {
       s.vertex.push_back(vh.idx());
       s.index.push_back(index);
@@ -66,6 +70,46 @@ Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geom
     }
   }
   return s;
+}
+
+}  // namespace
+
+Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                   const FrameField& field, const Matchings& matchings) {
+  return RingIndices(
+      mesh, 4, geometry, matchings.interior_index,
+      [&](int ei, bool forward, int from, int to, std::complex<double> t, double* rotation) {
+        const int k = forward ? matchings.shift[ei] : (4 - matchings.shift[ei]) % 4;
+        for (int j = 0; j < 2; ++j)  // vectors j + 2 rotate like j
+          *rotation += 2.0 * std::arg(FrameVector(field, to, (j + k) % 4) *
+                                      std::conj(FrameVector(field, from, j) * t));
+        return k;
+      });
+}
+
+Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                           const FrameField& field) {
+  std::vector<int> interior_index(mesh.n_edges(), -1);
+  for (size_t i = 0; i < geometry.interior_edges.size(); ++i)
+    interior_index[geometry.interior_edges[i].edge_index] = static_cast<int>(i);
+  return RingIndices(mesh, 6, geometry, interior_index,
+                     [&](int, bool, int from, int to, std::complex<double> t, double* rotation) {
+                       // The matching: the rotation of the cyclic 6-set that moves face(from)'s
+                       // vectors, transported, least (docs/n_polyvectors.md section 6).
+                       int best = 0;
+                       double best_distance = INFINITY;
+                       for (int k = 0; k < 6; ++k) {
+                         double d = 0.0;
+                         for (int j = 0; j < 6; ++j)
+                           d += std::norm(SixFieldVector(field, to, (j + k) % 6) -
+                                          SixFieldVector(field, from, j) * t);
+                         if (d < best_distance) best_distance = d, best = k;
+                       }
+                       for (int j = 0; j < 3; ++j)  // vectors j + 3 rotate like j
+                         *rotation += 2.0 * std::arg(SixFieldVector(field, to, (j + best) % 6) *
+                                                     std::conj(SixFieldVector(field, from, j) * t));
+                       return best;
+                     });
 }
 
 SingularityChange CompareSingularities(const Singularities& before, const Singularities& after) {

@@ -1,0 +1,152 @@
+// The smoothest 6-field and its singularities (SmoothestSixField, src/field/initial_field.h;
+// ComputeSixFieldSingularities, src/integrate/matchings.h; docs/n_polyvectors.md section 6):
+// a regular unit 6-set on every face (alpha + beta + gamma = 0 with gamma = omega^4 alpha, in
+// counter-clockwise order), indices in sixths summing to 6 chi (Poincare-Hopf) with matchings
+// that agree with the index, and the generic counts: 12 x +1/6 on spheres.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <map>
+#include <random>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "field/initial_field.h"
+#include "integrate/matchings.h"
+#include "mesh/mesh_geometry.h"
+#include "mesh/tri_mesh.h"
+#include "test_meshes.h"
+
+namespace ipvf {
+namespace {
+
+struct SixRun {
+  MeshGeometry geometry;
+  FrameField field;
+  Singularities singularities;
+};
+
+SixRun SmoothestOn(const TriMesh& mesh) {
+  SixRun run;
+  std::string error;
+  EXPECT_TRUE(ComputeMeshGeometry(mesh, &run.geometry, &error)) << error;
+  const std::vector<int> one_component(mesh.n_faces(), 0);
+  InitialFieldInfo info;
+  EXPECT_TRUE(SmoothestSixField(run.geometry, one_component, 1, &run.field, &info, &error))
+      << error;
+  run.singularities = ComputeSixFieldSingularities(mesh, run.geometry, run.field);
+  return run;
+}
+
+// An independent index: from the sixth powers u = alpha^6 alone (no matching, no vector
+// labels): per interior vertex, (sum over its ring of arg(u_g / (u_f t_fg^6)) + 6 defect) / 2 pi,
+// the ring walked counter-clockwise (face(h), then face(opp(prev(h)))).
+std::vector<int> IndicesFromSixthPowers(const TriMesh& mesh, const MeshGeometry& geometry,
+                                        const FrameField& field) {
+  std::map<std::pair<int, int>, std::complex<double>> transport;  // (from, to) -> t
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    transport[{e.f, e.g}] = e.constants.t_fg;
+    transport[{e.g, e.f}] = std::conj(e.constants.t_fg);
+  }
+  std::vector<int> index(mesh.n_vertices(), 0);
+  for (const auto& vh : mesh.vertices()) {
+    if (vh.is_boundary()) continue;
+    double turn = 0.0, angles = 0.0;
+    for (const auto& h : mesh.voh_range(vh)) {
+      const int from = h.face().idx(), to = h.prev().opp().face().idx();
+      const std::complex<double> t = transport.at({from, to});
+      turn += std::arg(std::pow(field.alpha(to), 6) /
+                       (std::pow(field.alpha(from), 6) * std::pow(t, 6)));
+      const auto p = mesh.point(vh), a = mesh.point(h.to()), b = mesh.point(h.prev().from());
+      angles += std::acos(OpenMesh::dot((a - p).normalized(), (b - p).normalized()));
+    }
+    index[vh.idx()] =
+        static_cast<int>(std::lround((turn + 6.0 * (2.0 * M_PI - angles)) / (2.0 * M_PI)));
+  }
+  return index;
+}
+
+void ExpectIndicesAgree(const TriMesh& mesh, const SixRun& run) {
+  const std::vector<int> expected = IndicesFromSixthPowers(mesh, run.geometry, run.field);
+  std::vector<int> got(mesh.n_vertices(), 0);
+  for (size_t k = 0; k < run.singularities.vertex.size(); ++k)
+    got[run.singularities.vertex[k]] = run.singularities.index[k];
+  EXPECT_EQ(got, expected);
+}
+
+void ExpectRegularSixSets(const FrameField& field) {
+  const std::complex<double> w2 = std::polar(1.0, 2.0 * M_PI / 3.0);
+  for (int f = 0; f < field.num_faces(); ++f) {
+    const std::complex<double> a = field.alpha(f), b = field.beta(f);
+    ASSERT_NEAR(std::abs(a), 1.0, 1e-12) << "face " << f;
+    ASSERT_LT(std::abs(b - w2 * a), 1e-12) << "face " << f;
+    // gamma = -alpha - beta = omega^4 alpha: the set is regular, and counter-clockwise.
+    ASSERT_LT(std::abs(-a - b - w2 * w2 * a), 1e-12) << "face " << f;
+    ASSERT_GT((b * std::conj(a)).imag(), 0.0) << "face " << f;
+  }
+}
+
+TEST(SixFieldTest, OnSpheresTwelveSingularitiesOfIndexOneSixth) {
+  for (const auto& [name, mesh] :
+       {std::pair<std::string, TriMesh>{"icosphere", test::MakeIcosphereMesh(3)},
+        {"bumpy sphere", test::MakeBumpySphereMesh(3, 0.15, 3.0)}}) {
+    SCOPED_TRACE(name);
+    const SixRun run = SmoothestOn(mesh);
+    ExpectRegularSixSets(run.field);
+    ExpectIndicesAgree(mesh, run);
+    EXPECT_EQ(run.singularities.index_sum, 12);  // 6 chi, chi = 2
+    EXPECT_EQ(run.singularities.inconsistent, 0);
+    EXPECT_EQ(run.singularities.vertex.size(), 12u);
+    for (int index : run.singularities.index) EXPECT_EQ(index, 1);
+  }
+}
+
+// Poincare-Hopf on other genera: a cube (chi = 2, its curvature at 8 corners), a torus (0) and
+// a genus-2 slab (chi = -2: -12 sixths).
+TEST(SixFieldTest, TheIndicesSumToSixTimesTheEulerCharacteristic) {
+  for (const auto& [name, mesh, chi] :
+       {std::tuple<std::string, TriMesh, int>{"cube", test::MakeCubeMesh(6), 2},
+        {"torus", test::MakeTorusMesh(1.0, 0.4, 40, 16), 0},
+        {"genus-2 slab", test::MakeTwoHoledSlabMesh(4), -2}}) {
+    SCOPED_TRACE(name);
+    const SixRun run = SmoothestOn(mesh);
+    ExpectRegularSixSets(run.field);
+    ExpectIndicesAgree(mesh, run);
+    EXPECT_EQ(run.singularities.index_sum, 6 * chi);
+    EXPECT_EQ(run.singularities.inconsistent, 0);
+  }
+}
+
+// A random regular 6-field (seeded): many singularities of every index, each the same as from
+// the sixth powers, and still 6 chi in all.
+TEST(SixFieldTest, ARandomSixFieldsIndicesMatchTheSixthPowersOnes) {
+  const TriMesh mesh = test::MakeIcosphereMesh(2);
+  SixRun run;
+  std::string error;
+  ASSERT_TRUE(ComputeMeshGeometry(mesh, &run.geometry, &error)) << error;
+  run.field = FrameField(run.geometry.num_faces());
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  for (int f = 0; f < run.field.num_faces(); ++f) {
+    const std::complex<double> a = std::polar(1.0, angle(rng));
+    run.field.set(f, a, std::polar(1.0, 2.0 * M_PI / 3.0) * a);
+  }
+  run.singularities = ComputeSixFieldSingularities(mesh, run.geometry, run.field);
+  ExpectIndicesAgree(mesh, run);
+  EXPECT_EQ(run.singularities.index_sum, 12);
+  EXPECT_EQ(run.singularities.inconsistent, 0);
+  EXPECT_GT(run.singularities.vertex.size(), 50u);
+}
+
+TEST(SixFieldTest, AFlatDiskHasAConstantFieldAndNoSingularity) {
+  const TriMesh disk = test::MakeGridMesh(8, 8, [](double, double) { return 0.0; });
+  const SixRun run = SmoothestOn(disk);
+  ExpectRegularSixSets(run.field);
+  EXPECT_TRUE(run.singularities.vertex.empty());
+}
+
+}  // namespace
+}  // namespace ipvf
