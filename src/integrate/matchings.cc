@@ -51,6 +51,7 @@ Singularities RingIndices(const TriMesh& mesh, int n, const MeshGeometry& geomet
       const auto p = mesh.point(vh), a = mesh.point(h.to()), b = mesh.point(next.to());
       const TriMesh::Point da = a - p, db = b - p;
       angle_sum += std::atan2(OpenMesh::cross(da, db).norm(), OpenMesh::dot(da, db));
+      // Transition face(h) -> face(next) across edge(prev(h)).
       const int ei = interior_index[h.prev().edge().idx()];
       const InteriorEdge& e = geometry.interior_edges[ei];
       const bool forward = e.f == fi;
