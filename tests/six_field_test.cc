@@ -5,6 +5,8 @@
 // that agree with the index, and the generic counts: 12 x +1/6 on spheres.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <map>
@@ -14,6 +16,13 @@
 #include <utility>
 #include <vector>
 
+#include "ceres/problem.h"
+#include "ceres/solver.h"
+#include "cost_functions/barrier_term.h"
+#include "cost_functions/closeness_term.h"
+#include "cost_functions/six_order_term.h"
+#include "cost_functions/six_polycurl_term.h"
+#include "cost_functions/six_smoothness_term.h"
 #include "field/initial_field.h"
 #include "integrate/matchings.h"
 #include "mesh/mesh_geometry.h"
@@ -146,6 +155,76 @@ TEST(SixFieldTest, AFlatDiskHasAConstantFieldAndNoSingularity) {
   const SixRun run = SmoothestOn(disk);
   ExpectRegularSixSets(run.field);
   EXPECT_TRUE(run.singularities.vertex.empty());
+}
+
+// The 6-field terms in a solve (docs/n_polyvectors.md's weights, the paper's w_s schedule; Ceres'
+// Levenberg-Marquardt over a ceres::Problem built here, not the frame pipeline's builder): from the
+// smoothest 6-field on a bumpy sphere, the largest PolyCurl residual over the edges falls by 100x
+// or more, every face keeps Im(beta conj(alpha)) > 0 (the barrier), and the indices still sum to
+// 12 sixths.
+double MaxCurl(const MeshGeometry& geometry, const FrameField& field) {
+  double worst = 0.0;
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    const SixPolyCurlCost curl(e.constants, 1.0, 1.0);
+    const std::array<double, 4> z_f = {field.alpha(e.f).real(), field.alpha(e.f).imag(),
+                                       field.beta(e.f).real(), field.beta(e.f).imag()};
+    const std::array<double, 4> z_g = {field.alpha(e.g).real(), field.alpha(e.g).imag(),
+                                       field.beta(e.g).real(), field.beta(e.g).imag()};
+    const double* params[2] = {z_f.data(), z_g.data()};
+    double r[2];
+    curl.Evaluate(params, r, nullptr);
+    worst = std::max({worst, std::abs(r[0]), std::abs(r[1])});
+  }
+  return worst;
+}
+
+TEST(SixFieldTest, TheSixFieldTermsMakeTheSmoothestFieldCurlFree) {
+  const TriMesh mesh = test::MakeBumpySphereMesh(2, 0.15, 3.0);
+  SixRun run = SmoothestOn(mesh);
+  const double curl_before = MaxCurl(run.geometry, run.field);
+  const int nf = run.field.num_faces();
+  std::vector<std::array<double, 4>> z(nf), anchor(nf);
+  for (int f = 0; f < nf; ++f)
+    z[f] = {run.field.alpha(f).real(), run.field.alpha(f).imag(), run.field.beta(f).real(),
+            run.field.beta(f).imag()};
+  const double w_p = 10.0, w_q = 10.0, w_b = 1e-3, w_r = 1e-5, s = 0.43;
+  double w_s = 1.0;
+  for (int stage = 0; stage < 12; ++stage, w_s *= 0.5) {
+    anchor = z;
+    ceres::Problem::Options problem_options;
+    problem_options.cost_function_ownership = ceres::TAKE_OWNERSHIP;
+    ceres::Problem problem(problem_options);
+    for (const InteriorEdge& e : run.geometry.interior_edges) {
+      double* zf = z[e.f].data();
+      double* zg = z[e.g].data();
+      problem.AddResidualBlock(new SixSmoothnessCost(e.constants, std::sqrt(w_s), std::sqrt(w_s)),
+                               nullptr, zf, zg);
+      problem.AddResidualBlock(new SixPolyCurlCost(e.constants, std::sqrt(w_p), std::pow(w_p, 1.5)),
+                               nullptr, zf, zg);
+      problem.AddResidualBlock(new SixOrderCost(e.constants, std::sqrt(w_q)), nullptr, zf, zg);
+    }
+    for (int f = 0; f < nf; ++f) {
+      problem.AddResidualBlock(new BarrierCost(s, std::sqrt(w_b)), nullptr, z[f].data());
+      problem.AddResidualBlock(ClosenessFunctor<4>::Create(anchor[f].data(), 0, std::sqrt(w_r)),
+                               nullptr, z[f].data());
+    }
+    ceres::Solver::Options options;
+    options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+    options.max_num_iterations = 5;
+    options.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(options, &problem, &summary);
+    ASSERT_TRUE(summary.IsSolutionUsable()) << summary.BriefReport();
+  }
+  FrameField solved(nf);
+  for (int f = 0; f < nf; ++f) solved.set(f, {z[f][0], z[f][1]}, {z[f][2], z[f][3]});
+  const double curl_after = MaxCurl(run.geometry, solved);
+  EXPECT_LT(curl_after, curl_before / 100.0) << curl_before << " -> " << curl_after;
+  for (int f = 0; f < nf; ++f)
+    ASSERT_GT((solved.beta(f) * std::conj(solved.alpha(f))).imag(), 0.0) << "face " << f;
+  const Singularities after = ComputeSixFieldSingularities(mesh, run.geometry, solved);
+  EXPECT_EQ(after.index_sum, 12);
+  EXPECT_EQ(after.inconsistent, 0);
 }
 
 }  // namespace
