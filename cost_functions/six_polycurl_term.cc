@@ -4,7 +4,7 @@ namespace ipvf {
 
 bool SixPolyCurlCost::Evaluate(double const* const* parameters, double* residuals,
                                double** jacobians) const {
-  SixPolyCurlResidual(parameters[0], parameters[1], edge_, scale4_, scale0_, residuals);
+  SixPolyCurlTerm::Residual(parameters[0], parameters[1], edge_, scale4_, scale0_, residuals);
   if (jacobians == nullptr) return true;
   for (int side = 0; side < 2; ++side) {
     double* jac = jacobians[side];

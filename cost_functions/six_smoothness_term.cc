@@ -4,7 +4,7 @@ namespace ipvf {
 
 bool SixSmoothnessCost::Evaluate(double const* const* parameters, double* residuals,
                                  double** jacobians) const {
-  SixSmoothnessResidual(parameters[0], parameters[1], edge_, scale4_, scale0_, residuals);
+  SixSmoothnessTerm::Residual(parameters[0], parameters[1], edge_, scale4_, scale0_, residuals);
   if (jacobians == nullptr) return true;
   using Complex = std::complex<double>;
   const Complex t2 = edge_.t_fg * edge_.t_fg, t6 = t2 * t2 * t2;

@@ -9,55 +9,40 @@
 
 #include <complex>
 
-#include "ceres/autodiff_cost_function.h"
-#include "ceres/sized_cost_function.h"
 #include "common/edge_constants.h"
+#include "cost_functions/six_edge_term.h"
 #include "cost_functions/six_polynomials.h"
 
 namespace ipvf {
 
-template <typename T>
-void SixSmoothnessResidual(const T* z_f, const T* z_g, const EdgeConstants& edge, double scale4,
-                           double scale0, T* residual) {
-  T c4_f[2], c0_f[2], c4_g[2], c0_g[2];
-  SixCoefficients(z_f, c4_f, c0_f);
-  SixCoefficients(z_g, c4_g, c0_g);
-  const std::complex<double> t2 = edge.t_fg * edge.t_fg, t6 = t2 * t2 * t2;
-  T c4_t_re, c4_t_im, c0_t_re, c0_t_im;
-  ComplexMul(c4_f[0], c4_f[1], T(t2.real()), T(t2.imag()), &c4_t_re, &c4_t_im);
-  ComplexMul(c0_f[0], c0_f[1], T(t6.real()), T(t6.imag()), &c0_t_re, &c0_t_im);
-  residual[0] = scale4 * (c4_t_re - c4_g[0]);
-  residual[1] = scale4 * (c4_t_im - c4_g[1]);
-  residual[2] = scale0 * (c0_t_re - c0_g[0]);
-  residual[3] = scale0 * (c0_t_im - c0_g[1]);
-}
-
-struct SixSmoothnessFunctor {
-  SixSmoothnessFunctor(const EdgeConstants& edge, double scale4, double scale0)
-      : edge_(edge), scale4_(scale4), scale0_(scale0) {}
+// The residual math, written once (autodiff and the hand-coded cost).
+struct SixSmoothnessTerm {
+  static constexpr int kResiduals = 4;
   template <typename T>
-  bool operator()(const T* z_f, const T* z_g, T* residual) const {
-    SixSmoothnessResidual(z_f, z_g, edge_, scale4_, scale0_, residual);
-    return true;
+  static void Residual(const T* z_f, const T* z_g, const EdgeConstants& edge, double scale4,
+                       double scale0, T* residual) {
+    T c4_f[2], c0_f[2], c4_g[2], c0_g[2];
+    SixCoefficients(z_f, c4_f, c0_f);
+    SixCoefficients(z_g, c4_g, c0_g);
+    const std::complex<double> t2 = edge.t_fg * edge.t_fg, t6 = t2 * t2 * t2;
+    T c4_t_re, c4_t_im, c0_t_re, c0_t_im;
+    ComplexMul(c4_f[0], c4_f[1], T(t2.real()), T(t2.imag()), &c4_t_re, &c4_t_im);
+    ComplexMul(c0_f[0], c0_f[1], T(t6.real()), T(t6.imag()), &c0_t_re, &c0_t_im);
+    residual[0] = scale4 * (c4_t_re - c4_g[0]);
+    residual[1] = scale4 * (c4_t_im - c4_g[1]);
+    residual[2] = scale0 * (c0_t_re - c0_g[0]);
+    residual[3] = scale0 * (c0_t_im - c0_g[1]);
   }
-  static ceres::CostFunction* Create(const EdgeConstants& edge, double scale4, double scale0) {
-    return new ceres::AutoDiffCostFunction<SixSmoothnessFunctor, 4, kFaceBlockSize, kFaceBlockSize>(
-        new SixSmoothnessFunctor(edge, scale4, scale0));
-  }
-  EdgeConstants edge_;
-  double scale4_, scale0_;
 };
 
-class SixSmoothnessCost final : public ceres::SizedCostFunction<4, kFaceBlockSize, kFaceBlockSize> {
+// Autodiff reference (tests).
+using SixSmoothnessFunctor = SixEdgeFunctor<SixSmoothnessTerm>;
+
+class SixSmoothnessCost final : public SixEdgeCost<4> {
  public:
-  SixSmoothnessCost(const EdgeConstants& edge, double scale4, double scale0)
-      : edge_(edge), scale4_(scale4), scale0_(scale0) {}
+  using SixEdgeCost::SixEdgeCost;
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
-
- private:
-  EdgeConstants edge_;
-  double scale4_, scale0_;
 };
 
 }  // namespace ipvf

@@ -360,18 +360,15 @@ for th_deg in (0, 5, 10, 15, 20, 25, 30):
     pred = 3 * S3 * np.tan(3 * th) if abs(np.cos(3 * th)) > 1e-12 else np.inf
     print(f"| {th_deg:11d} | {rho:16.4f} | {pred:20.4f} | {abs(quotient_residual(xf, xg)):16.4f} |"
           f" {3 * S3 / 16 * abs(np.sin(6 * th)):29.4f} |")
-# degenerate case e3_f = 0: every reflection matching coincides with a rotation matching
-xf = np.array([0.0, 0.7, -0.7])
-ok = True
-for k in range(6):
-    xr = reflection_targets(xf, k)
-    ok &= any(np.allclose(xr, rotation_targets(xf, m)) for m in range(6))
+# degenerate cases e3_f = 0 and Delta_f = 0: every reflection matching coincides with a rotation
+def reflections_are_rotations(xf):
+    return all(any(np.allclose(reflection_targets(xf, k), rotation_targets(xf, m)) for m in range(6))
+               for k in range(6))
+
+
+ok = reflections_are_rotations(np.array([0.0, 0.7, -0.7]))
 print(f"\n  e3_f = 0 (x_f = (0, 0.7, -0.7)): each reflection's projections equal a rotation's: {ok}")
-xf = np.array([0.4, 0.4, -0.8])
-ok = True
-for k in range(6):
-    xr = reflection_targets(xf, k)
-    ok &= any(np.allclose(xr, rotation_targets(xf, m)) for m in range(6))
+ok = reflections_are_rotations(np.array([0.4, 0.4, -0.8]))
 print(f"  Delta_f = 0 (x_f = (0.4, 0.4, -0.8)): the same: {ok}")
 
 # =======================================================================================
