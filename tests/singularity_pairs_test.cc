@@ -220,10 +220,10 @@ TEST(SingularityPairsTest, FixedFacesAcrossThePathAreKeptAndNothingHalfDone) {
   EXPECT_EQ(r.close_pairs, 1);
   for (int f = 0; f < s.geometry.num_faces(); ++f)
     EXPECT_TRUE(!fixed[f] || SameFrame(s.field, before, f)) << "fixed face " << f;
-  if (r.cancelled + r.cancelled_clusters == 1) {
+  if (r.cancelled == 1) {
     EXPECT_TRUE(s.Find(s.field).vertex.empty());
   } else {
-    EXPECT_EQ(r.cancelled + r.cancelled_clusters, 0);
+    EXPECT_EQ(r.cancelled, 0);
     EXPECT_EQ(s.field.data(), before.data());
     EXPECT_EQ(s.Find(s.field).vertex.size(), 2u);
   }
@@ -241,8 +241,11 @@ TEST(SingularityPairsTest, AClusterSummingToZeroIsRemoved) {
   const FrameField before = s.field;
   const double distance = 0.2;
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
-  const PairCancellation r = CancelSingularityPairs(s.mesh, s.geometry, fixed, distance, &s.field);
-  EXPECT_EQ(r.close_pairs, 0);
+  const PairCancellation pairs =
+      CancelSingularityPairs(s.mesh, s.geometry, fixed, distance, &s.field);
+  const ClusterCancellation r =
+      CancelSingularityClusters(s.mesh, s.geometry, fixed, distance, &s.field);
+  EXPECT_EQ(pairs.close_pairs, 0);
   EXPECT_EQ(r.close_clusters, 1);
   EXPECT_EQ(r.cancelled_clusters, 1);
   EXPECT_EQ(r.singularities_after, 0);
@@ -273,9 +276,10 @@ TEST(SingularityPairsTest, AClusterSummingToMinusAQuarterLeavesOneMinusQuarter) 
   FieldSetup s({8, 10, 12}, {1, -1, -1});
   ASSERT_EQ(s.Find(s.field).vertex.size(), 3u);
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
-  const PairCancellation r = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.2, &s.field);
-  EXPECT_EQ(r.close_pairs, 1);
-  EXPECT_EQ(r.cancelled, 0);
+  const PairCancellation pairs = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.2, &s.field);
+  const ClusterCancellation r = CancelSingularityClusters(s.mesh, s.geometry, fixed, 0.2, &s.field);
+  EXPECT_EQ(pairs.close_pairs, 1);
+  EXPECT_EQ(pairs.cancelled, 0);
   EXPECT_EQ(r.close_clusters, 1);
   EXPECT_EQ(r.cancelled_clusters, 1);
   const Singularities after = s.Find(s.field);
@@ -289,7 +293,8 @@ TEST(SingularityPairsTest, ASameSignClusterIsNeverTouched) {
   FieldSetup s({8, 10, 12}, {-1, -1, -1});
   const FrameField before = s.field;
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
-  const PairCancellation r = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.2, &s.field);
+  const PairCancellation pairs = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.2, &s.field);
+  const ClusterCancellation r = CancelSingularityClusters(s.mesh, s.geometry, fixed, 0.2, &s.field);
   EXPECT_EQ(r.close_clusters, 0);
   EXPECT_EQ(r.singularities_after, 3);
   EXPECT_EQ(s.field.data(), before.data());
@@ -301,7 +306,8 @@ TEST(SingularityPairsTest, ASingularityNearAClusterKeepsItsIndex) {
   FieldSetup s({8, 10, 12, 16}, {-1, 2, -1, 1});
   ASSERT_EQ(s.Find(s.field).vertex.size(), 4u);
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
-  const PairCancellation r = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.1, &s.field);
+  const PairCancellation pairs = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.1, &s.field);
+  const ClusterCancellation r = CancelSingularityClusters(s.mesh, s.geometry, fixed, 0.1, &s.field);
   EXPECT_EQ(r.close_clusters, 1);
   EXPECT_EQ(r.cancelled_clusters, 1);
   const Singularities after = s.Find(s.field);

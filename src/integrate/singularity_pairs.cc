@@ -228,15 +228,12 @@ int ClusterRoot(const TriMesh& mesh, const std::vector<int>& cluster, const std:
   return root;
 }
 
-// What the pairs leave: clusters of three or more singularities within the distance of each
-// other (cheburashka at 3000 quads: a +2/4 with two -1/4 in less than a quad edge, which
-// rounding puts on one integer point), or a pair with another singularity too near for the
-// pair's region. Each becomes one singularity of the cluster's index, or none; *index (per
-// vertex) and *s follow the field.
+// Each cluster (CloseClusters) becomes one singularity of its index, or none; *index (per vertex)
+// and *s follow the field.
 void CancelClusters(const TriMesh& mesh, const MeshGeometry& geometry,
                     const std::vector<bool>& fixed, double distance, double margin,
                     std::vector<int>* index, Singularities* s, FrameField* field,
-                    PairCancellation* out) {
+                    ClusterCancellation* out) {
   const std::vector<std::vector<int>> clusters = CloseClusters(mesh, *s, *index, distance);
   out->close_clusters = static_cast<int>(clusters.size());
   for (const std::vector<int>& cluster : clusters) {
@@ -259,7 +256,7 @@ void CancelClusters(const TriMesh& mesh, const MeshGeometry& geometry,
 
 PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
                                         const std::vector<bool>& fixed, double distance,
-                                        FrameField* field, bool with_clusters) {
+                                        FrameField* field) {
   CHECK_EQ(fixed.size(), mesh.n_faces());
   CHECK_EQ(static_cast<size_t>(field->num_faces()), mesh.n_faces());
   const auto start = std::chrono::steady_clock::now();
@@ -362,8 +359,26 @@ PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry&
     std::fill(index.begin(), index.end(), 0);
     for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
   }
-  if (with_clusters)
-    CancelClusters(mesh, geometry, fixed, distance, margin, &index, &s, field, &out);
+  out.singularities_after = static_cast<int>(s.vertex.size());
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+ClusterCancellation CancelSingularityClusters(const TriMesh& mesh, const MeshGeometry& geometry,
+                                              const std::vector<bool>& fixed, double distance,
+                                              FrameField* field) {
+  CHECK_EQ(fixed.size(), mesh.n_faces());
+  CHECK_EQ(static_cast<size_t>(field->num_faces()), mesh.n_faces());
+  const auto start = std::chrono::steady_clock::now();
+  ClusterCancellation out;
+  Singularities s =
+      ComputeSingularities(mesh, geometry, *field, ComputeMatchings(mesh, geometry, *field));
+  out.singularities_before = static_cast<int>(s.vertex.size());
+  std::vector<int> index(mesh.n_vertices(), 0);
+  for (size_t k = 0; k < s.vertex.size(); ++k) index[s.vertex[k]] = s.index[k];
+  // The region's margin around the paths, as the pairs': a quad edge, and at least two edges.
+  const double margin = std::max(distance, 2.0 * geometry.mean_edge_length);
+  CancelClusters(mesh, geometry, fixed, distance, margin, &index, &s, field, &out);
   out.singularities_after = static_cast<int>(s.vertex.size());
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -24,20 +24,31 @@ namespace ipvf {
 struct PairCancellation {
   int close_pairs = 0;  // +1/4 and -1/4 singularities closer than the distance
   int cancelled = 0;    // of those, removed
-  // Clusters of singularities closer than the distance (more than a pair, or a pair the pairs'
-  // region could not take) whose indices sum to -1, 0 or +1, and those made one singularity of
-  // that index (or none).
+  int singularities_before = 0, singularities_after = 0;
+  double seconds = 0.0;
+};
+
+// Cancels the +/- pairs of `field` closer than `distance` (edge-path length) on `mesh`;
+// `fixed` faces (constraints) keep their frames. fixed and field have one entry per face.
+PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
+                                        const std::vector<bool>& fixed, double distance,
+                                        FrameField* field);
+
+struct ClusterCancellation {
+  // Clusters of singularities closer than the distance (more than a pair, or a pair with another
+  // singularity too near for the pairs' region) whose indices sum to -1, 0 or +1, and those
+  // made one singularity of that index (or none).
   int close_clusters = 0, cancelled_clusters = 0;
   int singularities_before = 0, singularities_after = 0;
   double seconds = 0.0;
 };
 
-// Cancels the +/- pairs of `field` closer than `distance` (edge-path length) on `mesh`, then,
-// with_clusters, the clusters; `fixed` faces (constraints) keep their frames. fixed and field
-// have one entry per face.
-PairCancellation CancelSingularityPairs(const TriMesh& mesh, const MeshGeometry& geometry,
-                                        const std::vector<bool>& fixed, double distance,
-                                        FrameField* field, bool with_clusters = true);
+// What the pairs leave (run it after CancelSingularityPairs): cheburashka at 3000 quads had a
+// +2/4 with two -1/4 in less than a quad edge, which rounding put on one integer point. Same
+// arguments as CancelSingularityPairs.
+ClusterCancellation CancelSingularityClusters(const TriMesh& mesh, const MeshGeometry& geometry,
+                                              const std::vector<bool>& fixed, double distance,
+                                              FrameField* field);
 
 }  // namespace ipvf
 

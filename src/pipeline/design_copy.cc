@@ -147,7 +147,7 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
       // Pairs only: the clusters are the chosen copy's (below), so that cancelling them does not
       // stop the ladder at a less smoothed copy with more singularities (decimated-max at quad
       // size 1: 26 instead of 20 when they were cancelled here).
-      design.pairs = CancelSingularityPairs(m, g, constraints.constrained, length, &field, false);
+      design.pairs = CancelSingularityPairs(m, g, constraints.constrained, length, &field);
       design.singularities_on_copy = design.pairs.singularities_after;
     } else {
       design.singularities_on_copy = CountSingularities(m, g, field);
@@ -176,13 +176,10 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
     // The clusters of singularities closer than a quad edge that the pairs leave.
     DesignMesh& design = result->design;
     const bool copy = design.t > 0.0;
-    const PairCancellation clusters = CancelSingularityPairs(
-        copy ? design.mesh : input.mesh, copy ? design.geometry : input.geometry,
-        constraints.constrained, length, &result->field);
-    design.pairs.close_clusters = clusters.close_clusters;
-    design.pairs.cancelled_clusters = clusters.cancelled_clusters;
-    design.pairs.singularities_after = clusters.singularities_after;
-    design.singularities_on_copy = clusters.singularities_after;
+    design.clusters = CancelSingularityClusters(copy ? design.mesh : input.mesh,
+                                                copy ? design.geometry : input.geometry,
+                                                constraints.constrained, length, &result->field);
+    design.singularities_on_copy = design.clusters.singularities_after;
   }
   if (result->design.halvings >= 8)
     result->warnings.push_back(

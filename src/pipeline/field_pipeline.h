@@ -154,6 +154,7 @@ struct DesignMesh {
   // +/- pairs closer than a quad edge in the copy's initial field, and how many were cancelled
   // (src/integrate/singularity_pairs.h); singularities_on_copy is after that.
   PairCancellation pairs;
+  ClusterCancellation clusters;  // on the chosen copy, after its pairs
   double seconds = 0.0;
 };
 

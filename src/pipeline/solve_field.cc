@@ -169,9 +169,12 @@ class FieldSolve {
   // matchings settled.
   void BetweenStages(int next_stage, FrameField* field, StageControl* control) {
     if (cancel_pairs_) {
-      const PairCancellation c = CancelSingularityPairs(
-          domain_.mesh, domain_.geometry, domain_.constrained, initial_.design.length, field);
-      result_.pair_cancellations += c.cancelled + c.cancelled_clusters;
+      const SolveDomain& d = domain_;
+      const double length = initial_.design.length;
+      result_.pair_cancellations +=
+          CancelSingularityPairs(d.mesh, d.geometry, d.constrained, length, field).cancelled +
+          CancelSingularityClusters(d.mesh, d.geometry, d.constrained, length, field)
+              .cancelled_clusters;
     }
     if (matched_curl_ && !control->matched_curl &&
         (paper_test_met_ || settled_stages_ >= options_.matched_curl_settle)) {
