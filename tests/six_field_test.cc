@@ -155,6 +155,14 @@ TEST(SixFieldTest, AFlatDiskHasAConstantFieldAndNoSingularity) {
   const SixRun run = SmoothestOn(disk);
   ExpectRegularSixSets(run.field);
   EXPECT_TRUE(run.singularities.vertex.empty());
+  // Constant: the same 6-set on every face, in the plane's own coordinates (the faces' frames
+  // differ), i.e. the same sixth power of alpha's world direction.
+  auto sixth = [&](int f) {
+    const Eigen::Vector3d a = run.geometry.ToWorld(f, run.field.alpha(f));
+    return std::pow(std::complex<double>(a.x(), a.y()), 6);
+  };
+  for (int f = 1; f < run.field.num_faces(); ++f)
+    EXPECT_LT(std::abs(sixth(f) - sixth(0)), 1e-9) << "face " << f;
 }
 
 // The 6-field terms in a solve (docs/n_polyvectors.md's weights, the paper's w_s schedule; Ceres'

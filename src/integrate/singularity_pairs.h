@@ -43,9 +43,9 @@ struct ClusterCancellation {
   double seconds = 0.0;
 };
 
-// What the pairs leave (run it after CancelSingularityPairs): cheburashka at 3000 quads had a
-// +2/4 with two -1/4 in less than a quad edge, which rounding put on one integer point. Same
-// arguments as CancelSingularityPairs.
+// What the pairs leave (run it after CancelSingularityPairs): on cheburashka at 3000 quads each
+// of the 3 inverted quads had three or four singularities of mixed signs within about a quad
+// edge of it (docs/quads.md section 1). Same arguments as CancelSingularityPairs.
 ClusterCancellation CancelSingularityClusters(const TriMesh& mesh, const MeshGeometry& geometry,
                                               const std::vector<bool>& fixed, double distance,
                                               FrameField* field);
