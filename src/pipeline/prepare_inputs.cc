@@ -69,13 +69,14 @@ bool AddGeneratedConstraints(const FieldInputs& inputs, const MeshInput& input,
   if (inputs.features.sharp_angle_deg > 0.0 || inputs.features.boundary) {
     FeatureOptions options = inputs.features;
     // With quads, curves are followed at the quad scale: half a quad edge (QuadEdgeLength).
-    if (inputs.quad_size > 0.0 || inputs.target_quads > 0)
-      options.window = 0.5 * QuadEdgeLength(inputs, input.geometry);
+    const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
+    const double quad_edge = quads ? QuadEdgeLength(inputs, input.geometry) : 0.0;
+    if (quads) options.window = 0.5 * quad_edge;
     result->features = DetectFeatures(input.mesh, input.geometry, options);
     result->feature_counts = AddFeatureConstraints(input.mesh, result->features, raw);
     result->warnings = FeatureWarnings(result->features, options);
-    if (options.boundary) {
-      const std::string holes = SmallHoleWarning(input.mesh, 2.0 * options.window);
+    if (options.boundary && quads) {
+      const std::string holes = SmallHoleWarning(input.mesh, quad_edge);
       if (!holes.empty()) result->warnings.push_back(holes);
     }
   }
