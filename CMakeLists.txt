@@ -150,7 +150,7 @@ ipvf_layer(quad USES common util cost_functions mesh field integrate
           src/quad/uv_charts.cc src/quad/iso_line_graph.cc src/quad/face_walks.cc src/quad/quad_mesh.cc
           src/quad/quad_mesh_cleanup.cc src/quad/polygon_quadrangulation.cc
           src/quad/quad_extraction.cc src/quad/quad_relaxation.cc src/quad/quad_defects.cc
-          src/quad/quad_projection.cc
+          src/quad/quad_projection.cc src/quad/detail_sizing.cc
   LINK ipvf_integrate ipvf_cost_functions)
 ipvf_layer(pipeline USES common util cost_functions mesh field solve integrate quad
   SOURCES src/pipeline/prepare_inputs.cc src/pipeline/design_copy.cc src/pipeline/solve_field.cc

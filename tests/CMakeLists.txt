@@ -44,6 +44,7 @@ add_executable(ipvf_tests
   run_pipeline_test.cc
   quad_defects_test.cc
   quad_projection_test.cc
+  detail_sizing_test.cc
   quad_extraction_test.cc
   quad_relaxation_test.cc
   mesh_smoothing_test.cc

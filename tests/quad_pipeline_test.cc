@@ -157,11 +157,17 @@ TEST(QuadPipelineTest, HandlesSmallerThanAQuadAreCounted) {
   ExpectFacesAccountedFor(run.quad.report, run.quad.quads, true);
   const QuadDefects& d = run.quad.defects;
   EXPECT_EQ(d.input_euler_characteristic, -2);
-  std::printf("two-holed slab at 20 quads: %d quads, Euler characteristic %d, %d defects\n",
-              run.quad.report.quads, d.euler_characteristic, d.Count());
+  std::printf(
+      "two-holed slab at 20 quads: %d quads, Euler characteristic %d, %d defects; %d roundings, "
+      "kept one finer on %d faces\n",
+      run.quad.report.quads, d.euler_characteristic, d.Count(), run.quad.grid.roundings,
+      run.quad.grid.finer_faces);
   EXPECT_GT(d.Count(), 0);
   EXPECT_EQ(static_cast<int>(d.where.size()) + (d.TopologyMatches() ? 0 : 1), d.Count());
   EXPECT_EQ(Outcome(run).code, ExitCode::kQuadDefects);
+  // With defects left, every retry ran: the nearest rounding, four nearby scales and the one
+  // with finer quads around the defects (detail_sizing.h).
+  EXPECT_EQ(run.quad.grid.roundings, 7);
 }
 
 std::string SampleArgs() {

@@ -114,6 +114,10 @@ DEFINE_int32(
     quad_relax_sweeps, kPipeline.grid.relax.sweeps,
     "With the quad flags: at most this many sweeps of the relaxation that squares the quads' "
     "corners over the surface after extraction (0: the integer-grid map's positions).");
+DEFINE_bool(quad_refine_at_defects, kPipeline.grid.sizing.enabled,
+            "With the quad flags: when every other rounding leaves defects, round once more "
+            "with quads 2-3 times finer within two quad edges of them (where the surface turns "
+            "by more than 60 degrees within a quad edge, or has detail smaller than a quad).");
 DEFINE_bool(write_ply, true,
             "Also write param.ply (and quads.ply with the quad flags): the same meshes as ASCII "
             "PLY with per-corner texture coordinates, which MeshLab reads.");
@@ -392,7 +396,7 @@ const std::vector<ipvf::FlagGroup> kHelpGroups = {
     {"Quads",
      {"target_quads", "quad_size", "design_smoothing", "cancel_singularity_pairs",
       "proxy_faces_per_quad", "proxy_min_faces", "quads_on_proxy", "quad_relax_sweeps",
-      "quad_time_limit_s"}},
+      "quad_refine_at_defects", "quad_time_limit_s"}},
     {"Output", {"output_dir", "write_ply", "render", "render_size", "render_view", "quiet"}},
     {"Runtime", {"num_threads", "blas_threads"}},
 };
@@ -411,6 +415,7 @@ bool PipelineOptionsFromFlags(ipvf::PipelineOptions* options, std::string* error
   options->proxy.min_faces = FLAGS_proxy_min_faces;
   options->quads_on_proxy = FLAGS_quads_on_proxy;
   options->grid.relax.sweeps = FLAGS_quad_relax_sweeps;
+  options->grid.sizing.enabled = FLAGS_quad_refine_at_defects;
   options->quad_time_limit_s = FLAGS_quad_time_limit_s;
   // Given on the command line or in a flag file: quad mode leaves them as they are.
   auto given = [](const char* flag) {

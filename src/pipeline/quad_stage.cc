@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <tuple>
 
@@ -56,6 +57,12 @@ class QuadStage {
     return options;
   }
 
+  // The quad edge asked for, in the mesh's lengths (ChooseScale in integer_grid_map.cc).
+  static double QuadEdge(const IntegerGridOptions& o) {
+    if (o.target_quads > 0) return std::sqrt(o.surface_area / static_cast<double>(o.target_quads));
+    return o.quad_size * o.mean_edge_length;
+  }
+
   double Elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
@@ -71,13 +78,20 @@ class QuadStage {
   // boundary (a coarser scale has fewer boundary polygons on an open mesh, which is no reason
   // to take it), then in all: the tracing's own count (QuadExtractionReport::Defects) includes
   // what its clean-up removed before writing (dangling lines, pillows, digons). Each rounding
-  // gets what is left of the safety cap as its own. Returns the rounding's error, or "".
-  std::string Attempt(const IntegerGridOptions& o) {
+  // gets what is left of the safety cap as its own. `sizing`: the field is first scaled by its
+  // factors (finer quads around the defects). Returns the rounding's error, or "".
+  std::string Attempt(const IntegerGridOptions& o, const DetailSizing* sizing = nullptr) {
     IntegerGridOptions capped = o;
     if (o.time_limit_s > 0.0) capped.time_limit_s = std::max(o.time_limit_s - Elapsed(), 1e-9);
-    IntegerGridMap grid = ComputeIntegerGridMap(domain_.mesh, domain_.geometry, field_, capped);
+    IntegerGridMap grid =
+        ComputeIntegerGridMap(domain_.mesh, domain_.geometry,
+                              sizing ? ScaleField(field_, sizing->factor) : field_, capped);
     solves_ += grid.solves;
     ++roundings_;
+    if (sizing) {
+      grid.finer_faces = sizing->refined_faces;
+      grid.finer_max_factor = sizing->max_factor;
+    }
     result_.time_limit_hit |= grid.time_limit_hit;
     if (!grid.ok) return grid.error;
     QuadMesh quads;
@@ -86,7 +100,7 @@ class QuadStage {
     if (placed_) projection = Place(&quads);
     const QuadRelaxReport relax = RelaxQuads(mesh_, SurfaceFeatureEdges(), options_.relax, &quads);
     const QuadDefects defects = MeasureQuadDefects(quads, InputEulerCharacteristic());
-    if (progress_) progress_(RoundingLine(o, report, defects));
+    if (progress_) progress_(RoundingLine(o, sizing, report, defects));
     const auto key = [](const QuadDefects& d, const QuadExtractionReport& r) {
       return std::make_tuple(d.Count(), r.Defects(/*interior_only=*/true), r.Defects());
     };
@@ -109,7 +123,10 @@ class QuadStage {
   //  - then at a scale 2% or 4% off the one asked for (at most 8% more or fewer quads; the
   //    count is approximate anyway), which rounds every quantity from another fraction and
   //    often folds less (ours: the paper, §6 "Integer rounding", applies Bommes et al. 2009's
-  //    rounding once), in the order of the distance from the asked scale.
+  //    rounding once), in the order of the distance from the asked scale;
+  //  - last, with quads finer around the defects of the best so far (detail_sizing.h), where
+  //    the surface has detail smaller than a quad (docs/quads.md section 8). Last, so that a
+  //    run that any of the others makes clean is the same as without it.
   // The safety cap (options.time_limit_s, from the quad stage's start) stops the retries too,
   // and says so (time_limit_hit).
   void Retry() {
@@ -124,13 +141,21 @@ class QuadStage {
       other.scale_factor = factor;
       retries.push_back(other);
     }
-    for (size_t k = 0; k < retries.size() && static_cast<int>(k) < options_.max_retries; ++k) {
+    for (size_t k = 0; k <= retries.size() && static_cast<int>(k) < options_.max_retries; ++k) {
       if (result_.defects.Count() == 0) break;
       if (options_.time_limit_s > 0.0 && Elapsed() >= options_.time_limit_s) {
         result_.time_limit_hit = true;
         break;
       }
-      Attempt(retries[k]);
+      if (k < retries.size()) {
+        Attempt(retries[k]);
+      } else if (options_.sizing.enabled) {
+        std::vector<Eigen::Vector3d> points;
+        for (const QuadDefect& d : result_.defects.where) points.push_back(d.position);
+        const DetailSizing sizing = ComputeDetailSizing(
+            domain_.mesh, domain_.geometry, QuadEdge(options_), points, options_.sizing);
+        if (sizing.refined_faces > 0) Attempt(options_, &sizing);
+      }
     }
   }
 
@@ -149,13 +174,17 @@ class QuadStage {
     return placement_.feature_edge ? *placement_.feature_edge : kNone;
   }
 
-  std::string RoundingLine(const IntegerGridOptions& o, const QuadExtractionReport& report,
-                           const QuadDefects& defects) const {
-    char line[256];
+  std::string RoundingLine(const IntegerGridOptions& o, const DetailSizing* sizing,
+                           const QuadExtractionReport& report, const QuadDefects& defects) const {
+    char finer[96] = "";
+    if (sizing)
+      std::snprintf(finer, sizeof(finer), ", finer by up to x%.2f on %d faces", sizing->max_factor,
+                    sizing->refined_faces);
+    char line[384];
     std::snprintf(line, sizeof(line),
-                  "quads: rounding %d (%s, scale x%.2f): %d quads, %d defects in the written "
+                  "quads: rounding %d (%s, scale x%.2f%s): %d quads, %d defects in the written "
                   "mesh (%d in the tracing, %d away from the boundary), %.2fs",
-                  roundings_, o.avoid_flips ? "flip check" : "nearest", o.scale_factor,
+                  roundings_, o.avoid_flips ? "flip check" : "nearest", o.scale_factor, finer,
                   report.quads, defects.Count(), report.Defects(),
                   report.Defects(/*interior_only=*/true), Elapsed());
     return line;

@@ -33,6 +33,7 @@
 #include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
+#include "quad/detail_sizing.h"
 #include "quad/flip_repair.h"
 #include "quad/quad_relaxation.h"
 
@@ -47,9 +48,10 @@ struct IntegerGridOptions {
   // retries at a nearby scale, ComputeQuads).
   double scale_factor = 1.0;
   // How many times the pipeline may round again, to the nearest integers and then at nearby
-  // scales, while the quad mesh has defects away from the boundary (ComputeQuads; at most 5
-  // are defined); 0: none. A count, so that every machine gives the same quads.
-  int max_retries = 5;
+  // scales, and last with finer quads around the defects (`sizing`), while the quad mesh has
+  // defects (ComputeQuads; at most 6 are defined); 0: none. A count, so that every machine
+  // gives the same quads.
+  int max_retries = 6;
   double batch_fraction = 0.125;  // in (0, 1]; 1 fixes everything after one solve
   // Redo a batch that adds flipped faces one variable at a time, each at the nearest of its
   // four integer neighbours that adds no flip; false: always the nearest (Bommes et al.).
@@ -71,6 +73,8 @@ struct IntegerGridOptions {
   // the edge), and each chain's iso-value is rounded to an integer with the other quantities,
   // so that the quad mesh has edges along the chain.
   std::vector<std::vector<int>> aligned_chains;
+  // The last retry's finer quads around the defects (detail_sizing.h; ComputeQuads).
+  DetailSizingOptions sizing;
   // After extraction (the pipeline's ComputeIntegerGrid): the quads' corners squared over the
   // surface (quad_relaxation.h; sweeps = 0 keeps the map's own positions).
   QuadRelaxOptions relax;
@@ -102,7 +106,11 @@ struct IntegerGridMap {
   // scales, when the flip check leaves defects; `solves` and `seconds` then count them all).
   int roundings = 1;
   double scale_factor = 1.0;  // the options' value this map was rounded with
-  int passes = 0;             // extra greedy passes run because quantities were left non-integer
+  // Set by the pipeline's ComputeQuads when this map is its last retry's (detail_sizing.h): the
+  // faces where the field was scaled up before the map, and the largest factor.
+  int finer_faces = 0;
+  double finer_max_factor = 1.0;
+  int passes = 0;  // extra greedy passes run because quantities were left non-integer
   // Quantities rounded to another of the four integer points around them than the nearest,
   // because the nearest added flipped faces.
   int alternative_roundings = 0;

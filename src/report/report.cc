@@ -229,6 +229,8 @@ json IntegerGrid(const IntegerGridMap& g) {
           {"flip_check", g.avoid_flips},
           {"roundings", g.roundings},
           {"scale_factor", g.scale_factor},
+          {"finer_faces", g.finer_faces},
+          {"finer_max_factor", g.finer_max_factor},
           {"max_integer_residual", g.max_integer_residual},
           {"corner_change_mean", g.corner_change_mean},
           {"corner_change_max", g.corner_change_max},
