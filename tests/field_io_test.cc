@@ -96,6 +96,48 @@ TEST_F(FieldIoTest, UnorderedVectorsGiveTheSameFrameUpToItsSymmetry) {
   }
 }
 
+// A 6-field (docs/n_polyvectors.md) goes out as Directional's N = 6 and comes back as the same
+// alpha and beta; shuffled, as one of the six rotations of its cyclic set (alpha = V_j, beta =
+// V_j+2); a raw 6-field whose three line fields do not sum to zero is refused, naming the face.
+TEST_F(FieldIoTest, SixFieldRoundTrip) {
+  const std::string text = FormatSixRawField(field_, geometry_);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "6 " + std::to_string(field_.num_faces()));
+  const std::string path = WriteTemp("six.rawfield", text);
+  RawField raw;
+  std::string error;
+  ASSERT_TRUE(ReadRawField(path, &raw, &error)) << error;
+  ASSERT_EQ(raw.n, 6);
+  FrameField back;
+  ASSERT_TRUE(RawFieldToSixField(raw, geometry_, path, &back, &error)) << error;
+  for (int f = 0; f < field_.num_faces(); ++f) {
+    EXPECT_NEAR(std::abs(back.alpha(f) - field_.alpha(f)), 0.0, 1e-14) << f;
+    EXPECT_NEAR(std::abs(back.beta(f) - field_.beta(f)), 0.0, 1e-14) << f;
+  }
+
+  std::mt19937 rng(5);
+  RawField shuffled = raw;
+  for (auto& v : shuffled.vectors) std::shuffle(v.begin(), v.end(), rng);
+  ASSERT_TRUE(RawFieldToSixField(shuffled, geometry_, path, &back, &error)) << error;
+  for (int f = 0; f < field_.num_faces(); ++f) {
+    double best = 1e9;
+    for (int j = 0; j < 6; ++j)
+      best = std::min(best, std::abs(back.alpha(f) - SixFieldVector(field_, f, j)) +
+                                std::abs(back.beta(f) - SixFieldVector(field_, f, (j + 2) % 6)));
+    EXPECT_LT(best, 1e-13) << f;
+  }
+
+  RawField bent = raw;
+  bent.vectors[3][1] *= 1.01;  // -gamma of face 3 longer: alpha + beta + gamma != 0
+  bent.vectors[3][4] *= 1.01;
+  EXPECT_FALSE(RawFieldToSixField(bent, geometry_, path, &back, &error));
+  EXPECT_NE(error.find(path + ":5: face 3 is not a 6-field"), std::string::npos) << error;
+
+  const std::string four = WriteTemp("four.rawfield", FormatRawField(field_, geometry_));
+  ASSERT_TRUE(ReadRawField(four, &raw, &error)) << error;
+  EXPECT_FALSE(RawFieldToSixField(raw, geometry_, four, &back, &error));
+  EXPECT_NE(error.find("N = 4"), std::string::npos) << error;
+}
+
 TEST_F(FieldIoTest, RawFieldErrorsNameFileAndLine) {
   RawField raw;
   std::string error;

@@ -294,6 +294,7 @@ TEST(SingularityPairsTest, ASameSignClusterIsNeverTouched) {
   const FrameField before = s.field;
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
   const PairCancellation pairs = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.2, &s.field);
+  EXPECT_EQ(pairs.cancelled, 0);  // no +/- pair either
   const ClusterCancellation r = CancelSingularityClusters(s.mesh, s.geometry, fixed, 0.2, &s.field);
   EXPECT_EQ(r.close_clusters, 0);
   EXPECT_EQ(r.singularities_after, 3);
@@ -307,6 +308,7 @@ TEST(SingularityPairsTest, ASingularityNearAClusterKeepsItsIndex) {
   ASSERT_EQ(s.Find(s.field).vertex.size(), 4u);
   const std::vector<bool> fixed(s.geometry.num_faces(), false);
   const PairCancellation pairs = CancelSingularityPairs(s.mesh, s.geometry, fixed, 0.1, &s.field);
+  EXPECT_EQ(pairs.cancelled, 0);  // the +1/4 at 16 is farther than 0.1 from the -1/4 at 12
   const ClusterCancellation r = CancelSingularityClusters(s.mesh, s.geometry, fixed, 0.1, &s.field);
   EXPECT_EQ(r.close_clusters, 1);
   EXPECT_EQ(r.cancelled_clusters, 1);

@@ -1,10 +1,12 @@
 #include "field/field_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 #include "util/text_reader.h"
 
@@ -136,14 +138,103 @@ std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry
   return out;
 }
 
+namespace {
+
+// Face f's vectors of `raw` in its local frame; false (error names the file, the line and the
+// face) on a zero-length vector or one not tangent to the face.
+bool LocalVectors(const RawField& raw, const MeshGeometry& geometry, const std::string& path, int f,
+                  std::vector<std::complex<double>>* c, std::string* error) {
+  const auto& vs = raw.vectors[f];
+  const std::string where = path + ":" + std::to_string(f + 2) + ": face " + std::to_string(f);
+  c->resize(vs.size());
+  for (size_t k = 0; k < vs.size(); ++k) {
+    const double len = vs[k].norm();
+    if (!(len > 0.0)) {
+      *error = where + " has a zero-length vector";
+      return false;
+    }
+    if (std::fabs(vs[k].dot(geometry.face_n[f])) > 1e-3 * len) {
+      *error = where + " has a vector that is not tangent to the face";
+      return false;
+    }
+    (*c)[k] = geometry.ToLocal(f, vs[k]);
+  }
+  return true;
+}
+
+bool CheckFaceCount(const RawField& raw, const MeshGeometry& geometry, const std::string& path,
+                    std::string* error) {
+  if (static_cast<int>(raw.vectors.size()) == geometry.num_faces()) return true;
+  *error = path + ": has " + std::to_string(raw.vectors.size()) + " faces, the mesh has " +
+           std::to_string(geometry.num_faces());
+  return false;
+}
+
+}  // namespace
+
+std::string FormatSixRawField(const FrameField& field, const MeshGeometry& geometry) {
+  std::string out;
+  out.reserve(static_cast<size_t>(field.num_faces()) * 18 * 24 + 32);
+  out += "6 " + std::to_string(field.num_faces()) + "\n";
+  char buffer[64];
+  for (int f = 0; f < field.num_faces(); ++f)
+    for (int k = 0; k < 6; ++k) {
+      const Eigen::Vector3d v = geometry.ToWorld(f, SixFieldVector(field, f, k));
+      for (int c = 0; c < 3; ++c) {
+        std::snprintf(buffer, sizeof(buffer), "%.17g", v[c]);
+        out += buffer;
+        out += (k == 5 && c == 2) ? '\n' : ' ';
+      }
+    }
+  return out;
+}
+
+bool RawFieldToSixField(const RawField& raw, const MeshGeometry& geometry, const std::string& path,
+                        FrameField* field, std::string* error) {
+  if (!CheckFaceCount(raw, geometry, path, error)) return false;
+  if (raw.n != 6) {
+    *error = path + ": has N = " + std::to_string(raw.n) + " vectors per face; a 6-field needs 6";
+    return false;
+  }
+  *field = FrameField(geometry.num_faces());
+  std::vector<std::complex<double>> c;
+  for (int f = 0; f < geometry.num_faces(); ++f) {
+    if (!LocalVectors(raw, geometry, path, f, &c, error)) return false;
+    // Counter-clockwise from the first vector: by the angle of c[k] / c[0] in [0, 2 pi).
+    std::vector<std::pair<double, int>> order;
+    for (int k = 0; k < 6; ++k) {
+      double angle = std::arg(c[k] * std::conj(c[0]));
+      if (angle < 0.0) angle += 2.0 * M_PI;
+      order.push_back({k == 0 ? 0.0 : angle, k});
+    }
+    std::sort(order.begin(), order.end());
+    std::complex<double> v[6];
+    double length = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      v[k] = c[order[k].second];
+      length += std::abs(v[k]) / 6.0;
+    }
+    const std::complex<double> alpha = 0.5 * (v[0] - v[3]);
+    const std::complex<double> minus_gamma = 0.5 * (v[1] - v[4]);
+    const std::complex<double> beta = 0.5 * (v[2] - v[5]);
+    double mismatch = std::abs(alpha + beta - minus_gamma);
+    for (int k = 0; k < 3; ++k) mismatch = std::max(mismatch, std::abs(v[k] + v[k + 3]));
+    if (!(mismatch <= 1e-6 * length)) {
+      *error = path + ":" + std::to_string(f + 2) + ": face " + std::to_string(f) +
+               " is not a 6-field with alpha + beta + gamma = 0 in three opposite pairs "
+               "(off by " +
+               std::to_string(mismatch / length) + " of its mean length)";
+      return false;
+    }
+    field->set(f, alpha, beta);
+  }
+  return true;
+}
+
 bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
                           const std::string& path, FrameField* field, std::string* error) {
   const int num_faces = geometry.num_faces();
-  if (static_cast<int>(raw.vectors.size()) != num_faces) {
-    *error = path + ": has " + std::to_string(raw.vectors.size()) + " faces, the mesh has " +
-             std::to_string(num_faces);
-    return false;
-  }
+  if (!CheckFaceCount(raw, geometry, path, error)) return false;
   if (raw.n != 4 && raw.n != 2) {
     *error = path + ": has N = " + std::to_string(raw.n) +
              " vectors per face; a frame field needs N = 4 (alpha beta -alpha -beta) or 2";
@@ -151,24 +242,9 @@ bool RawFieldToFrameField(const RawField& raw, const MeshGeometry& geometry,
   }
   *field = FrameField(num_faces);
   for (int f = 0; f < num_faces; ++f) {
-    const auto& vs = raw.vectors[f];
     const int line = f + 2;
-    std::vector<std::complex<double>> c(vs.size());
-    for (size_t k = 0; k < vs.size(); ++k) {
-      const double len = vs[k].norm();
-      const double normal = std::fabs(vs[k].dot(geometry.face_n[f]));
-      if (!(len > 0.0)) {
-        *error = path + ":" + std::to_string(line) + ": face " + std::to_string(f) +
-                 " has a zero-length vector";
-        return false;
-      }
-      if (normal > 1e-3 * len) {
-        *error = path + ":" + std::to_string(line) + ": face " + std::to_string(f) +
-                 " has a vector that is not tangent to the face";
-        return false;
-      }
-      c[k] = geometry.ToLocal(f, vs[k]);
-    }
+    std::vector<std::complex<double>> c;
+    if (!LocalVectors(raw, geometry, path, f, &c, error)) return false;
     std::complex<double> alpha, beta;
     if (raw.n == 2) {
       alpha = c[0];

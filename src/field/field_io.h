@@ -34,6 +34,20 @@ bool ReadFfield(const std::string& path, RawField* field, std::string* error);
 // coordinates (counter-clockwise about the face normal when Im(beta conj(alpha)) > 0).
 std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry);
 
+// Writes a 6-field (alpha, beta and gamma = -alpha - beta in a FrameField, docs/n_polyvectors.md)
+// as Directional's N = 6 raw field: per face the six vectors in counter-clockwise order
+// alpha, -gamma, beta, -alpha, gamma, -beta (SixFieldVector), world coordinates.
+std::string FormatSixRawField(const FrameField& field, const MeshGeometry& geometry);
+
+// Reads an N = 6 raw field back into alpha and beta: the vectors sorted by angle about the
+// face normal from the first; each opposite pair averaged (alpha from 0 and 3, -gamma from 1 and
+// 4, beta from 2 and 5). Fails, naming the face, when they are not three pairs of opposite
+// vectors summing to zero (|alpha + beta + gamma| > 1e-6 of their mean length): ipvf's 6-fields
+// have alpha + beta + gamma = 0 by construction, and a general 6-field is not projected onto
+// them. Also fails on vectors not tangent to the face or of zero length.
+bool RawFieldToSixField(const RawField& raw, const MeshGeometry& geometry, const std::string& path,
+                        FrameField* field, std::string* error);
+
 // Converts a 4-vector raw field (any order, possibly not exactly symmetric) into a frame
 // field: alpha = the first vector (averaged with the negation of its most opposite vector),
 // beta = the remaining pair's member with Im(beta conj(alpha)) > 0 (averaged likewise).

@@ -50,6 +50,15 @@ class FrameField {
   std::vector<double> z_;
 };
 
+// A 6-field stored in a FrameField (docs/n_polyvectors.md): its two unknowns alpha and beta, and
+// gamma = -alpha - beta. Its vectors in counter-clockwise order (Lemma 2) are
+// V = (alpha, -gamma, beta, -alpha, gamma, -beta); j in [0, 6).
+inline std::complex<double> SixFieldVector(const FrameField& field, int f, int j) {
+  const std::complex<double> a = field.alpha(f), b = field.beta(f);
+  const std::complex<double> v[3] = {a, a + b, b};  // -gamma = alpha + beta
+  return j < 3 ? v[j] : -v[j - 3];
+}
+
 // The lengths |alpha|, |beta| of a field: their mean over all faces, over the faces marked in
 // `constrained` (0 when none is; `constrained` may be empty), and their coefficient of variation
 // (standard deviation / mean) over all faces. The constrained faces' length against the mean says

@@ -53,17 +53,9 @@ inline std::complex<double> FrameVector(const FrameField& field, int f, int j) {
   return (j & 2) ? -v : v;
 }
 
-// A 6-field's vectors in counter-clockwise order (docs/n_polyvectors.md, Lemma 2), the field's
-// two vectors being alpha and beta: V = (alpha, -gamma, beta, -alpha, gamma, -beta),
-// gamma = -alpha - beta.
-inline std::complex<double> SixFieldVector(const FrameField& field, int f, int j) {
-  const std::complex<double> a = field.alpha(f), b = field.beta(f);
-  const std::complex<double> v[3] = {a, a + b, b};  // -gamma = alpha + beta
-  return j < 3 ? v[j] : -v[j - 3];
-}
-
 // The singularities of a 6-field (SmoothestSixField's, or any with alpha + beta + gamma = 0):
-// per interior edge the matching is the rotation of the cyclic 6-set (SixFieldVector) that
+// per interior edge the matching is the rotation of the cyclic 6-set (SixFieldVector,
+// field/frame_field.h) that
 // moves the transported vectors least; the ring walk is ComputeSingularities' with the six
 // vectors, and indices are in sixths of a turn (+1 = +1/6), 6 chi in all on a closed mesh.
 Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
