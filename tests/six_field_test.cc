@@ -25,6 +25,8 @@
 #include "cost_functions/six_smoothness_term.h"
 #include "field/initial_field.h"
 #include "integrate/matchings.h"
+#include "integrate/param_measures.h"
+#include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
 #include "test_meshes.h"
@@ -233,6 +235,65 @@ TEST(SixFieldTest, TheSixFieldTermsMakeTheSmoothestFieldCurlFree) {
   const Singularities after = ComputeSixFieldSingularities(mesh, run.geometry, solved);
   EXPECT_EQ(after.index_sum, 12);
   EXPECT_EQ(after.inconsistent, 0);
+
+  // Integrated with 6-fold transitions (IntegrationOptions::n = 6): seamless (psi_g = omega^k
+  // psi_f + t on every seam edge), no flipped face, and the curl-free field is integrable: its
+  // Poisson error is a fraction of the smoothest field's (measured 0.031 against 0.0995; with
+  // the transitions' rotation the wrong way round, 0.48 and 64 flipped faces).
+  IntegrationOptions six;
+  six.n = 6;
+  auto integrate = [&](const FrameField& field) {
+    const IntegrationResult r = IntegrateField(mesh, run.geometry, field, six);
+    EXPECT_TRUE(r.ok) << r.error;
+    EXPECT_EQ(r.param.n, 6);
+    EXPECT_EQ(r.param.comb_mismatches, 0);
+    EXPECT_EQ(r.singularities.index_sum, 12);
+    EXPECT_FALSE(r.param.seams.empty());
+    return MeasureParameterization(mesh, run.geometry, r.param);
+  };
+  const ParamMeasures smoothest = integrate(run.field);
+  const ParamMeasures curl_free = integrate(solved);
+  std::printf(
+      "6-field integration: Poisson error mean %.3g (smoothest field %.3g), seam mismatch "
+      "%.2g, %d flipped faces\n",
+      curl_free.poisson_mean, smoothest.poisson_mean, curl_free.seam_mismatch,
+      curl_free.flipped_faces);
+  EXPECT_LT(curl_free.seam_mismatch, 1e-9);
+  EXPECT_EQ(curl_free.flipped_faces, 0);
+  EXPECT_LT(curl_free.poisson_mean, 0.5 * smoothest.poisson_mean);
+  EXPECT_LT(curl_free.poisson_mean, 0.1);
+}
+
+// A planar gradient 6-field, alpha = grad a and beta = grad b of the lattice coordinates of a
+// linear map psi = a + omega b (rotated and scaled): no singularity, no seam, and the integration
+// gives back psi up to a translation, exactly.
+TEST(SixFieldTest, APlanarGradientSixFieldIntegratesToItsMap) {
+  const TriMesh mesh = test::MakeGridMesh(6, 5, [](double, double) { return 0.0; });
+  MeshGeometry geometry;
+  std::string error;
+  ASSERT_TRUE(ComputeMeshGeometry(mesh, &geometry, &error)) << error;
+  const std::complex<double> c = std::polar(3.0, 0.4);  // psi = c (x + i y)
+  const double h = std::sqrt(3.0) / 2.0;
+  // psi = a + omega b: b = Im(psi) / h, a = Re(psi) - b / 2; their gradients in world xy.
+  const Eigen::Vector3d grad_b(c.imag() / h, c.real() / h, 0.0);
+  const Eigen::Vector3d grad_a = Eigen::Vector3d(c.real(), -c.imag(), 0.0) - 0.5 * grad_b;
+  FrameField field(geometry.num_faces());
+  for (int f = 0; f < field.num_faces(); ++f)
+    field.set(f, geometry.ToLocal(f, grad_a), geometry.ToLocal(f, grad_b));
+  IntegrationOptions six;
+  six.n = 6;
+  const IntegrationResult r = IntegrateField(mesh, geometry, field, six);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_TRUE(r.singularities.vertex.empty());
+  EXPECT_TRUE(r.param.seams.empty());
+  const ParamMeasures m = MeasureParameterization(mesh, geometry, r.param);
+  EXPECT_LT(m.poisson_max, 1e-9);
+  const auto p0 = mesh.point(mesh.vertex_handle(r.param.vertex_of[0]));
+  for (size_t k = 0; k < r.param.uv.size(); ++k) {
+    const auto p = mesh.point(mesh.vertex_handle(r.param.vertex_of[k]));
+    const std::complex<double> psi = c * std::complex<double>(p[0] - p0[0], p[1] - p0[1]);
+    EXPECT_LT(std::abs(r.param.uv[k] - r.param.uv[0] - psi), 1e-9) << k;
+  }
 }
 
 }  // namespace

@@ -88,29 +88,51 @@ Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geom
       });
 }
 
+Matchings ComputeSixFieldMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
+                                   const FrameField& field) {
+  Matchings m;
+  const size_t n = geometry.interior_edges.size();
+  m.shift.resize(n);
+  m.curl.assign(n, 0.0);
+  m.interior_index.assign(mesh.n_edges(), -1);
+  for (size_t i = 0; i < n; ++i) {
+    const InteriorEdge& e = geometry.interior_edges[i];
+    m.interior_index[e.edge_index] = static_cast<int>(i);
+    // The rotation of the cyclic 6-set that moves face f's vectors, transported to g, least
+    // (docs/n_polyvectors.md section 6). The distance is the same for g -> f with 6 - k, so
+    // the matching does not depend on the edge's direction (up to exact ties).
+    double best_distance = INFINITY;
+    for (int k = 0; k < 6; ++k) {
+      double d = 0.0;
+      for (int j = 0; j < 6; ++j)
+        d += std::norm(SixFieldVector(field, e.g, (j + k) % 6) -
+                       SixFieldVector(field, e.f, j) * e.constants.t_fg);
+      if (d < best_distance) {
+        best_distance = d;
+        m.shift[i] = k;
+      }
+    }
+  }
+  return m;
+}
+
+Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                           const FrameField& field, const Matchings& matchings) {
+  return RingIndices(
+      mesh, 6, geometry, matchings.interior_index,
+      [&](int ei, bool forward, int from, int to, std::complex<double> t, double* rotation) {
+        const int k = forward ? matchings.shift[ei] : (6 - matchings.shift[ei]) % 6;
+        for (int j = 0; j < 3; ++j)  // vectors j + 3 rotate like j
+          *rotation += 2.0 * std::arg(SixFieldVector(field, to, (j + k) % 6) *
+                                      std::conj(SixFieldVector(field, from, j) * t));
+        return k;
+      });
+}
+
 Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
                                            const FrameField& field) {
-  std::vector<int> interior_index(mesh.n_edges(), -1);
-  for (size_t i = 0; i < geometry.interior_edges.size(); ++i)
-    interior_index[geometry.interior_edges[i].edge_index] = static_cast<int>(i);
-  return RingIndices(mesh, 6, geometry, interior_index,
-                     [&](int, bool, int from, int to, std::complex<double> t, double* rotation) {
-                       // The matching: the rotation of the cyclic 6-set that moves face(from)'s
-                       // vectors, transported, least (docs/n_polyvectors.md section 6).
-                       int best = 0;
-                       double best_distance = INFINITY;
-                       for (int k = 0; k < 6; ++k) {
-                         double d = 0.0;
-                         for (int j = 0; j < 6; ++j)
-                           d += std::norm(SixFieldVector(field, to, (j + k) % 6) -
-                                          SixFieldVector(field, from, j) * t);
-                         if (d < best_distance) best_distance = d, best = k;
-                       }
-                       for (int j = 0; j < 3; ++j)  // vectors j + 3 rotate like j
-                         *rotation += 2.0 * std::arg(SixFieldVector(field, to, (j + best) % 6) *
-                                                     std::conj(SixFieldVector(field, from, j) * t));
-                       return best;
-                     });
+  return ComputeSixFieldSingularities(mesh, geometry, field,
+                                      ComputeSixFieldMatchings(mesh, geometry, field));
 }
 
 SingularityChange CompareSingularities(const Singularities& before, const Singularities& after) {

@@ -53,11 +53,18 @@ inline std::complex<double> FrameVector(const FrameField& field, int f, int j) {
   return (j & 2) ? -v : v;
 }
 
-// The singularities of a 6-field (SmoothestSixField's, or any with alpha + beta + gamma = 0):
-// per interior edge the matching is the rotation of the cyclic 6-set (SixFieldVector,
-// field/frame_field.h) that
-// moves the transported vectors least; the ring walk is ComputeSingularities' with the six
-// vectors, and indices are in sixths of a turn (+1 = +1/6), 6 chi in all on a closed mesh.
+// The matchings of a 6-field (SmoothestSixField's, or any with alpha + beta + gamma = 0): per
+// interior edge f -> g, the shift k in 0..5 of the cyclic 6-set (SixFieldVector,
+// field/frame_field.h) that moves f's vectors, transported, least: V_f[j] ~ V_g[j + k mod 6].
+// `curl` is left 0 (no curl measure of 6-fields is defined on edges yet).
+Matchings ComputeSixFieldMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
+                                   const FrameField& field);
+
+// The singularities of a 6-field: the ring walk of ComputeSingularities with the six vectors and
+// these matchings; indices are in sixths of a turn (+1 = +1/6), 6 chi in all on a closed mesh.
+Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
+                                           const FrameField& field, const Matchings& matchings);
+// The same with ComputeSixFieldMatchings.
 Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
                                            const FrameField& field);
 

@@ -48,11 +48,10 @@ ParamMeasures MeasureParameterization(const TriMesh& mesh, const MeshGeometry& g
     m.face_poisson_error[f] = e;
   }
   if (mesh.n_faces() > 0) m.poisson_mean /= mesh.n_faces();
-  static const std::complex<double> kPowI[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   for (const SeamEdge& s : param.seams) {
     const std::complex<double> df = param.uv[s.f_side[1]] - param.uv[s.f_side[0]];
     const std::complex<double> dg = param.uv[s.g_side[1]] - param.uv[s.g_side[0]];
-    m.seam_mismatch = std::max(m.seam_mismatch, std::abs(dg - kPowI[s.shift] * df));
+    m.seam_mismatch = std::max(m.seam_mismatch, std::abs(dg - SeamRotation(param.n, s.shift) * df));
   }
   const double mean_uv_edge = uv_edges > 0 ? uv_edge_sum / uv_edges : 0.0;
   m.seam_mismatch_relative = mean_uv_edge > 0.0 ? m.seam_mismatch / mean_uv_edge : 0.0;

@@ -120,6 +120,7 @@ void CombField(const TriMesh& mesh, const MeshGeometry& geometry, const FrameFie
                const Matchings& matchings, const CutGraph& cut, double scale,
                Parameterization* param, std::vector<int>* component,
                std::vector<int>* component_seed) {
+  const int n = param->n;
   const int num_faces = static_cast<int>(mesh.n_faces());
   param->rotation.assign(num_faces, -1);
   component->assign(num_faces, -1);
@@ -135,19 +136,28 @@ void CombField(const TriMesh& mesh, const MeshGeometry& geometry, const FrameFie
         const int f = mesh.face_handle(from).idx();
         const int i = matchings.interior_index[mesh.edge_handle(from).idx()];
         const InteriorEdge& e = geometry.interior_edges[i];
-        const int k = e.f == f ? matchings.shift[i] : 4 - matchings.shift[i];
-        param->rotation[g] = (param->rotation[f] + k) % 4;
+        const int k = e.f == f ? matchings.shift[i] : n - matchings.shift[i];
+        param->rotation[g] = (param->rotation[f] + k) % n;
       });
   for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
     const InteriorEdge& e = geometry.interior_edges[i];
     if (!cut.seam[e.edge_index] &&
-        (param->rotation[e.f] + matchings.shift[i] - param->rotation[e.g] + 4) % 4 != 0)
+        (param->rotation[e.f] + matchings.shift[i] - param->rotation[e.g] + n) % n != 0)
       ++param->comb_mismatches;
   }
   param->combed = FrameField(num_faces);
-  for (int f = 0; f < num_faces; ++f)
-    param->combed.set(f, scale * FrameVector(field, f, param->rotation[f]),
-                      scale * FrameVector(field, f, (param->rotation[f] + 1) % 4));
+  for (int f = 0; f < num_faces; ++f) {
+    const int r = param->rotation[f];
+    if (n == 6) {
+      // psi = a + omega b, grad a = V[r], grad b = V[r + 2] (IntegrationOptions::n).
+      const std::complex<double> a = SixFieldVector(field, f, r);
+      const std::complex<double> b = SixFieldVector(field, f, (r + 2) % 6);
+      param->combed.set(f, scale * (a + 0.5 * b), scale * (0.86602540378443864676 * b));
+    } else {
+      param->combed.set(f, scale * FrameVector(field, f, r),
+                        scale * FrameVector(field, f, (r + 1) % 4));
+    }
+  }
 }
 
 // The seam edges with the corner copies on both sides and the shift between the combed frames.
@@ -159,9 +169,10 @@ void CollectSeams(const TriMesh& mesh, const MeshGeometry& geometry, const Match
     SeamEdge s;
     s.interior_edge = matchings.interior_index[eh.idx()];
     const InteriorEdge& e = geometry.interior_edges[s.interior_edge];
+    const int n = param->n;
     s.shift =
-        ((param->rotation[e.f] + matchings.shift[s.interior_edge] - param->rotation[e.g]) % 4 + 4) %
-        4;
+        ((param->rotation[e.f] + matchings.shift[s.interior_edge] - param->rotation[e.g]) % n + n) %
+        n;
     for (int j = 0; j < 3; ++j) {
       const int v = face_vertices[e.f][j];
       if (v == e.v0) s.f_side[0] = param->corner[e.f][j];
@@ -380,7 +391,7 @@ bool EliminateSeams(const Parameterization& param, const IntegrationOptions& opt
   const int num_translations = static_cast<int>(param.seams.size());
   for (int i = 0; i < num_translations; ++i) {
     const SeamEdge& s = param.seams[i];
-    const Complex R = PowI(s.shift);
+    const Complex R = SeamRotation(param.n, s.shift);
     for (int j = 0; j < 2; ++j)  // psi_g - R psi_f - t = 0
       eliminator.AddConstraint({{s.g_side[j], 1.0}, {s.f_side[j], -R}, {num_copies + i, -1.0}});
   }
@@ -459,8 +470,16 @@ SeamlessSystem::SeamlessSystem(const TriMesh& mesh, const MeshGeometry& geometry
                                const FrameField& field, const IntegrationOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   IntegrationResult& result = result_;
-  result.matchings = ComputeMatchings(mesh, geometry, field);
-  result.singularities = ComputeSingularities(mesh, geometry, field, result.matchings);
+  const bool six = options.n == 6;
+  if (options.n != 4 && !six) {
+    result.error = "integration: n = " + std::to_string(options.n) + " (4 or 6 are supported)";
+    return;
+  }
+  result.param.n = options.n;
+  result.matchings = six ? ComputeSixFieldMatchings(mesh, geometry, field)
+                         : ComputeMatchings(mesh, geometry, field);
+  result.singularities = six ? ComputeSixFieldSingularities(mesh, geometry, field, result.matchings)
+                             : ComputeSingularities(mesh, geometry, field, result.matchings);
   result.cut = ComputeCutGraph(mesh, result.singularities.vertex);
   auto lap = [last = start]() mutable {
     const auto now = std::chrono::steady_clock::now();

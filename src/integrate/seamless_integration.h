@@ -38,6 +38,16 @@ inline std::complex<double> PowI(int k) {
   return powers[((k % 4) + 4) % 4];
 }
 
+// The rotation of a seam transition psi_g = R psi_f + t of an n-field's parameterization:
+// i^k for frames (n = 4), omega^k with omega = exp(i pi / 3) for 6-fields (n = 6).
+inline std::complex<double> SeamRotation(int n, int k) {
+  if (n != 6) return PowI(k);
+  constexpr double h = 0.86602540378443864676;  // sqrt(3) / 2
+  static const std::complex<double> powers[6] = {{1, 0},  {0.5, h},   {-0.5, h},
+                                                 {-1, 0}, {-0.5, -h}, {0.5, -h}};
+  return powers[((k % 6) + 6) % 6];
+}
+
 struct SeamEdge {
   int interior_edge = -1;     // index into MeshGeometry::interior_edges
   int shift = 0;              // k' of the combed frames, f -> g
@@ -46,11 +56,14 @@ struct SeamEdge {
 };
 
 struct Parameterization {
+  int n = 4;  // the field's symmetry: 4 (frames) or 6 (6-fields, see IntegrationOptions::n)
   std::vector<std::array<int, 3>> corner;  // per face: cut-mesh vertex of each corner (file order)
   std::vector<int> vertex_of;              // per cut-mesh vertex: its mesh vertex
   std::vector<std::complex<double>> uv;    // per cut-mesh vertex: u + i v
-  std::vector<int> rotation;               // per face: combing shift r_f
-  FrameField combed;                       // alpha~, beta~ (local frames)
+  std::vector<int> rotation;               // per face: combing shift r_f, in 0..n-1
+  // The gradients the map is fitted to, grad u ~ alpha~ and grad v ~ beta~ (local frames): a
+  // frame field's combed vectors; for a 6-field, those of psi = a + omega b (below).
+  FrameField combed;
   std::vector<SeamEdge> seams;
   int cut_mesh_euler = 0;   // V - E + F of the cut mesh: 1 per disk
   int comb_mismatches = 0;  // non-seam edges whose combed matching is not the identity (0 expected)
@@ -76,6 +89,14 @@ struct IntegrationResult {
 // are those of an earlier IntegrateField on the same mesh and field (they are deterministic).
 // With fixed vertices, a component that has one gets no extra gauge vertex at 0.
 struct IntegrationOptions {
+  // 4: `field` is a frame field. 6: a 6-field (alpha, beta, gamma = -alpha - beta;
+  // docs/n_polyvectors.md): its matchings are rotations of the 6-set by k * 60 degrees, the
+  // combed alpha~ = V[r], beta~ = V[r + 2] are the gradients of lattice coordinates a, b, and
+  // the map is psi = a + omega b in the plane (Cartesian UVs: the integer points of (a, b) are
+  // the Eisenstein integers), so that a seam is psi_g = omega^k psi_f + t (SeamRotation); the
+  // fitted gradients are then grad u = alpha~ + beta~ / 2, grad v = (sqrt 3 / 2) beta~, whose
+  // error |grad psi - .|^2 weighs the three line fields alike.
+  int n = 4;
   double scale = 1.0;
   std::vector<std::pair<int, std::complex<double>>> fixed_translations;
   std::vector<std::pair<int, std::complex<double>>> fixed_vertices;
