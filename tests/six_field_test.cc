@@ -29,6 +29,7 @@
 #include "integrate/seamless_integration.h"
 #include "mesh/mesh_geometry.h"
 #include "mesh/tri_mesh.h"
+#include "solve/staged_solver.h"
 #include "test_meshes.h"
 
 namespace ipvf {
@@ -294,6 +295,52 @@ TEST(SixFieldTest, APlanarGradientSixFieldIntegratesToItsMap) {
     const std::complex<double> psi = c * std::complex<double>(p[0] - p0[0], p[1] - p0[1]);
     EXPECT_LT(std::abs(r.param.uv[k] - r.param.uv[0] - psi), 1e-9) << k;
   }
+}
+
+// The pipeline's own solver on a 6-field (SolverOptions::n = 6: the builder's 6-field edge terms,
+// the paper's schedule, the default Gauss-Newton on CHOLMOD): from the smoothest 6-field on the
+// bumpy sphere, 60 iterations bring the largest PolyCurl residual down by 100x or more, keep every
+// face's Im(beta conj(alpha)) > 0 and the 12 x +1/6, and the field integrates with 6-fold
+// transitions without a flipped face. Hand-coded and autodiff Jacobians give the same run.
+TEST(SixFieldTest, TheStagedSolverSolvesASixField) {
+  const TriMesh mesh = test::MakeBumpySphereMesh(2, 0.15, 3.0);
+  const SixRun run = SmoothestOn(mesh);
+  SolverOptions options;
+  options.n = 6;
+  options.barrier_s = 0.43;  // s = 0.5 scaled by a regular 6-set's Im(beta conj(alpha)), sin 120
+  options.max_iterations = 60;
+  options.num_threads = 1;
+  std::string error;
+  ASSERT_TRUE(options.IsValid(&error)) << error;
+  FrameField solved = run.field;
+  const SolveReport report = StagedSolver(options).Solve(run.geometry, {}, &solved);
+  ASSERT_TRUE(report.ok) << report.error;
+  EXPECT_EQ(report.total_accepted_steps, 60);
+  const double before = MaxCurl(run.geometry, run.field), after = MaxCurl(run.geometry, solved);
+  std::printf("6-field staged solve: max PolyCurl %.3g -> %.3g in %d stages\n", before, after,
+              static_cast<int>(report.stages.size()));
+  EXPECT_LT(after, before / 100.0);
+  for (int f = 0; f < solved.num_faces(); ++f)
+    ASSERT_GT(solved.orientation(f), 0.0) << "face " << f;
+  IntegrationOptions six;
+  six.n = 6;
+  const IntegrationResult r = IntegrateField(mesh, run.geometry, solved, six);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.singularities.index_sum, 12);
+  EXPECT_EQ(MeasureParameterization(mesh, run.geometry, r.param).flipped_faces, 0);
+
+  options.hand_coded_jacobians = false;
+  options.max_iterations = 10;
+  FrameField autodiff = run.field, hand = run.field;
+  StagedSolver(options).Solve(run.geometry, {}, &autodiff);
+  options.hand_coded_jacobians = true;
+  StagedSolver(options).Solve(run.geometry, {}, &hand);
+  for (size_t k = 0; k < hand.data().size(); ++k)
+    EXPECT_NEAR(hand.data()[k], autodiff.data()[k], 1e-9) << k;
+  SolverOptions five;
+  five.n = 5;
+  EXPECT_FALSE(five.IsValid(&error));
+  EXPECT_EQ(error, "n must be 4 or 6 (got 5)");
 }
 
 }  // namespace

@@ -10,6 +10,9 @@
 #include "cost_functions/matched_curl_term.h"
 #include "cost_functions/polycurl_term.h"
 #include "cost_functions/polyquotient_term.h"
+#include "cost_functions/six_order_term.h"
+#include "cost_functions/six_polycurl_term.h"
+#include "cost_functions/six_smoothness_term.h"
 #include "cost_functions/smoothness_term.h"
 
 namespace ipvf {
@@ -55,7 +58,8 @@ IntegrableFieldProblem::IntegrableFieldProblem(const MeshGeometry& geometry,
     : field_(field),
       geometry_(geometry),
       hand_coded_(options.hand_coded_jacobians),
-      w_matched_(options.w_matched_curl),
+      six_(options.n == 6),
+      w_matched_(options.n == 6 ? 0.0 : options.w_matched_curl),
       w_s_(options.w_smooth) {
   CreateProblem(constraints);
   AddEdgeTerms(options);
@@ -104,21 +108,32 @@ void IntegrableFieldProblem::AddEdgeTerms(const SolverOptions& options) {
   }
 }
 
+// For 6-fields (SolverOptions::n = 6, docs/n_polyvectors.md §1-3): the smoothness of C4 and
+// C0 at unit scale, PolyCurl's c4 and c0 at w_p^(1/2) and w_p^(3/2) (§2 "Weights", the length
+// unit 1 as for frames), and the order term at w_q^(1/2) in the PolyQuotient's place.
 void IntegrableFieldProblem::AddSmoothness(const InteriorEdge& edge) {
-  AddBlock(Term::kSmoothness,
-           NewCost<SmoothnessCost, SmoothnessFunctor>(hand_coded_, edge.constants, 1.0),
-           smoothness_loss_.get(), field_->face(edge.f), field_->face(edge.g));
+  AddBlock(
+      Term::kSmoothness,
+      six_ ? NewCost<SixSmoothnessCost, SixSmoothnessFunctor>(hand_coded_, edge.constants, 1.0, 1.0)
+           : NewCost<SmoothnessCost, SmoothnessFunctor>(hand_coded_, edge.constants, 1.0),
+      smoothness_loss_.get(), field_->face(edge.f), field_->face(edge.g));
 }
 
 void IntegrableFieldProblem::AddPolyCurl(const InteriorEdge& edge, double scale0, double scale2) {
-  AddBlock(Term::kPolyCurl,
-           NewCost<PolyCurlCost, PolyCurlFunctor>(hand_coded_, edge.constants, scale0, scale2),
-           nullptr, field_->face(edge.f), field_->face(edge.g));
+  // scale2 = w_p^(1/2), scale0 = w_p (frames); a 6-field's c0 gets w_p^(3/2) = scale0 scale2.
+  AddBlock(
+      Term::kPolyCurl,
+      six_ ? NewCost<SixPolyCurlCost, SixPolyCurlFunctor>(hand_coded_, edge.constants, scale2,
+                                                          scale0 * scale2)
+           : NewCost<PolyCurlCost, PolyCurlFunctor>(hand_coded_, edge.constants, scale0, scale2),
+      nullptr, field_->face(edge.f), field_->face(edge.g));
 }
 
 void IntegrableFieldProblem::AddPolyQuotient(const InteriorEdge& edge, double scale) {
   AddBlock(Term::kPolyQuotient,
-           NewCost<PolyQuotientCost, PolyQuotientFunctor>(hand_coded_, edge.constants, scale),
+           six_
+               ? NewCost<SixOrderCost, SixOrderFunctor>(hand_coded_, edge.constants, scale)
+               : NewCost<PolyQuotientCost, PolyQuotientFunctor>(hand_coded_, edge.constants, scale),
            nullptr, field_->face(edge.f), field_->face(edge.g));
 }
 

@@ -106,6 +106,7 @@ class IntegrableFieldProblem {
   std::unique_ptr<ceres::LossFunctionWrapper> matched_loss_;
   bool matched_on_ = false;
   bool hand_coded_ = true;  // SolverOptions::hand_coded_jacobians
+  bool six_ = false;        // SolverOptions::n == 6: the 6-field edge terms
   double w_matched_ = 0.0;
   double w_s_ = 1.0;
   double w_r_ = 1.0;

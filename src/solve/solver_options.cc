@@ -121,6 +121,10 @@ bool SolverOptions::IsValid(std::string* error) const {
       !NonNegative(function_tolerance, "function_tolerance", error) ||
       !Positive(cg_tolerance, "cg_tolerance", error))
     return false;
+  if (n != 4 && n != 6) {
+    *error = "n must be 4 or 6 (got " + std::to_string(n) + ")";
+    return false;
+  }
   if (matched_curl_settle < 0) {
     *error = "matched_curl_settle must be >= 0 (got " + std::to_string(matched_curl_settle) + ")";
     return false;

@@ -44,6 +44,12 @@ ceres::LinearSolverType CeresType(LinearSolver s);
 ceres::SparseLinearAlgebraLibraryType CeresType(SparseLibrary l);
 
 struct SolverOptions {
+  // The field's symmetry: 4, a frame field (the paper); 6, a 6-field (alpha, beta, gamma =
+  // -alpha - beta in the same 4-blocks; docs/n_polyvectors.md): the edge terms are then the
+  // 6-field smoothness, PolyCurl and order terms (cost_functions/six_*), and the matched curl is
+  // not in the problem (it is defined for frames only).
+  int n = 4;
+
   // ---- Energy weights (paper §5 "Parameters"; defaults are the paper's) ----
   double w_smooth = 1.0;           // w_s, Eq. 18 (initial value; decays by stage)
   double w_polycurl = 10.0;        // w_p, Eq. 19: Delta c0 weighted w_p^2, Delta c2 w_p
