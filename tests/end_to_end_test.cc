@@ -308,6 +308,46 @@ TEST(EndToEndTest, RealMeshWithoutConstraints) {
   EXPECT_EQ(report["integration"]["singularity_index_sum"].get<double>(), 2.0);  // chi of a sphere
 }
 
+// --n=6 (docs/n_polyvectors.md): the smoothest 6-field solved with the 6-field terms to the
+// strict stopping test, integrated with 6-fold transitions; field.rawfield and
+// singularities.sings say N = 6, the indices in sixths sum to chi (0 on the torus) and no face
+// flips. What the 6-field path does not support yet, and --n other than 4 or 6, is refused in
+// one line with no output.
+TEST(EndToEndTest, SixFieldOnATorus) {
+  IPVF_TEST_MESH(mesh, "torus.obj");
+  const std::string out = testing::TempDir() + "/e2e_six";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(RunIpvf("--mesh=" + mesh + " --n=6 --num_threads=1 --quiet --output_dir=" + out, &log),
+            0)
+      << log;
+  const auto report = ReadJson(out + "/report.json");
+  EXPECT_EQ(report["n"].get<int>(), 6);
+  EXPECT_EQ(report["initial_field"]["source"].get<std::string>(), "smoothest 6-field");
+  EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0);
+  EXPECT_LT(report["integration"]["seam_mismatch"].get<double>(), 1e-9);
+  EXPECT_EQ(report["integration"]["singularity_index_sum"].get<double>(), 0.0);
+  EXPECT_GT(report["integration"]["singularities"].get<int>(), 0);
+  EXPECT_LT(report["result"]["diagnostics"]["curl_max"].get<double>(), 1e-3);
+  std::ifstream field(out + "/field.rawfield"), sings(out + "/singularities.sings");
+  int n = 0, faces = 0;
+  field >> n >> faces;
+  EXPECT_EQ(n, 6);
+  EXPECT_EQ(faces, report["mesh"]["faces"].get<int>());
+  sings >> n;
+  EXPECT_EQ(n, 6);
+
+  const std::string refused = testing::TempDir() + "/e2e_six_refused";
+  fs::remove_all(refused);
+  EXPECT_EQ(RunIpvf("--mesh=" + mesh + " --n=6 --target_quads=100 --output_dir=" + refused, &log),
+            1);
+  EXPECT_NE(log.find("--n=6 does not support --quad_size/--target_quads yet"), std::string::npos)
+      << log;
+  EXPECT_EQ(RunIpvf("--mesh=" + mesh + " --n=5 --output_dir=" + refused, &log), 1);
+  EXPECT_NE(log.find("--n must be 4 (frames) or 6 (6-fields) (got 5)"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST(EndToEndTest, EveryComponentIsSolvedAndReported) {
   // Two disjoint curved patches in one OBJ: both are solved, and report.json has one entry per
   // component whose faces add up to the mesh.

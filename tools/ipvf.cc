@@ -130,6 +130,11 @@ DEFINE_string(render_view, "",
               "bottom, or the direction x,y,z the camera looks along.");
 
 // ---- Energy weights (paper Eq. 16-23; defaults = paper §5) ----
+DEFINE_int32(n, kSolver.n,
+             "The field's symmetry: 4, a frame field (the paper); 6, a 6-field, three line fields "
+             "summing to zero (docs/n_polyvectors.md): field.rawfield with N = 6, param.obj with "
+             "Cartesian UVs of the triangular lattice, indices in sixths. For now --n=6 runs "
+             "without constraints, --init_field, quads or --render.");
 DEFINE_double(w_smooth, kSolver.w_smooth, "w_s, smoothness (Eq. 18), initial value.");
 DEFINE_double(w_polycurl, kSolver.w_polycurl,
               "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
@@ -280,6 +285,22 @@ bool CheckRunFlags(std::string* error) {
   };
   if (FLAGS_mesh.empty()) return fail("--mesh is required");
   if (FLAGS_output_dir.empty()) return fail("--output_dir is required");
+  if (FLAGS_n != 4 && FLAGS_n != 6)
+    return fail("--n must be 4 (frames) or 6 (6-fields) (got " + std::to_string(FLAGS_n) + ")");
+  if (FLAGS_n == 6) {
+    // What the 6-field path does not have yet (docs/n_polyvectors.md, "Status").
+    const std::pair<bool, const char*> unsupported[] = {
+        {!FLAGS_constraints.empty() || !FLAGS_constraints_dmat.empty(), "--constraints"},
+        {!FLAGS_strokes.empty(), "--strokes"},
+        {!FLAGS_init_field.empty(), "--init_field"},
+        {FLAGS_curvature_constraints > 0.0, "--curvature_constraints"},
+        {FLAGS_align_sharp_edges > 0.0 || FLAGS_align_boundary,
+         "--align_sharp_edges/--align_boundary"},
+        {FLAGS_quad_size > 0.0 || FLAGS_target_quads > 0, "--quad_size/--target_quads"},
+        {FLAGS_render, "--render"}};
+    for (const auto& [given, flag] : unsupported)
+      if (given) return fail(std::string("--n=6 does not support ") + flag + " yet");
+  }
   if (!(FLAGS_stop_curl >= 0.0) || !std::isfinite(FLAGS_stop_curl))
     return fail("--stop_curl must be >= 0 (got " + std::to_string(FLAGS_stop_curl) + ")");
   if (!(FLAGS_stop_poisson_error > 0.0) || !std::isfinite(FLAGS_stop_poisson_error))
@@ -384,7 +405,7 @@ const std::vector<ipvf::FlagGroup> kHelpGroups = {
       "feature_min_chain_edges", "feature_corner_angle", "init_field", "init_field_convention",
       "init_noise", "init_noise_seed", "repair", "repair_min_component_faces"}},
     {"Field (the energy of paper Eq. 16-23)",
-     {"w_smooth", "w_polycurl", "w_polyquotient", "w_barrier", "barrier_s", "w_constraint",
+     {"n", "w_smooth", "w_polycurl", "w_polyquotient", "w_barrier", "barrier_s", "w_constraint",
       "partial_constraints", "w_regularization", "w_regularization_unconstrained", "w_matched_curl",
       "matched_curl_settle", "matched_curl_flip_free"}},
     {"Solve (schedule and minimizer)",
@@ -408,6 +429,7 @@ bool PipelineOptionsFromFlags(ipvf::PipelineOptions* options, std::string* error
     *error = "--" + *error;
     return false;
   }
+  options->solver.n = FLAGS_n;
   options->stopping.enabled = FLAGS_stopping_test;
   options->stopping.poisson_error = FLAGS_stop_poisson_error;
   options->stopping.curl_max = FLAGS_stop_curl;

@@ -29,21 +29,52 @@ Eigen::Vector3d EdgeDirection(const TriMesh& mesh, const InteriorEdge& edge) {
   return Eigen::Vector3d(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]).normalized();
 }
 
-std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
-                                        const FrameField& field) {
+namespace {
+
+// Per interior edge, edge_curl(edge) over the field's mean length.
+template <typename EdgeCurl>
+std::vector<double> RelativeCurl(const MeshGeometry& geometry, const FrameField& field,
+                                 const EdgeCurl& edge_curl) {
   const double mean_length = field.MeanLength();
   const double inv = mean_length > 0.0 ? 1.0 / mean_length : 1.0;
   std::vector<double> curl(geometry.interior_edges.size(), 0.0);
-  for (size_t i = 0; i < geometry.interior_edges.size(); ++i) {
-    const InteriorEdge& edge = geometry.interior_edges[i];
+  for (size_t i = 0; i < geometry.interior_edges.size(); ++i)
+    curl[i] = edge_curl(geometry.interior_edges[i]) * inv;
+  return curl;
+}
+
+}  // namespace
+
+std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
+                                        const FrameField& field) {
+  return RelativeCurl(geometry, field, [&](const InteriorEdge& edge) {
     double c = 0.0;
     BestOrderPreservingShift(
         EdgeDirection(mesh, edge), geometry.ToWorld(edge.f, field.alpha(edge.f)),
         geometry.ToWorld(edge.f, field.beta(edge.f)), geometry.ToWorld(edge.g, field.alpha(edge.g)),
         geometry.ToWorld(edge.g, field.beta(edge.g)), &c);
-    curl[i] = c * inv;
-  }
-  return curl;
+    return c;
+  });
+}
+
+std::vector<double> SixFieldCurl(const TriMesh& mesh, const MeshGeometry& geometry,
+                                 const FrameField& field) {
+  return RelativeCurl(geometry, field, [&](const InteriorEdge& edge) {
+    const Eigen::Vector3d e = EdgeDirection(mesh, edge);
+    Eigen::Vector3d vf[6], vg[6];
+    for (int j = 0; j < 6; ++j) {
+      vf[j] = geometry.ToWorld(edge.f, SixFieldVector(field, edge.f, j));
+      vg[j] = geometry.ToWorld(edge.g, SixFieldVector(field, edge.g, j));
+    }
+    double best = INFINITY;
+    for (int k = 0; k < 6; ++k) {
+      double worst = 0.0;
+      for (int j = 0; j < 3; ++j)  // j + 3 is -(j): the same projection
+        worst = std::max(worst, std::abs((vf[j] - vg[(j + k) % 6]).dot(e)));
+      best = std::min(best, worst);
+    }
+    return best;
+  });
 }
 
 CurlStats SummarizeCurl(const MeshGeometry& geometry, const std::vector<double>& curl,

@@ -41,6 +41,14 @@ Eigen::Vector3d EdgeDirection(const TriMesh& mesh, const InteriorEdge& edge);
 std::vector<double> OrderPreservingCurl(const TriMesh& mesh, const MeshGeometry& geometry,
                                         const FrameField& field);
 
+// The same for a 6-field (docs/n_polyvectors.md; alpha, beta, gamma = -alpha - beta): per
+// interior edge, the smallest over the six cyclic shifts k of max_j |<V_f[j] - V_g[j + k], e>|
+// (V = SixFieldVector's counter-clockwise 6-set, j over alpha, -gamma, beta), divided by the
+// field's mean |alpha|, |beta|. Zero exactly when the 6-field is curl-free with an
+// order-preserving matching across that edge.
+std::vector<double> SixFieldCurl(const TriMesh& mesh, const MeshGeometry& geometry,
+                                 const FrameField& field);
+
 // `constrained` may be empty (no face constrained).
 CurlStats SummarizeCurl(const MeshGeometry& geometry, const std::vector<double>& curl,
                         const std::vector<bool>& constrained);

@@ -48,8 +48,8 @@ std::string FormatParamPly(const TriMesh& mesh, const Parameterization& param) {
   return FormatPly(ply);
 }
 
-std::string FormatSings(const Singularities& s) {
-  std::string out = "4 " + std::to_string(s.vertex.size()) + "\n";
+std::string FormatSings(const Singularities& s, int n) {
+  std::string out = std::to_string(n) + " " + std::to_string(s.vertex.size()) + "\n";
   for (size_t i = 0; i < s.vertex.size(); ++i)
     out += std::to_string(s.vertex[i]) + " " + std::to_string(s.index[i]) + "\n";
   return out;

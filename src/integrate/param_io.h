@@ -21,7 +21,7 @@ namespace ipvf {
 
 std::string FormatParamObj(const TriMesh& mesh, const Parameterization& param);
 std::string FormatParamPly(const TriMesh& mesh, const Parameterization& param);
-std::string FormatSings(const Singularities& singularities);
+std::string FormatSings(const Singularities& singularities, int n = 4);
 std::string FormatSeams(const TriMesh& mesh, const CutGraph& cut);
 
 // param.obj as read back: its vertices, its (triangle) faces, and per face the (u, v) of its

@@ -92,6 +92,9 @@ bool InitialFieldOn(const FieldInputs& inputs, const MeshInput& input, const Fra
                     FrameField* field, InitialFieldInfo* info, std::string* error) {
   const bool copy = design != nullptr && design->t > 0.0;
   *info = InitialFieldInfo();
+  if (inputs.n == 6)  // no constraints, no file (ipvf's --n checks): the smoothest 6-field
+    return SmoothestSixField(copy ? design->geometry : input.geometry, input.component_of_face,
+                             input.num_components, field, info, error);
   if (!inputs.init_field_path.empty()) {
     *field = copy ? FaceTransfer(input.mesh, input.geometry, design->mesh, design->geometry)
                         .Gradients(file_field)
@@ -211,6 +214,7 @@ double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry) {
 bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
                         const ConstraintSet& constraints, InitialFieldResult* result,
                         std::string* error) {
+  result->n = inputs.n;
   FrameField file_field;
   if (!ReadFieldFile(inputs, input.geometry, &file_field, error)) return false;
   const bool quads = inputs.quad_size > 0.0 || inputs.target_quads > 0;
@@ -227,6 +231,7 @@ bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
     result->info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,
                                                 constraints.constrained, &result->field);
   result->source = !inputs.init_field_path.empty()     ? "file"
+                   : inputs.n == 6                     ? "smoothest 6-field"
                    : result->solve_constraints.empty() ? "cross field"
                                                        : "constraints";
   result->diagnostics = Diagnose(DomainOf(input, constraints, *result), result->field);

@@ -38,6 +38,9 @@
 namespace ipvf {
 
 struct FieldInputs {
+  // The field's symmetry (--n): 4, frames; 6, 6-fields (docs/n_polyvectors.md; field-only runs
+  // without constraints for now). Set from SolverOptions::n (EffectiveOptions).
+  int n = 4;
   std::string mesh_path;
   MeshRepair repair;               // --repair: what may be changed in a defective mesh
   std::string constraints_path;    // text format; empty = none
@@ -114,6 +117,7 @@ struct IntegrationSummary {
 struct FieldDiagnostics {
   CurlStats curl;
   TermMeasures terms;
+  bool has_terms = true;  // false for a 6-field: `terms` are the frame terms' (not written)
   LengthStats length;
   double min_orientation = 0.0;
   int reversed_faces = 0;          // Im(beta conj(alpha)) <= 0
@@ -196,6 +200,7 @@ struct InitialFieldResult {
   std::string source;  // "constraints", "cross field", "file"
   FieldDiagnostics diagnostics;
   std::vector<std::string> warnings;  // about the design (also in report.json)
+  int n = 4;                          // FieldInputs::n: the field is a 6-field when 6
 
   bool has_copy() const { return design.active && design.t > 0.0; }
 };
@@ -207,6 +212,7 @@ struct SolveDomain {
   const MeshGeometry& geometry;
   const std::vector<FaceConstraint>& constraints;  // at the field's scale
   const std::vector<bool>& constrained;            // per face
+  int n = 4;                                       // InitialFieldResult::n
 };
 SolveDomain DomainOf(const MeshInput& input, const ConstraintSet& constraints,
                      const InitialFieldResult& initial);
@@ -322,8 +328,11 @@ std::vector<std::string> PrepareWarnings(const FieldRun& run);
 // Diagnostics of a field of the solve (on the design copy when there is one); DiagnoseOn, of a
 // field on any mesh (constrained: the faces left out of the curl summary, or empty).
 FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);
+// n = 6: a 6-field's curl (SixFieldCurl); its term measures are left 0 (ComputeTermMeasures is
+// the frame terms').
 FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
-                            const std::vector<bool>& constrained, const FrameField& field);
+                            const std::vector<bool>& constrained, const FrameField& field,
+                            int n = 4);
 
 // Integrates `field` and measures the result.
 IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,

@@ -20,7 +20,8 @@ MeshResults ResultsOnMesh(const FieldRun& run) {
   r.measures = run.solve.measures;
   if (run.quad.ok) r.grid = run.quad.grid;
   if (run.quads_on_proxy) {  // the proxy's own results: nothing to carry
-    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, run.proxy.constrained, r.field);
+    r.diagnostics = DiagnoseOn(run.proxy.mesh, run.proxy.geometry, run.proxy.constrained, r.field,
+                               run.initial.n);
     return r;
   }
   if (run.initial.has_copy()) {
@@ -40,7 +41,8 @@ MeshResults ResultsOnMesh(const FieldRun& run) {
           MeasureParameterization(input.mesh, input.geometry, r.grid.rounded.param);
     }
   }
-  r.diagnostics = DiagnoseOn(input.mesh, input.geometry, run.constraints.constrained, r.field);
+  r.diagnostics =
+      DiagnoseOn(input.mesh, input.geometry, run.constraints.constrained, r.field, run.initial.n);
   return r;
 }
 

@@ -1,6 +1,7 @@
 #include "pipeline/run_pipeline.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "pipeline/proxy_solve.h"
 #include "util/string_format.h"
@@ -79,11 +80,15 @@ void Solve(const PipelineOptions& options, const PipelineHooks& hooks, FieldRun*
 
 PipelineOptions EffectiveOptions(const PipelineOptions& options) {
   PipelineOptions o = options;
+  // A regular unit 6-set has Im(beta conj(alpha)) = sin 120 deg where a unit frame has 1: the
+  // barrier starts at the same fraction of it (docs/n_polyvectors.md section 4).
+  if (o.solver.n == 6 && !o.given.barrier_s) o.solver.barrier_s = 0.5 * std::sqrt(3.0) / 2.0;
   if (o.quads()) {
     if (!o.given.barrier_s) o.solver.barrier_s = o.quad_mode.barrier_s;
     if (!o.given.stop_curl) o.stopping.curl_max = o.quad_mode.stop_curl;
     if (!o.given.w_matched_curl) o.solver.w_matched_curl = o.quad_mode.w_matched_curl;
   }
+  o.inputs.n = o.solver.n;
   o.grid.quad_size = o.inputs.quad_size;
   o.grid.target_quads = o.inputs.target_quads;
   o.grid.time_limit_s = o.quad_time_limit_s;

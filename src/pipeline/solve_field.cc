@@ -12,14 +12,19 @@ SolveDomain DomainOf(const MeshInput& input, const ConstraintSet& constraints,
                      const InitialFieldResult& initial) {
   const bool copy = initial.has_copy();
   return {copy ? initial.design.mesh : input.mesh, copy ? initial.design.geometry : input.geometry,
-          initial.solve_constraints, constraints.constrained};
+          initial.solve_constraints, constraints.constrained, initial.n};
 }
 
 FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
-                            const std::vector<bool>& constrained, const FrameField& field) {
+                            const std::vector<bool>& constrained, const FrameField& field, int n) {
   FieldDiagnostics d;
-  d.curl = SummarizeCurl(geometry, OrderPreservingCurl(mesh, geometry, field), constrained);
-  d.terms = ComputeTermMeasures(geometry, field);
+  if (n == 6) {
+    d.curl = SummarizeCurl(geometry, SixFieldCurl(mesh, geometry, field), constrained);
+    d.has_terms = false;
+  } else {
+    d.curl = SummarizeCurl(geometry, OrderPreservingCurl(mesh, geometry, field), constrained);
+    d.terms = ComputeTermMeasures(geometry, field);
+  }
   d.length = FieldLengthStats(field, constrained);
   d.min_orientation = INFINITY;
   for (int f = 0; f < field.num_faces(); ++f) {
@@ -30,13 +35,15 @@ FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
 }
 
 FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field) {
-  return DiagnoseOn(domain.mesh, domain.geometry, domain.constrained, field);
+  return DiagnoseOn(domain.mesh, domain.geometry, domain.constrained, field, domain.n);
 }
 
 IntegrationSummary IntegrateAndMeasure(const SolveDomain& domain, const FrameField& field,
                                        IntegrationResult* result, ParamMeasures* measures) {
   IntegrationSummary summary;
-  *result = IntegrateField(domain.mesh, domain.geometry, field);
+  IntegrationOptions options;
+  options.n = domain.n;
+  *result = IntegrateField(domain.mesh, domain.geometry, field, options);
   summary.ok = result->ok;
   summary.seconds = result->seconds;
   summary.topology_seconds = result->topology_seconds;
@@ -82,7 +89,7 @@ class FieldSolve {
         initial_(initial),
         progress_(progress),
         first_(first),
-        matched_curl_(options.w_matched_curl > 0.0 && stopping.enabled),
+        matched_curl_(options.w_matched_curl > 0.0 && stopping.enabled && domain.n == 4),
         cancel_pairs_(initial.design.active && initial.design.cancel_pairs) {}
 
   SolveResult Run() {
@@ -91,8 +98,11 @@ class FieldSolve {
     // The singularities of the stage before (of the starting field before the first stage),
     // for the births and cancellations of each stage.
     if (stopping_.enabled)
-      previous_ = ComputeSingularities(domain_.mesh, domain_.geometry, first_,
-                                       ComputeMatchings(domain_.mesh, domain_.geometry, first_));
+      previous_ =
+          domain_.n == 6
+              ? ComputeSixFieldSingularities(domain_.mesh, domain_.geometry, first_)
+              : ComputeSingularities(domain_.mesh, domain_.geometry, first_,
+                                     ComputeMatchings(domain_.mesh, domain_.geometry, first_));
     StageEditor editor;
     if (cancel_pairs_ || matched_curl_)
       editor = [this](int next_stage, FrameField* field, StageControl* control) {

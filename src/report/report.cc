@@ -37,20 +37,25 @@ json Integration(const IntegrationSummary& i) {
 }
 
 json Diagnostics(const FieldDiagnostics& d) {
-  return json{{"curl_max", d.curl.max},
-              {"curl_mean", d.curl.mean},
-              {"curl_argmax_edge", d.curl.argmax_edge},
-              {"curl_max_excluding_constrained_pairs", d.curl.max_unconstrained_pairs},
-              {"curl_mean_excluding_constrained_pairs", d.curl.mean_unconstrained_pairs},
-              {"polycurl_max", d.terms.polycurl_max},
-              {"polycurl_mean", d.terms.polycurl_mean},
-              {"polyquotient_max", d.terms.polyquotient_max},
-              {"polyquotient_mean", d.terms.polyquotient_mean},
-              {"min_orientation", d.min_orientation},
-              {"reversed_faces", d.reversed_faces},
-              {"length_mean", d.length.mean},
-              {"length_constrained_mean", d.length.constrained_mean},
-              {"length_cv", d.length.cv}};
+  json j{{"curl_max", d.curl.max},
+         {"curl_mean", d.curl.mean},
+         {"curl_argmax_edge", d.curl.argmax_edge},
+         {"curl_max_excluding_constrained_pairs", d.curl.max_unconstrained_pairs},
+         {"curl_mean_excluding_constrained_pairs", d.curl.mean_unconstrained_pairs},
+         {"polycurl_max", d.terms.polycurl_max},
+         {"polycurl_mean", d.terms.polycurl_mean},
+         {"polyquotient_max", d.terms.polyquotient_max},
+         {"polyquotient_mean", d.terms.polyquotient_mean},
+         {"min_orientation", d.min_orientation},
+         {"reversed_faces", d.reversed_faces},
+         {"length_mean", d.length.mean},
+         {"length_constrained_mean", d.length.constrained_mean},
+         {"length_cv", d.length.cv}};
+  if (!d.has_terms)  // a 6-field: the frame terms' measures do not apply
+    for (const char* key :
+         {"polycurl_max", "polycurl_mean", "polyquotient_max", "polyquotient_mean"})
+      j.erase(key);
+  return j;
 }
 
 json Inputs(const FieldInputs& inputs) {
@@ -206,8 +211,10 @@ json FinalIntegration(const FieldRun& run) {
           {"seam_mismatch", m.seam_mismatch},
           {"seam_mismatch_relative", m.seam_mismatch_relative},
           {"singularities", ir.singularities.vertex.size()},
-          {"singularity_index_sum_quarter_turns", ir.singularities.index_sum},
-          {"singularity_index_sum", ir.singularities.index_sum / 4.0},
+          // Indices are in 1/n turns (n = 4 frames, 6 six-fields); the sum in quarter turns is
+          // 4 chi on a closed mesh either way.
+          {"singularity_index_sum_quarter_turns", ir.singularities.index_sum * 4 / ir.param.n},
+          {"singularity_index_sum", ir.singularities.index_sum / static_cast<double>(ir.param.n)},
           {"inconsistent_vertices", ir.singularities.inconsistent},
           {"seam_edges", ir.cut.num_seam_edges},
           {"cut_length", ir.cut.length},
@@ -460,6 +467,7 @@ std::string BuildReportJson(const FieldInputs& inputs, const FieldRun& run,
                             const std::map<std::string, std::string>& flags, double total_seconds) {
   json j;
   j["ipvf_version"] = "0.1.0";
+  j["n"] = run.initial.n;  // the field's symmetry: 4 frames, 6 six-fields (--n)
   j["inputs"] = Inputs(inputs);
   j["mesh"] = {{"vertices", run.input.mesh.n_vertices()},
                {"faces", run.input.mesh.n_faces()},

@@ -26,8 +26,10 @@ std::string KeptRounding(const IntegerGridMap& g) {
 
 bool WriteInitialField(const MeshInput& input, const InitialFieldResult& initial,
                        const std::string& dir, std::string* error) {
+  const FrameField field = InitialFieldOnMesh(input, initial);
   return WriteFileAtomically(dir + "/initial_field.rawfield",
-                             FormatRawField(InitialFieldOnMesh(input, initial), input.geometry),
+                             initial.n == 6 ? FormatSixRawField(field, input.geometry)
+                                            : FormatRawField(field, input.geometry),
                              error);
 }
 
@@ -41,13 +43,16 @@ bool WriteRunOutputs(const FieldInputs& inputs, const FieldRun& run, const Outpu
     return true;
   };
   const FrameField& result = run.on_mesh.field;
-  if (!write("field.rawfield", FormatRawField(result, ResultsGeometry(run)))) return false;
+  const bool six = run.initial.n == 6;  // Directional's N = 6 (docs/n_polyvectors.md)
+  if (!write("field.rawfield", six ? FormatSixRawField(result, ResultsGeometry(run))
+                                   : FormatRawField(result, ResultsGeometry(run))))
+    return false;
   const IntegrationResult& integration = run.on_mesh.integration;
   if (integration.ok &&
       !(write("param.obj", FormatParamObj(ResultsMesh(run), integration.param)) &&
         (!options.write_ply ||
          write("param.ply", FormatParamPly(ResultsMesh(run), integration.param))) &&
-        write("singularities.sings", FormatSings(integration.singularities)) &&
+        write("singularities.sings", FormatSings(integration.singularities, run.initial.n)) &&
         write("seams.txt", FormatSeams(ResultsMesh(run), integration.cut))))
     return false;
   if (run.quad.ok &&
