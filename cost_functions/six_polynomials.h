@@ -2,7 +2,7 @@
 // frame_polynomials.h. A 6-field is {±alpha, ±beta, ±gamma} with gamma = -alpha - beta: the
 // gradients of three coordinates of a map to the triangular lattice, so the face block is
 // z = [Re alpha, Im alpha, Re beta, Im beta] as for frames, and gamma is never a variable.
-// Nothing of the pipeline uses these terms yet (the design note's status).
+// The problem builder adds them for 6-fields (SolverOptions::n = 6, src/solve/problem_builder.cc).
 #ifndef IPVF_COST_FUNCTIONS_SIX_POLYNOMIALS_H_
 #define IPVF_COST_FUNCTIONS_SIX_POLYNOMIALS_H_
 

@@ -58,7 +58,7 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
 // gamma = omega^4 alpha (omega = e^{i pi/3}; alpha + beta + gamma = 0, Im(beta conj(alpha)) > 0),
 // whose sixth power c = alpha^6 is the smallest eigenvector of the connection Laplacian with
 // t_fg^6 (Knöppel et al. 2013, as the cross field with t^4). The frame field's two vectors are
-// alpha and beta. Nothing of the pipeline uses it yet.
+// alpha and beta. The initial field of `ipvf --n=6` (src/pipeline/design_copy.cc).
 bool SmoothestSixField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                        int num_components, FrameField* field, InitialFieldInfo* info,
                        std::string* error);
