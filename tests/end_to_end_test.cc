@@ -348,6 +348,28 @@ TEST(EndToEndTest, SixFieldOnATorus) {
   EXPECT_FALSE(fs::exists(refused));
 }
 
+// --n=6 with the sample's 42 full constraints (frames: two line families 90 degrees apart on
+// each constrained face): the constrained smoothest 6-field, then the same strict test, met
+// with no flipped face.
+TEST(EndToEndTest, SixFieldWithConstraints) {
+  const std::string src = IPVF_SOURCE_DIR;
+  const std::string out = testing::TempDir() + "/e2e_six_constrained";
+  std::string log;
+  ASSERT_EQ(RunIpvf("--mesh=" + src + "/data/inspired_mesh.obj --constraints=" + src +
+                        "/data/inspired_mesh.constraints --n=6 --num_threads=1 --quiet "
+                        "--output_dir=" +
+                        out,
+                    &log),
+            0)
+      << log;
+  const auto report = ReadJson(out + "/report.json");
+  EXPECT_EQ(report["initial_field"]["source"].get<std::string>(), "6-field constraints");
+  EXPECT_EQ(report["constraints"]["full"].get<int>(), 42);
+  EXPECT_EQ(report["integration"]["flipped_faces"].get<int>(), 0);
+  EXPECT_LT(report["result"]["diagnostics"]["curl_max_excluding_constrained_pairs"].get<double>(),
+            1e-3);
+}
+
 TEST(EndToEndTest, EveryComponentIsSolvedAndReported) {
   // Two disjoint curved patches in one OBJ: both are solved, and report.json has one entry per
   // component whose faces add up to the mesh.

@@ -23,6 +23,7 @@
 #include "cost_functions/six_order_term.h"
 #include "cost_functions/six_polycurl_term.h"
 #include "cost_functions/six_smoothness_term.h"
+#include "field/constraints.h"
 #include "field/initial_field.h"
 #include "integrate/matchings.h"
 #include "integrate/param_measures.h"
@@ -166,6 +167,43 @@ TEST(SixFieldTest, AFlatDiskHasAConstantFieldAndNoSingularity) {
   };
   for (int f = 1; f < run.field.num_faces(); ++f)
     EXPECT_LT(std::abs(sixth(f) - sixth(0)), 1e-9) << "face " << f;
+}
+
+// With constraints (SmoothestSixField's constrained path): on a flat disk one partial constraint
+// (alpha only, at length 2) makes the whole field the regular 6-set of its direction; the
+// constrained face keeps the constraint, every other face is a regular unit 6-set before the
+// length scaling, and ScaleToConstraints leaves the field at the constraint's length (partial
+// holding it). A full constraint keeps its beta on its face.
+TEST(SixFieldTest, ConstrainedSixFieldFollowsItsConstraints) {
+  const TriMesh disk = test::MakeGridMesh(8, 8, [](double, double) { return 0.0; });
+  MeshGeometry geometry;
+  std::string error;
+  ASSERT_TRUE(ComputeMeshGeometry(disk, &geometry, &error)) << error;
+  const Eigen::Vector3d world(std::cos(0.35), std::sin(0.35), 0.0);
+  FaceConstraint partial;
+  partial.face = 17;
+  partial.alpha = 2.0 * geometry.ToLocal(17, world);
+  const std::vector<int> one(geometry.num_faces(), 0);
+  FrameField field;
+  InitialFieldInfo info;
+  ASSERT_TRUE(SmoothestSixField(geometry, one, 1, &field, &info, &error, {partial}, true)) << error;
+  EXPECT_EQ(info.constrained_components, 1);
+  EXPECT_EQ(field.alpha(17), partial.alpha);
+  const std::complex<double> w2 = std::polar(1.0, 2.0 * M_PI / 3.0);
+  const std::complex<double> sixth = std::pow(std::complex<double>(world.x(), world.y()), 6);
+  for (int f = 0; f < field.num_faces(); ++f) {
+    const std::complex<double> a = field.alpha(f);
+    EXPECT_NEAR(std::abs(a), 2.0, 1e-9) << f;
+    EXPECT_LT(std::abs(field.beta(f) - w2 * a), 1e-9) << f;
+    const Eigen::Vector3d aw = geometry.ToWorld(f, a) / 2.0;
+    EXPECT_LT(std::abs(std::pow(std::complex<double>(aw.x(), aw.y()), 6) - sixth), 1e-6) << f;
+  }
+  FaceConstraint full = partial;
+  full.full = true;
+  full.beta = partial.alpha * std::polar(1.0, M_PI / 2.0);  // a frame's pair: lines 90 apart
+  ASSERT_TRUE(SmoothestSixField(geometry, one, 1, &field, &info, &error, {full}, true)) << error;
+  EXPECT_EQ(field.alpha(17), full.alpha);
+  EXPECT_EQ(field.beta(17), full.beta);
 }
 
 // The 6-field terms in a solve (docs/n_polyvectors.md's weights, the paper's w_s schedule; Ceres'

@@ -133,8 +133,10 @@ DEFINE_string(render_view, "",
 DEFINE_int32(n, kSolver.n,
              "The field's symmetry: 4, a frame field (the paper); 6, a 6-field, three line fields "
              "summing to zero (docs/n_polyvectors.md): field.rawfield with N = 6, param.obj with "
-             "Cartesian UVs of the triangular lattice, indices in sixths. For now --n=6 runs "
-             "without constraints, --init_field, quads or --render.");
+             "Cartesian UVs of the triangular lattice, indices in sixths. For now --n=6 takes "
+             "--constraints (a constraint's first vector fixes a line family; a second one, the "
+             "next) but not strokes, curvature or feature constraints, --init_field, quads or "
+             "--render.");
 DEFINE_double(w_smooth, kSolver.w_smooth, "w_s, smoothness (Eq. 18), initial value.");
 DEFINE_double(w_polycurl, kSolver.w_polycurl,
               "w_p, PolyCurl (Eq. 19): dc0 weighted w_p^2, dc2 w_p.");
@@ -290,7 +292,6 @@ bool CheckRunFlags(std::string* error) {
   if (FLAGS_n == 6) {
     // What the 6-field path does not have yet (docs/n_polyvectors.md, "Status").
     const std::pair<bool, const char*> unsupported[] = {
-        {!FLAGS_constraints.empty() || !FLAGS_constraints_dmat.empty(), "--constraints"},
         {!FLAGS_strokes.empty(), "--strokes"},
         {!FLAGS_init_field.empty(), "--init_field"},
         {FLAGS_curvature_constraints > 0.0, "--curvature_constraints"},

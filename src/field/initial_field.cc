@@ -346,6 +346,120 @@ bool SmoothestRoSyField(const MeshGeometry& geometry, const ConstraintLayout& la
   return true;
 }
 
+// Where the constraints are, and which components have some (counted in info).
+ConstraintLayout Layout(const std::vector<int>& component_of_face, int num_components,
+                        const std::vector<FaceConstraint>& constraints, InitialFieldInfo* info) {
+  ConstraintLayout layout{component_of_face,
+                          std::vector<const FaceConstraint*>(component_of_face.size()),
+                          std::vector<bool>(num_components, false)};
+  for (const FaceConstraint& c : constraints) {
+    layout.constraint_of_face[c.face] = &c;
+    layout.component_constrained[component_of_face[c.face]] = true;
+  }
+  for (int c = 0; c < num_components; ++c)
+    (layout.component_constrained[c] ? info->constrained_components
+                                     : info->cross_field_components)++;
+  return layout;
+}
+
+// A 6-field on the constrained components (docs/n_polyvectors.md section 5): the regular 6-set
+// whose sixth power c = alpha^6 is the smoothest under the constraints, c_f t^6 = c_g in least
+// squares over the interior edges with c fixed to (a / |a|)^6 on every constrained face (a the
+// constraint's alpha, partial or full): one sparse Cholesky solve. Per free face alpha =
+// (c / |c|)^(1/6), beta = omega^2 alpha; a constrained face keeps its constraint: alpha (and
+// beta for a full one; a partial one's beta is omega^2 alpha at alpha's length). Departure from
+// the frame path: a full constraint's beta does not enter the interpolation, only the solve's
+// closeness term (Eq. 23); a regular 6-set cannot hold it.
+bool ConstrainedSixField(const MeshGeometry& geometry, const ConstraintLayout& layout,
+                         FrameField* field, InitialFieldInfo* info, std::string* error) {
+  const int num_faces = geometry.num_faces();
+  std::vector<int> unknown(num_faces, -1);
+  std::vector<Complex> fixed(num_faces, 0.0);
+  int n = 0;
+  for (int f = 0; f < num_faces; ++f) {
+    if (!layout.Constrained(f)) continue;
+    const FaceConstraint* c = layout.constraint_of_face[f];
+    if (c != nullptr)
+      fixed[f] = std::pow(c->alpha / std::abs(c->alpha), 6);
+    else
+      unknown[f] = n++;
+  }
+  Triplets triplets;
+  std::vector<double> rhs_values;
+  int row = 0;
+  for (const InteriorEdge& e : geometry.interior_edges) {
+    if (!layout.Constrained(e.f) || (unknown[e.f] < 0 && unknown[e.g] < 0)) continue;
+    const Complex t2 = e.constants.t_fg * e.constants.t_fg;
+    const Complex t6 = t2 * t2 * t2;
+    // Rows (Re, Im) of c_f t^6 - c_g, the fixed values moved to the right-hand side.
+    Complex known = 0.0;
+    if (unknown[e.f] >= 0) {
+      const int u = 2 * unknown[e.f];
+      triplets.emplace_back(row, u, t6.real());
+      triplets.emplace_back(row, u + 1, -t6.imag());
+      triplets.emplace_back(row + 1, u, t6.imag());
+      triplets.emplace_back(row + 1, u + 1, t6.real());
+    } else {
+      known += fixed[e.f] * t6;
+    }
+    if (unknown[e.g] >= 0) {
+      triplets.emplace_back(row, 2 * unknown[e.g], -1.0);
+      triplets.emplace_back(row + 1, 2 * unknown[e.g] + 1, -1.0);
+    } else {
+      known -= fixed[e.g];
+    }
+    rhs_values.push_back(-known.real());
+    rhs_values.push_back(-known.imag());
+    row += 2;
+  }
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * n);
+  if (n > 0) {
+    Eigen::SparseMatrix<double> A(row, 2 * n);
+    A.setFromTriplets(triplets.begin(), triplets.end());
+    const Eigen::VectorXd rhs = Eigen::Map<const Eigen::VectorXd>(rhs_values.data(), row);
+    Eigen::SparseMatrix<double> N = A.transpose() * A;
+    const double mean_diagonal = N.diagonal().sum() / std::max(1, 2 * n);
+    for (int k = 0; k < 2 * n; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+    if (cholesky.info() != Eigen::Success) {
+      *error = "initial field: the sparse Cholesky factorization failed";
+      return false;
+    }
+    y = cholesky.solve(A.transpose() * rhs);
+    if (cholesky.info() != Eigen::Success || !y.allFinite()) {
+      *error = "initial field: the sparse Cholesky solve failed";
+      return false;
+    }
+  }
+  // The free faces at their component's mean |alpha| of the constraints (as the frame path's
+  // interpolation meets the constraints at their lengths; ScaleToConstraints then rules).
+  const int num_components = static_cast<int>(layout.component_constrained.size());
+  std::vector<double> length(num_components, 0.0);
+  std::vector<int> count(num_components, 0);
+  for (int f = 0; f < num_faces; ++f)
+    if (const FaceConstraint* c = layout.constraint_of_face[f]) {
+      length[layout.component_of_face[f]] += std::abs(c->alpha);
+      ++count[layout.component_of_face[f]];
+    }
+  const Complex omega2 = std::polar(1.0, 2.0 * M_PI / 3.0);
+  for (int f = 0; f < num_faces; ++f) {
+    if (!layout.Constrained(f)) continue;
+    const FaceConstraint* c = layout.constraint_of_face[f];
+    if (c != nullptr) {
+      field->set(f, c->alpha, c->full ? c->beta : omega2 * c->alpha);
+      continue;
+    }
+    const int component = layout.component_of_face[f];
+    const double scale = length[component] / count[component];
+    const Complex v(y[2 * unknown[f]], y[2 * unknown[f] + 1]);
+    const Complex alpha =
+        scale * (std::abs(v) > 0.0 ? std::pow(v / std::abs(v), 1.0 / 6.0) : Complex(1.0, 0.0));
+    if (std::abs(v) == 0.0) ++info->nudged_faces;
+    field->set(f, alpha, omega2 * alpha);
+  }
+  return true;
+}
+
 }  // namespace
 
 bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
@@ -357,15 +471,7 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
   *info = InitialFieldInfo();
   *field = FrameField(num_faces);
 
-  ConstraintLayout layout{component_of_face, std::vector<const FaceConstraint*>(num_faces),
-                          std::vector<bool>(num_components, false)};
-  for (const FaceConstraint& c : constraints) {
-    layout.constraint_of_face[c.face] = &c;
-    layout.component_constrained[component_of_face[c.face]] = true;
-  }
-  for (int c = 0; c < num_components; ++c)
-    (layout.component_constrained[c] ? info->constrained_components
-                                     : info->cross_field_components)++;
+  const ConstraintLayout layout = Layout(component_of_face, num_components, constraints, info);
 
   // Constrained components: one linear least-squares solve in (C0, C2).
   if (info->constrained_components > 0) {
@@ -387,15 +493,21 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
 
 bool SmoothestSixField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                        int num_components, FrameField* field, InitialFieldInfo* info,
-                       std::string* error) {
+                       std::string* error, const std::vector<FaceConstraint>& constraints,
+                       bool partial_holds_length) {
   const auto start = std::chrono::steady_clock::now();
   *info = InitialFieldInfo();
   *field = FrameField(geometry.num_faces());
-  const ConstraintLayout layout{component_of_face,
-                                std::vector<const FaceConstraint*>(geometry.num_faces()),
-                                std::vector<bool>(num_components, false)};
-  info->cross_field_components = num_components;
-  if (!SmoothestRoSyField(geometry, layout, num_components, 6, field, info, error)) return false;
+  const ConstraintLayout layout = Layout(component_of_face, num_components, constraints, info);
+  if (info->constrained_components > 0 &&
+      !ConstrainedSixField(geometry, layout, field, info, error))
+    return false;
+  if (info->cross_field_components > 0 &&
+      !SmoothestRoSyField(geometry, layout, num_components, 6, field, info, error))
+    return false;
+  if (!constraints.empty())
+    info->component_scale = ScaleToConstraints(component_of_face, num_components, constraints,
+                                               partial_holds_length, field);
   info->seconds = Seconds(start);
   return true;
 }

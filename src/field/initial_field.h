@@ -59,9 +59,14 @@ bool ComputeInitialField(const MeshGeometry& geometry, const std::vector<int>& c
 // whose sixth power c = alpha^6 is the smallest eigenvector of the connection Laplacian with
 // t_fg^6 (Knöppel et al. 2013, as the cross field with t^4). The frame field's two vectors are
 // alpha and beta. The initial field of `ipvf --n=6` (src/pipeline/design_copy.cc).
+// With constraints (their alpha, and beta for full ones, as ComputeInitialField takes them), a
+// component that has some gets the regular 6-set whose alpha^6 is the smoothest with the
+// constraints' directions fixed (ConstrainedSixField in the .cc), the constrained faces their
+// constraints, and then ScaleToConstraints as for frames.
 bool SmoothestSixField(const MeshGeometry& geometry, const std::vector<int>& component_of_face,
                        int num_components, FrameField* field, InitialFieldInfo* info,
-                       std::string* error);
+                       std::string* error, const std::vector<FaceConstraint>& constraints = {},
+                       bool partial_holds_length = false);
 
 // The one rule for the length scale a solve starts at (docs/paper_notes.md item 6), applied to
 // every field a solve starts from (computed, read with --init_field, carried to a copy). The

@@ -92,9 +92,10 @@ bool InitialFieldOn(const FieldInputs& inputs, const MeshInput& input, const Fra
                     FrameField* field, InitialFieldInfo* info, std::string* error) {
   const bool copy = design != nullptr && design->t > 0.0;
   *info = InitialFieldInfo();
-  if (inputs.n == 6)  // no constraints, no file (ipvf's --n checks): the smoothest 6-field
+  if (inputs.n == 6)  // no file (ipvf's --n checks): the smoothest 6-field, constrained or not
     return SmoothestSixField(copy ? design->geometry : input.geometry, input.component_of_face,
-                             input.num_components, field, info, error);
+                             input.num_components, field, info, error, constraints,
+                             inputs.partial_holds_length);
   if (!inputs.init_field_path.empty()) {
     *field = copy ? FaceTransfer(input.mesh, input.geometry, design->mesh, design->geometry)
                         .Gradients(file_field)
@@ -230,10 +231,11 @@ bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,
   if (inputs.init_noise > 0.0)
     result->info.perturbed_faces = PerturbField(inputs.init_noise, inputs.init_noise_seed,
                                                 constraints.constrained, &result->field);
-  result->source = !inputs.init_field_path.empty()     ? "file"
-                   : inputs.n == 6                     ? "smoothest 6-field"
-                   : result->solve_constraints.empty() ? "cross field"
-                                                       : "constraints";
+  result->source = !inputs.init_field_path.empty()                      ? "file"
+                   : inputs.n == 6 && result->solve_constraints.empty() ? "smoothest 6-field"
+                   : inputs.n == 6                                      ? "6-field constraints"
+                   : result->solve_constraints.empty()                  ? "cross field"
+                                                                        : "constraints";
   result->diagnostics = Diagnose(DomainOf(input, constraints, *result), result->field);
   return true;
 }
