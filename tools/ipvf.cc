@@ -116,8 +116,8 @@ DEFINE_int32(
     "corners over the surface after extraction (0: the integer-grid map's positions).");
 DEFINE_bool(quad_refine_at_defects, kPipeline.grid.sizing.enabled,
             "With the quad flags: when every other rounding leaves defects, round once more "
-            "with quads 2-3 times finer within two quad edges of them (where the surface turns "
-            "by more than 60 degrees within a quad edge, or has detail smaller than a quad).");
+            "with finer quads: at least 2x within two quad edges of them, and up to 3x wherever "
+            "the surface normal turns by more than 60 degrees within a quad edge.");
 DEFINE_bool(write_ply, true,
             "Also write param.ply (and quads.ply with the quad flags): the same meshes as ASCII "
             "PLY with per-corner texture coordinates, which MeshLab reads.");

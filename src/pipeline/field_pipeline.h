@@ -38,8 +38,8 @@
 namespace ipvf {
 
 struct FieldInputs {
-  // The field's symmetry (--n): 4, frames; 6, 6-fields (docs/n_polyvectors.md; field-only runs
-  // without constraints for now). Set from SolverOptions::n (EffectiveOptions).
+  // The field's symmetry (--n): 4, frames; 6, 6-fields (docs/n_polyvectors.md; field-only runs,
+  // constraints from a file only, for now). Set from SolverOptions::n (EffectiveOptions).
   int n = 4;
   std::string mesh_path;
   MeshRepair repair;               // --repair: what may be changed in a defective mesh
