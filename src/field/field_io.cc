@@ -1,6 +1,7 @@
 #include "field/field_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -119,23 +120,36 @@ bool ReadFfield(const std::string& path, RawField* field, std::string* error) {
   return ExpectEndAfterFaces(&reader, num_faces, error);
 }
 
-std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {
+namespace {
+
+// Directional's raw field: `N #F`, then per face the N world vectors vectors(f) (an array of N),
+// full precision.
+template <int N, typename Vectors>
+std::string FormatVectors(int num_faces, const Vectors& vectors) {
   std::string out;
-  out.reserve(static_cast<size_t>(field.num_faces()) * 12 * 24 + 32);
-  out += "4 " + std::to_string(field.num_faces()) + "\n";
+  out.reserve(static_cast<size_t>(num_faces) * 3 * N * 24 + 32);
+  out += std::to_string(N) + " " + std::to_string(num_faces) + "\n";
   char buffer[64];
-  for (int f = 0; f < field.num_faces(); ++f) {
-    const Eigen::Vector3d a = geometry.ToWorld(f, field.alpha(f));
-    const Eigen::Vector3d b = geometry.ToWorld(f, field.beta(f));
-    const Eigen::Vector3d vs[4] = {a, b, -a, -b};
-    for (int k = 0; k < 4; ++k)
+  for (int f = 0; f < num_faces; ++f) {
+    const std::array<Eigen::Vector3d, N> vs = vectors(f);
+    for (int k = 0; k < N; ++k)
       for (int c = 0; c < 3; ++c) {
         std::snprintf(buffer, sizeof(buffer), "%.17g", vs[k][c]);
         out += buffer;
-        out += (k == 3 && c == 2) ? '\n' : ' ';
+        out += (k == N - 1 && c == 2) ? '\n' : ' ';
       }
   }
   return out;
+}
+
+}  // namespace
+
+std::string FormatRawField(const FrameField& field, const MeshGeometry& geometry) {
+  return FormatVectors<4>(field.num_faces(), [&](int f) {
+    const Eigen::Vector3d a = geometry.ToWorld(f, field.alpha(f));
+    const Eigen::Vector3d b = geometry.ToWorld(f, field.beta(f));
+    return std::array<Eigen::Vector3d, 4>{a, b, -a, -b};
+  });
 }
 
 namespace {
@@ -173,20 +187,11 @@ bool CheckFaceCount(const RawField& raw, const MeshGeometry& geometry, const std
 }  // namespace
 
 std::string FormatSixRawField(const FrameField& field, const MeshGeometry& geometry) {
-  std::string out;
-  out.reserve(static_cast<size_t>(field.num_faces()) * 18 * 24 + 32);
-  out += "6 " + std::to_string(field.num_faces()) + "\n";
-  char buffer[64];
-  for (int f = 0; f < field.num_faces(); ++f)
-    for (int k = 0; k < 6; ++k) {
-      const Eigen::Vector3d v = geometry.ToWorld(f, SixFieldVector(field, f, k));
-      for (int c = 0; c < 3; ++c) {
-        std::snprintf(buffer, sizeof(buffer), "%.17g", v[c]);
-        out += buffer;
-        out += (k == 5 && c == 2) ? '\n' : ' ';
-      }
-    }
-  return out;
+  return FormatVectors<6>(field.num_faces(), [&](int f) {
+    std::array<Eigen::Vector3d, 6> vs;
+    for (int k = 0; k < 6; ++k) vs[k] = geometry.ToWorld(f, SixFieldVector(field, f, k));
+    return vs;
+  });
 }
 
 bool RawFieldToSixField(const RawField& raw, const MeshGeometry& geometry, const std::string& path,

@@ -166,6 +166,31 @@ std::vector<FaceMap> FaceMaps(const ConstraintLayout& layout, int* num_unknowns)
   return maps;
 }
 
+// min |A y - rhs|^2 over y (num_unknowns entries; A from its triplets, num_rows rows) by sparse
+// Cholesky of A^T A. A tiny Tikhonov term keeps A^T A positive definite where the constraints
+// leave a zero-energy direction (flat regions with only partial constraints).
+bool SolveLeastSquares(const Triplets& triplets, int num_rows, int num_unknowns,
+                       const Eigen::VectorXd& rhs, Eigen::VectorXd* y, std::string* error) {
+  *y = Eigen::VectorXd::Zero(num_unknowns);
+  if (num_unknowns == 0) return true;
+  Eigen::SparseMatrix<double> A(num_rows, num_unknowns);
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseMatrix<double> N = A.transpose() * A;
+  const double mean_diagonal = N.diagonal().sum() / std::max(1, num_unknowns);
+  for (int k = 0; k < num_unknowns; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
+  if (cholesky.info() != Eigen::Success) {
+    *error = "initial field: the sparse Cholesky factorization failed";
+    return false;
+  }
+  *y = cholesky.solve(A.transpose() * rhs);
+  if (cholesky.info() != Eigen::Success || !y->allFinite()) {
+    *error = "initial field: the sparse Cholesky solve failed";
+    return false;
+  }
+  return true;
+}
+
 // The smoothest (C0, C2) under the constraints: linear least squares over the interior edges
 // of the constrained components, C0_f t^4 = C0_g and C2_f t^2 = C2_g.
 bool SolveCoefficients(const MeshGeometry& geometry, const ConstraintLayout& layout,
@@ -186,26 +211,7 @@ bool SolveCoefficients(const MeshGeometry& geometry, const ConstraintLayout& lay
     AddComplexTerm(maps[e.g], 2, -1.0, row + 2, &triplets, &rhs);  // - C2_g
     row += 4;
   }
-  *y = Eigen::VectorXd::Zero(num_unknowns);
-  if (num_unknowns == 0) return true;
-  Eigen::SparseMatrix<double> A(num_rows, num_unknowns);
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SparseMatrix<double> N = A.transpose() * A;
-  // A tiny Tikhonov term keeps N positive definite where the constraints leave a zero-energy
-  // direction (flat regions with only partial constraints).
-  const double mean_diagonal = N.diagonal().sum() / std::max(1, num_unknowns);
-  for (int k = 0; k < num_unknowns; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
-  if (cholesky.info() != Eigen::Success) {
-    *error = "initial field: the sparse Cholesky factorization failed";
-    return false;
-  }
-  *y = cholesky.solve(A.transpose() * rhs);
-  if (cholesky.info() != Eigen::Success || !y->allFinite()) {
-    *error = "initial field: the sparse Cholesky solve failed";
-    return false;
-  }
-  return true;
+  return SolveLeastSquares(triplets, num_rows, num_unknowns, rhs, y, error);
 }
 
 // The frame of every face of a constrained component from its (C0, C2): the constraint where
@@ -412,25 +418,10 @@ bool ConstrainedSixField(const MeshGeometry& geometry, const ConstraintLayout& l
     rhs_values.push_back(-known.imag());
     row += 2;
   }
-  Eigen::VectorXd y = Eigen::VectorXd::Zero(2 * n);
-  if (n > 0) {
-    Eigen::SparseMatrix<double> A(row, 2 * n);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    const Eigen::VectorXd rhs = Eigen::Map<const Eigen::VectorXd>(rhs_values.data(), row);
-    Eigen::SparseMatrix<double> N = A.transpose() * A;
-    const double mean_diagonal = N.diagonal().sum() / std::max(1, 2 * n);
-    for (int k = 0; k < 2 * n; ++k) N.coeffRef(k, k) += 1e-10 * mean_diagonal + 1e-300;
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholesky(N);
-    if (cholesky.info() != Eigen::Success) {
-      *error = "initial field: the sparse Cholesky factorization failed";
-      return false;
-    }
-    y = cholesky.solve(A.transpose() * rhs);
-    if (cholesky.info() != Eigen::Success || !y.allFinite()) {
-      *error = "initial field: the sparse Cholesky solve failed";
-      return false;
-    }
-  }
+  Eigen::VectorXd y;
+  if (!SolveLeastSquares(triplets, row, 2 * n,
+                         Eigen::Map<const Eigen::VectorXd>(rhs_values.data(), row), &y, error))
+    return false;
   // The free faces at their component's mean |alpha| of the constraints (as the frame path's
   // interpolation meets the constraints at their lengths; ScaleToConstraints then rules).
   const int num_components = static_cast<int>(layout.component_constrained.size());

@@ -26,14 +26,13 @@ Matchings ComputeMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
 
 namespace {
 
-// The index of every interior vertex of an n-field (n = 4 frames, n = 6 docs/n_polyvectors.md):
-// the ring walk of ComputeSingularities with `transition(ei, forward, from, to, t)` giving the
-// matching shift k in 0..n-1 of the transition face(from) -> face(to) across interior edge ei
-// and adding the field's rotation over the n vectors to *rotation.
-// interior_index: per OpenMesh edge, its index in geometry.interior_edges (Matchings').
-template <typename Transition>
+// The index of every interior vertex of an n-field (n = 4 frames, n = 6 docs/n_polyvectors.md),
+// whose vectors in counter-clockwise order are vector(face, j), j in 0..n-1 (vector j + n/2 is
+// -vector j): the ring walk of ComputeSingularities, with the matchings' shifts, adding up the
+// field's rotation over the n vectors against the transport.
+template <typename Vector>
 Singularities RingIndices(const TriMesh& mesh, int n, const MeshGeometry& geometry,
-                          const std::vector<int>& interior_index, const Transition& transition) {
+                          const Matchings& matchings, const Vector& vector) {
   Singularities s;
   for (const auto& vh : mesh.vertices()) {
     if (vh.is_boundary() || !vh.halfedge().is_valid()) continue;
@@ -52,13 +51,15 @@ Singularities RingIndices(const TriMesh& mesh, int n, const MeshGeometry& geomet
       const TriMesh::Point da = a - p, db = b - p;
       angle_sum += std::atan2(OpenMesh::cross(da, db).norm(), OpenMesh::dot(da, db));
       // Transition face(h) -> face(next) across edge(prev(h)).
-      const int ei = interior_index[h.prev().edge().idx()];
+      const int ei = matchings.interior_index[h.prev().edge().idx()];
       const InteriorEdge& e = geometry.interior_edges[ei];
       const bool forward = e.f == fi;
+      const int from = forward ? e.f : e.g, to = forward ? e.g : e.f;
+      const int k = forward ? matchings.shift[ei] : (n - matchings.shift[ei]) % n;
       const std::complex<double> t = forward ? e.constants.t_fg : std::conj(e.constants.t_fg);
-      composed = (composed +
-                  transition(ei, forward, forward ? e.f : e.g, forward ? e.g : e.f, t, &rotation)) %
-                 n;
+      for (int j = 0; j < n / 2; ++j)  // vectors j + n/2 rotate like j
+        rotation += 2.0 * std::arg(vector(to, (j + k) % n) * std::conj(vector(from, j) * t));
+      composed = (composed + k) % n;
       h = next;
     } while (h != start && ++guard < 1 << 20);
     const double defect = 2.0 * M_PI - angle_sum;
@@ -77,15 +78,8 @@ Singularities RingIndices(const TriMesh& mesh, int n, const MeshGeometry& geomet
 
 Singularities ComputeSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
                                    const FrameField& field, const Matchings& matchings) {
-  return RingIndices(
-      mesh, 4, geometry, matchings.interior_index,
-      [&](int ei, bool forward, int from, int to, std::complex<double> t, double* rotation) {
-        const int k = forward ? matchings.shift[ei] : (4 - matchings.shift[ei]) % 4;
-        for (int j = 0; j < 2; ++j)  // vectors j + 2 rotate like j
-          *rotation += 2.0 * std::arg(FrameVector(field, to, (j + k) % 4) *
-                                      std::conj(FrameVector(field, from, j) * t));
-        return k;
-      });
+  return RingIndices(mesh, 4, geometry, matchings,
+                     [&](int f, int j) { return FrameVector(field, f, j); });
 }
 
 Matchings ComputeSixFieldMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
@@ -118,15 +112,8 @@ Matchings ComputeSixFieldMatchings(const TriMesh& mesh, const MeshGeometry& geom
 
 Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,
                                            const FrameField& field, const Matchings& matchings) {
-  return RingIndices(
-      mesh, 6, geometry, matchings.interior_index,
-      [&](int ei, bool forward, int from, int to, std::complex<double> t, double* rotation) {
-        const int k = forward ? matchings.shift[ei] : (6 - matchings.shift[ei]) % 6;
-        for (int j = 0; j < 3; ++j)  // vectors j + 3 rotate like j
-          *rotation += 2.0 * std::arg(SixFieldVector(field, to, (j + k) % 6) *
-                                      std::conj(SixFieldVector(field, from, j) * t));
-        return k;
-      });
+  return RingIndices(mesh, 6, geometry, matchings,
+                     [&](int f, int j) { return SixFieldVector(field, f, j); });
 }
 
 Singularities ComputeSixFieldSingularities(const TriMesh& mesh, const MeshGeometry& geometry,

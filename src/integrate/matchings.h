@@ -56,7 +56,8 @@ inline std::complex<double> FrameVector(const FrameField& field, int f, int j) {
 // The matchings of a 6-field (SmoothestSixField's, or any with alpha + beta + gamma = 0): per
 // interior edge f -> g, the shift k in 0..5 of the cyclic 6-set (SixFieldVector,
 // field/frame_field.h) that moves f's vectors, transported, least: V_f[j] ~ V_g[j + k mod 6].
-// `curl` is left 0 (no curl measure of 6-fields is defined on edges yet).
+// `curl` is left 0: the pipeline measures a 6-field's curl with SixFieldCurl
+// (field/curl_measure.h), which does not depend on these matchings.
 Matchings ComputeSixFieldMatchings(const TriMesh& mesh, const MeshGeometry& geometry,
                                    const FrameField& field);
 

@@ -43,9 +43,9 @@ struct ClusterCancellation {
   double seconds = 0.0;
 };
 
-// What the pairs leave (run it after CancelSingularityPairs): on cheburashka at 3000 quads each
-// of the 3 inverted quads had three or four singularities of mixed signs within about a quad
-// edge of it (docs/quads.md section 1). Same arguments as CancelSingularityPairs.
+// What the pairs leave (run it after CancelSingularityPairs): mixed-sign groups of three or more
+// singularities within a quad edge, which rounding puts on one integer point and folds quads
+// over (docs/quads.md section 1 has the measurements). Same arguments as CancelSingularityPairs.
 ClusterCancellation CancelSingularityClusters(const TriMesh& mesh, const MeshGeometry& geometry,
                                               const std::vector<bool>& fixed, double distance,
                                               FrameField* field);

@@ -149,8 +149,8 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
     if (inputs.cancel_pairs) {
       // Opposite singularities closer than a quad edge cannot both be quad vertices.
       // Pairs only: the clusters are the chosen copy's (below), so that cancelling them does not
-      // stop the ladder at a less smoothed copy with more singularities (decimated-max at quad
-      // size 1: 26 instead of 20 when they were cancelled here).
+      // stop the ladder at a less smoothed copy with more singularities (measured in
+      // docs/quads.md section 1).
       design.pairs = CancelSingularityPairs(m, g, constraints.constrained, length, &field);
       design.singularities_on_copy = design.pairs.singularities_after;
     } else {
@@ -205,11 +205,17 @@ bool DesignAtQuadScale(const FieldInputs& inputs, const MeshInput& input,
 
 }  // namespace
 
+double QuadEdgeLength(long target_quads, double quad_size, double mean_edge_length,
+                      double surface_area) {
+  if (target_quads <= 0) return quad_size * mean_edge_length;
+  return std::sqrt(surface_area / static_cast<double>(target_quads));
+}
+
 double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry) {
-  if (inputs.target_quads <= 0) return inputs.quad_size * geometry.mean_edge_length;
   double area = 0.0;
-  for (double a : geometry.face_area) area += a;
-  return std::sqrt(area / static_cast<double>(inputs.target_quads));
+  if (inputs.target_quads > 0)
+    for (double a : geometry.face_area) area += a;
+  return QuadEdgeLength(inputs.target_quads, inputs.quad_size, geometry.mean_edge_length, area);
 }
 
 bool DesignInitialField(const FieldInputs& inputs, const MeshInput& input,

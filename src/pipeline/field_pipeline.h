@@ -321,6 +321,9 @@ bool PrepareField(const FieldInputs& inputs, FieldRun* run, std::string* error);
 // The quad edge length asked for (--target_quads or --quad_size; 0 without quads):
 // sqrt(area / target_quads), or quad_size mean edge lengths.
 double QuadEdgeLength(const FieldInputs& inputs, const MeshGeometry& geometry);
+// The same rule from the numbers (the quad stage's, on its rounding options).
+double QuadEdgeLength(long target_quads, double quad_size, double mean_edge_length,
+                      double surface_area);
 // The warnings of stages 1-3, in order: input repairs, features, the design (for stderr and
 // report.json).
 std::vector<std::string> PrepareWarnings(const FieldRun& run);
@@ -328,8 +331,8 @@ std::vector<std::string> PrepareWarnings(const FieldRun& run);
 // Diagnostics of a field of the solve (on the design copy when there is one); DiagnoseOn, of a
 // field on any mesh (constrained: the faces left out of the curl summary, or empty).
 FieldDiagnostics Diagnose(const SolveDomain& domain, const FrameField& field);
-// n = 6: a 6-field's curl (SixFieldCurl); its term measures are left 0 (ComputeTermMeasures is
-// the frame terms').
+// n = 6: a 6-field's curl (SixFieldCurl), and no term measures (ComputeTermMeasures measures the
+// frame terms; has_terms is false and report.json leaves them out).
 FieldDiagnostics DiagnoseOn(const TriMesh& mesh, const MeshGeometry& geometry,
                             const std::vector<bool>& constrained, const FrameField& field,
                             int n = 4);

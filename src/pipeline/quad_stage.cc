@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <tuple>
 
@@ -59,8 +58,7 @@ class QuadStage {
 
   // The quad edge asked for, in the mesh's lengths (ChooseScale in integer_grid_map.cc).
   static double QuadEdge(const IntegerGridOptions& o) {
-    if (o.target_quads > 0) return std::sqrt(o.surface_area / static_cast<double>(o.target_quads));
-    return o.quad_size * o.mean_edge_length;
+    return QuadEdgeLength(o.target_quads, o.quad_size, o.mean_edge_length, o.surface_area);
   }
 
   double Elapsed() const {

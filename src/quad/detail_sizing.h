@@ -1,5 +1,5 @@
 // Quads finer where the surface has detail smaller than a quad and around the defects of a quad
-// mesh (the trust issue, docs/quads.md section 8): a per-face factor s_f >= 1 that multiplies
+// mesh (docs/quads.md section 8): a per-face factor s_f >= 1 that multiplies
 // the field before the integer-grid map, so that the map's gradient (grad u ~ alpha,
 // src/integrate/seamless_integration.h) and the grid lines per length grow by s_f there. The
 // paper has one global scale (§6 "Integer rounding"); where the surface has a tip, a thin fold
